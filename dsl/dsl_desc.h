@@ -1,0 +1,25 @@
+// Typed descriptions: what content text turns into after parsing and checking (SI units inside).
+// physics/ and hud/ read these plain structs and never parse text. Each domain owns its header.
+#pragma once
+
+#include "dsl/desc_contact.h"
+#include "dsl/desc_hud.h"
+#include "dsl/desc_hydraulics.h"
+#include "dsl/desc_mechanism.h"
+#include "dsl/desc_scenario.h"
+#include "dsl/desc_vehicle.h"
+#include "dsl/desc_world.h"
+
+namespace hudsim::dsl {
+
+// A machine file (`hudsim 1 machine`): a mechanism plus the machine's force systems and sensors.
+struct MachineDesc {
+  std::string name;
+  std::string source_file;
+  MechanismDesc mechanism;
+  HydraulicsDesc hydraulics;
+  VehicleDesc vehicle;
+  ContactDesc contact;
+};
+
+}  // namespace hudsim::dsl

@@ -1,0 +1,6 @@
+# HUD: layout + signals + time -> draw primitives -> pixels (OpenCV, FreeType).
+file(GLOB HUD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(hudsim_hud STATIC ${HUD_SOURCES})
+target_include_directories(hudsim_hud PUBLIC ${HUDSIM_SOURCE_DIR})
+target_link_libraries(hudsim_hud PUBLIC hudsim_dsl ${OpenCV_LIBS} fmt::fmt)
+target_compile_definitions(hudsim_hud PUBLIC HUDSIM_FONT="${HUDSIM_FONT}")

@@ -1,0 +1,2 @@
+// Placeholder translation unit; replaced as the library grows.
+#include "engine/engine_plugin.h"

@@ -1,0 +1,30 @@
+include(GoogleTest)
+# One test program per library; one test file per source file (tests/<area>/<source>_test.cpp).
+function(hudsim_test_area area)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${area}_tests ${sources})
+  target_link_libraries(${area}_tests PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_include_directories(${area}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${area}_tests PRIVATE
+    HUDSIM_CONTENT_DIR="${HUDSIM_SOURCE_DIR}/content"
+    HUDSIM_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    HUDSIM_BUILD_DIR="${CMAKE_BINARY_DIR}")
+  gtest_discover_tests(${area}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area})
+endfunction()
+
+hudsim_test_area(engine hudsim_engine)
+hudsim_test_area(dsl hudsim_dsl)
+hudsim_test_area(physics hudsim_physics hudsim_physics_plugin)
+hudsim_test_area(hud hudsim_hud)
+
+# Benchmarks: one program per tests/bench/*_bench.cpp, built into build/bin/.
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)
+foreach(src ${bench_sources})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE hudsim_engine hudsim_physics_plugin hudsim_hud hudsim_dsl benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE HUDSIM_CONTENT_DIR="${HUDSIM_SOURCE_DIR}/content")
+endforeach()

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# hudsim set-up: installs the Debian packages that are missing, configures (Release) and builds.
+#   tools/setup.sh          install + configure + build
+#   tools/setup.sh --run    ... then run the main job (build/bin/hudsim, default scenario, headless)
+#   tools/setup.sh --test   ... then run every test through ctest
+# Idempotent and silent when nothing is missing. Nothing is downloaded at build time.
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${HUDSIM_BUILD_DIR:-$root/build}"
+mode="${1:-}"
+case "$mode" in
+  ""|--run|--test) ;;
+  -h|--help) sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+  *) echo "setup.sh: unknown option '$mode' (expected --run or --test)" >&2; exit 2 ;;
+esac
+
+# The Debian 12 packages of DESIGN.md section 3 (plus spdlog/fmt for logging, clang for the fuzzer).
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev libode-dev libassimp-dev libopencv-dev libopencv-contrib-dev
+  libcli11-dev libspdlog-dev libfmt-dev libsdl2-dev libsqlite3-dev fonts-dejavu-core
+  libgtest-dev libgmock-dev libbenchmark-dev
+  clang-14 libclang-rt-14-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  sudo=""
+  if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -qq
+  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+jobs="$(nproc 2>/dev/null || echo 2)"
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+fi
+cmake --build "$build" --parallel "$jobs" -- --no-print-directory --quiet
+
+case "$mode" in
+  --run) exec "$build/bin/hudsim" ;;
+  --test) cd "$build" && exec ctest --output-on-failure --parallel "$jobs" --timeout 600 ;;
+esac
