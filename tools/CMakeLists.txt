@@ -1,4 +1,20 @@
 # Programs: every program is built into build/bin/.
-add_executable(hudsim hudsim.cpp)
+# hudsim = hudsim.cpp + one file per subcommand (cmd_*.cpp).
+file(GLOB HUDSIM_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+add_executable(hudsim hudsim.cpp ${HUDSIM_COMMANDS})
 target_link_libraries(hudsim PRIVATE hudsim_engine hudsim_physics_plugin hudsim_hud hudsim_dsl CLI11::CLI11 spdlog::spdlog)
 target_compile_definitions(hudsim PRIVATE HUDSIM_CONTENT_DIR="${HUDSIM_SOURCE_DIR}/content")
+target_include_directories(hudsim PRIVATE ${HUDSIM_SOURCE_DIR})
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hudlint.cpp)
+  add_executable(hudlint hudlint.cpp)
+  target_link_libraries(hudlint PRIVATE hudsim_dsl hudsim_hud CLI11::CLI11)
+  target_compile_definitions(hudlint PRIVATE HUDSIM_CONTENT_DIR="${HUDSIM_SOURCE_DIR}/content")
+  target_include_directories(hudlint PRIVATE ${HUDSIM_SOURCE_DIR})
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hudsnap.cpp)
+  add_executable(hudsnap hudsnap.cpp)
+  target_link_libraries(hudsnap PRIVATE hudsim_dsl hudsim_hud CLI11::CLI11)
+  target_compile_definitions(hudsnap PRIVATE HUDSIM_CONTENT_DIR="${HUDSIM_SOURCE_DIR}/content")
+  target_include_directories(hudsnap PRIVATE ${HUDSIM_SOURCE_DIR})
+endif()
