@@ -42,9 +42,9 @@ jobs="$(nproc 2>/dev/null || echo 2)"
 if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 fi
-cmake --build "$build" --parallel "$jobs" -- --no-print-directory --quiet
+cmake --build "$build" --parallel "$jobs"
 
 case "$mode" in
   --run) exec "$build/bin/hudsim" ;;
-  --test) cd "$build" && exec ctest --output-on-failure --parallel "$jobs" --timeout 600 ;;
+  --test) cd "$build" && exec ctest --no-tests=error --output-on-failure --parallel "$jobs" --timeout 600 ;;
 esac
