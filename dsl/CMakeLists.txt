@@ -1,6 +1,11 @@
 # The declarative content language: lexer, parser, AST, diagnostics, units, schemas, descriptions.
 file(GLOB_RECURSE DSL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER DSL_SOURCES EXCLUDE REGEX ".*/fuzz/.*")
-add_library(hudsim_dsl STATIC ${DSL_SOURCES})
-target_include_directories(hudsim_dsl PUBLIC ${HUDSIM_SOURCE_DIR})
-target_link_libraries(hudsim_dsl PUBLIC fmt::fmt)
+list(FILTER DSL_SOURCES EXCLUDE REGEX ".*/tools/.*")
+# The objects are built once (hudsim_dsl_objects); `hudsim_dsl` links them whole into every
+# consumer so that schema fragments registering themselves from static initializers are kept.
+add_library(hudsim_dsl_objects STATIC ${DSL_SOURCES})
+target_include_directories(hudsim_dsl_objects PUBLIC ${HUDSIM_SOURCE_DIR})
+target_link_libraries(hudsim_dsl_objects PUBLIC fmt::fmt)
+add_library(hudsim_dsl INTERFACE)
+target_link_libraries(hudsim_dsl INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,hudsim_dsl_objects>")

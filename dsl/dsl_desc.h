@@ -7,6 +7,7 @@
 #include "dsl/desc_hydraulics.h"
 #include "dsl/desc_mechanism.h"
 #include "dsl/desc_scenario.h"
+#include "dsl/desc_sensors.h"
 #include "dsl/desc_vehicle.h"
 #include "dsl/desc_world.h"
 
@@ -20,6 +21,7 @@ struct MachineDesc {
   HydraulicsDesc hydraulics;
   VehicleDesc vehicle;
   ContactDesc contact;
+  SensorCatalogue sensors;  // the signals the machine publishes (schema_sensors.cpp)
 };
 
 }  // namespace hudsim::dsl

@@ -1,0 +1,311 @@
+#include "dsl/dsl_diag.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+namespace hudsim::dsl {
+
+SourceFile::SourceFile(std::string path_, std::string text_) : path(std::move(path_)), text(std::move(text_)) {
+  line_starts.push_back(0);
+  for (uint32_t i = 0; i < text.size(); ++i)
+    if (text[i] == '\n') line_starts.push_back(i + 1);
+}
+
+void SourceFile::line_col(uint32_t offset, int& line, int& col) const {
+  if (offset > text.size()) offset = static_cast<uint32_t>(text.size());
+  auto it = std::upper_bound(line_starts.begin(), line_starts.end(), offset);
+  size_t index = static_cast<size_t>(it - line_starts.begin()) - 1;
+  line = static_cast<int>(index) + 1;
+  col = 1;
+  for (uint32_t i = line_starts[index]; i < offset; ++i)
+    if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) ++col;
+}
+
+std::string_view SourceFile::line_text(int line) const {
+  if (line < 1 || static_cast<size_t>(line) > line_starts.size()) return {};
+  uint32_t begin = line_starts[static_cast<size_t>(line) - 1];
+  uint32_t end = begin;
+  while (end < text.size() && text[end] != '\n' && text[end] != '\r') ++end;
+  return std::string_view(text).substr(begin, end - begin);
+}
+
+int SourceManager::add(std::string path, std::string text) {
+  files_.emplace_back(std::move(path), std::move(text));
+  return static_cast<int>(files_.size()) - 1;
+}
+
+Diagnostic& Diagnostic::note(std::string text, SourceRange where) {
+  notes.push_back({DiagNote::Kind::Note, std::move(text), where});
+  return *this;
+}
+Diagnostic& Diagnostic::help(std::string text) {
+  notes.push_back({DiagNote::Kind::Help, std::move(text), {}});
+  return *this;
+}
+
+const std::vector<DiagCode>& diagnostic_codes() {
+  static const std::vector<DiagCode> codes = {
+      {"E001", "cannot read file"},
+      {"E002", "missing or malformed header line `hudsim <version> <kind>`"},
+      {"E003", "unsupported language version"},
+      {"E004", "unknown content kind"},
+      {"E005", "unexpected character"},
+      {"E006", "unterminated string"},
+      {"E007", "malformed number"},
+      {"E008", "malformed colour"},
+      {"E009", "unexpected token"},
+      {"E010", "unknown unit"},
+      {"E011", "dimension mismatch"},
+      {"E012", "unknown key"},
+      {"E013", "missing required key"},
+      {"E014", "duplicate key"},
+      {"E015", "wrong value type"},
+      {"E016", "value not among the allowed values"},
+      {"E017", "key never read by the loader"},
+      {"E018", "imported file not found"},
+      {"E019", "import cycle"},
+      {"E020", "imported file of the wrong kind"},
+      {"E021", "wrong number of positional values"},
+      {"E022", "unknown name"},
+      {"E023", "unknown signal"},
+      {"E024", "signal unit incompatible"},
+      {"E025", "value out of bounds"},
+      {"E026", "input too deeply nested or too large"},
+      {"E027", "duplicate name"},
+      {"E028", "condition refers to itself"},
+      {"E029", "invalid value"},
+      {"E030", "entry written in a form its key does not take"},
+      {"E031", "expected a condition"},
+      {"E032", "unknown gauge"},
+      {"E033", "missing import"},
+      {"E034", "inverted hysteresis"},
+      {"E035", "inverted range"},
+      {"E036", "referenced file missing or unreadable"},
+      {"W101", "condition is never true"},
+      {"W102", "condition is always true"},
+      {"W103", "task unreachable"},
+      {"W104", "task can never finish"},
+      {"W105", "no task advances the goal"},
+      {"W106", "breakdown without a message"},
+      {"W107", "gauge outside the windshield"},
+      {"W108", "overlapping gauges"},
+      {"W109", "windshield cluttered"},
+      {"W110", "gauge band outside its range or overlapping another band"},
+      {"W111", "ticks do not divide the range"},
+      {"W112", "mark outside the range"},
+  };
+  return codes;
+}
+
+Diagnostic& Diagnostics::error(std::string code, SourceRange where, std::string message) {
+  ++errors_;
+  list_.push_back({Severity::Error, std::move(code), std::move(message), where, {}, {}});
+  return list_.back();
+}
+
+Diagnostic& Diagnostics::warning(std::string code, SourceRange where, std::string message) {
+  ++warnings_;
+  list_.push_back({Severity::Warning, std::move(code), std::move(message), where, {}, {}});
+  return list_.back();
+}
+
+void Diagnostics::promote_warnings() {
+  for (auto& d : list_)
+    if (d.severity == Severity::Warning) {
+      d.severity = Severity::Error;
+      --warnings_;
+      ++errors_;
+    }
+}
+
+std::vector<const Diagnostic*> Diagnostics::sorted() const {
+  std::vector<const Diagnostic*> out;
+  for (const auto& d : list_) out.push_back(&d);
+  std::stable_sort(out.begin(), out.end(), [](const Diagnostic* a, const Diagnostic* b) {
+    if (a->range.file != b->range.file) return a->range.file < b->range.file;
+    return a->range.begin < b->range.begin;
+  });
+  return out;
+}
+
+namespace {
+
+// Prints "  3 |   text" and "    |   ^^^^" for a range (clipped to its first line).
+void render_snippet(std::string& out, const SourceFile& f, SourceRange r) {
+  int line = 0, col = 0;
+  f.line_col(r.begin, line, col);
+  std::string_view text = f.line_text(line);
+  std::string number = std::to_string(line);
+  std::string pad(number.size(), ' ');
+  std::string shown;
+  for (char c : text) shown += (c == '\t') ? ' ' : c;
+  out += fmt::format(" {} | {}\n", number, shown);
+  // Underline: columns from col to the range end on this line (at least one caret).
+  int end_line = 0, end_col = 0;
+  f.line_col(r.end, end_line, end_col);
+  int width = 1;
+  if (end_line == line && end_col > col) width = end_col - col;
+  if (end_line > line) {
+    int line_cols = 1;
+    for (char c : text)
+      if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) ++line_cols;
+    width = std::max(1, line_cols - col);
+  }
+  out += fmt::format(" {} | {}{}\n", pad, std::string(static_cast<size_t>(col - 1), ' '),
+                     std::string(static_cast<size_t>(width), '^'));
+}
+
+std::string location(const SourceManager& sm, SourceRange r) {
+  if (!r.valid() || r.file >= sm.size()) return "hudsim";
+  const SourceFile& f = sm.file(r.file);
+  int line = 0, col = 0;
+  f.line_col(r.begin, line, col);
+  return fmt::format("{}:{}:{}", f.path, line, col);
+}
+
+std::string json_escape(std::string_view s) {
+  std::string out;
+  for (unsigned char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      case '\r': out += "\\r"; break;
+      default:
+        if (c < 0x20) out += fmt::format("\\u{:04x}", c);
+        else out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
+const char* severity_name(Severity s) { return s == Severity::Error ? "error" : "warning"; }
+
+}  // namespace
+
+std::string Diagnostics::render_one(const Diagnostic& d) const {
+  std::string where = !d.range.valid() && !d.file.empty() ? d.file : location(*sources_, d.range);
+  std::string out = fmt::format("{}: {}[{}]: {}\n", where, severity_name(d.severity),
+                                d.code, d.message);
+  if (d.range.valid() && d.range.file < sources_->size()) render_snippet(out, sources_->file(d.range.file), d.range);
+  for (const auto& n : d.notes) {
+    const char* kind = n.kind == DiagNote::Kind::Help ? "help" : "note";
+    if (n.range.valid() && n.range.file < sources_->size()) {
+      out += fmt::format("{}: {}: {}\n", location(*sources_, n.range), kind, n.text);
+      render_snippet(out, sources_->file(n.range.file), n.range);
+    } else {
+      out += fmt::format("{}: {}\n", kind, n.text);
+    }
+  }
+  return out;
+}
+
+std::string Diagnostics::render_text() const {
+  std::string out;
+  for (const Diagnostic* d : sorted()) out += render_one(*d);
+  return out;
+}
+
+std::string Diagnostics::render_json() const {
+  std::string out = "[";
+  bool first = true;
+  for (const Diagnostic* d : sorted()) {
+    int line = 0, col = 0, end_line = 0, end_col = 0;
+    std::string file = d->file;
+    if (d->range.valid() && d->range.file < sources_->size()) {
+      const SourceFile& f = sources_->file(d->range.file);
+      f.line_col(d->range.begin, line, col);
+      f.line_col(d->range.end, end_line, end_col);
+      file = f.path;
+    }
+    out += first ? "\n  " : ",\n  ";
+    first = false;
+    out += fmt::format(
+        R"({{"file": "{}", "line": {}, "col": {}, "end_line": {}, "end_col": {}, "severity": "{}", "code": "{}", "message": "{}", "notes": [)",
+        json_escape(file), line, col, end_line, end_col, severity_name(d->severity), d->code, json_escape(d->message));
+    for (size_t i = 0; i < d->notes.size(); ++i) {
+      const auto& n = d->notes[i];
+      out += fmt::format("{}\"{}: {}\"", i ? ", " : "", n.kind == DiagNote::Kind::Help ? "help" : "note",
+                         json_escape(n.text));
+    }
+    out += "]}";
+  }
+  out += first ? "]\n" : "\n]\n";
+  return out;
+}
+
+std::string Diagnostics::render_sarif(std::string_view tool_name, std::string_view tool_version) const {
+  std::string out;
+  out += "{\n  \"$schema\": \"https://json.schemastore.org/sarif-2.1.0.json\",\n  \"version\": \"2.1.0\",\n";
+  out += "  \"runs\": [{\n    \"tool\": {\"driver\": {";
+  out += fmt::format("\"name\": \"{}\", \"version\": \"{}\", \"rules\": [", json_escape(tool_name),
+                     json_escape(tool_version));
+  const auto& codes = diagnostic_codes();
+  for (size_t i = 0; i < codes.size(); ++i)
+    out += fmt::format("{}\n      {{\"id\": \"{}\", \"shortDescription\": {{\"text\": \"{}\"}}}}", i ? "," : "",
+                       codes[i].code, json_escape(codes[i].title));
+  out += "]}},\n    \"results\": [";
+  bool first = true;
+  for (const Diagnostic* d : sorted()) {
+    out += first ? "\n      " : ",\n      ";
+    first = false;
+    std::string message = d->message;
+    for (const auto& n : d->notes)
+      message += fmt::format("\n{}: {}", n.kind == DiagNote::Kind::Help ? "help" : "note", n.text);
+    out += fmt::format(R"({{"ruleId": "{}", "level": "{}", "message": {{"text": "{}"}})", d->code,
+                       severity_name(d->severity), json_escape(message));
+    if (d->range.valid() && d->range.file < sources_->size()) {
+      const SourceFile& f = sources_->file(d->range.file);
+      int line = 0, col = 0, end_line = 0, end_col = 0;
+      f.line_col(d->range.begin, line, col);
+      f.line_col(d->range.end, end_line, end_col);
+      if (end_line < line || (end_line == line && end_col <= col)) {
+        end_line = line;
+        end_col = col + 1;
+      }
+      out += fmt::format(
+          R"(, "locations": [{{"physicalLocation": {{"artifactLocation": {{"uri": "{}"}}, "region": {{"startLine": {}, "startColumn": {}, "endLine": {}, "endColumn": {}}}}}}}])",
+          json_escape(f.path), line, col, end_line, end_col);
+    }
+    out += "}";
+  }
+  out += first ? "]\n  }]\n}\n" : "\n    ]\n  }]\n}\n";
+  return out;
+}
+
+// Optimal string alignment distance: insertions, deletions, substitutions and transpositions of
+// adjacent characters cost 1 each ("wrold" is 1 away from "world").
+int edit_distance(std::string_view a, std::string_view b) {
+  const size_t n = a.size(), m = b.size();
+  if (n > 64 || m > 64) return static_cast<int>(std::max(n, m));
+  std::vector<int> d((n + 1) * (m + 1));
+  auto at = [&](size_t i, size_t j) -> int& { return d[i * (m + 1) + j]; };
+  for (size_t i = 0; i <= n; ++i) at(i, 0) = static_cast<int>(i);
+  for (size_t j = 0; j <= m; ++j) at(0, j) = static_cast<int>(j);
+  for (size_t i = 1; i <= n; ++i)
+    for (size_t j = 1; j <= m; ++j) {
+      int cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      at(i, j) = std::min({at(i - 1, j) + 1, at(i, j - 1) + 1, at(i - 1, j - 1) + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        at(i, j) = std::min(at(i, j), at(i - 2, j - 2) + 1);
+    }
+  return at(n, m);
+}
+
+std::string_view nearest(std::string_view word, const std::vector<std::string_view>& candidates) {
+  std::string_view best;
+  int best_distance = 1 << 30;
+  for (auto c : candidates) {
+    int d = edit_distance(word, c);
+    if (d < best_distance) {
+      best_distance = d;
+      best = c;
+    }
+  }
+  int limit = std::max<int>(1, static_cast<int>(word.size()) / 3);
+  return best_distance <= limit ? best : std::string_view{};
+}
+
+}  // namespace hudsim::dsl

@@ -1,0 +1,907 @@
+// Hand-written lexer and recursive-descent parser (see dsl_syntax.h for the grammar).
+#include <fmt/format.h>
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+
+#include "dsl/dsl_syntax.h"
+
+namespace hudsim::dsl {
+
+const char* expr_kind_name(ExprKind k) {
+  switch (k) {
+    case ExprKind::Number: return "number";
+    case ExprKind::String: return "string";
+    case ExprKind::Colour: return "colour";
+    case ExprKind::Bool: return "boolean";
+    case ExprKind::Name: return "name";
+    case ExprKind::Call: return "function call";
+    case ExprKind::Tuple: return "tuple";
+    case ExprKind::List: return "list";
+    case ExprKind::Range: return "range";
+    case ExprKind::Neg: return "negation";
+    case ExprKind::Compare: return "comparison";
+    case ExprKind::In: return "range test";
+    case ExprKind::Not: return "condition";
+    case ExprKind::And: return "condition";
+    case ExprKind::Or: return "condition";
+    case ExprKind::For: return "condition";
+    case ExprKind::Deadband: return "condition";
+    case ExprKind::Latch: return "condition";
+  }
+  return "value";
+}
+
+const char* cmp_op_text(CmpOp op) {
+  switch (op) {
+    case CmpOp::Lt: return "<";
+    case CmpOp::Le: return "<=";
+    case CmpOp::Gt: return ">";
+    case CmpOp::Ge: return ">=";
+    case CmpOp::Eq: return "==";
+    case CmpOp::Ne: return "!=";
+  }
+  return "?";
+}
+
+const std::vector<std::string_view>& content_kinds() {
+  static const std::vector<std::string_view> kinds = {"machine", "world", "hud", "scenario"};
+  return kinds;
+}
+
+namespace {
+
+constexpr int kMaxDepth = 64;
+constexpr int kMaxErrorsPerFile = 50;
+constexpr size_t kMaxFileSize = 64u << 20;
+
+enum class Tok {
+  Ident, Number, String, Colour,
+  LBrace, RBrace, LParen, RParen, LBracket, RBracket,
+  Comma, Semicolon, Equals, Colon, DotDot,
+  Lt, Le, Gt, Ge, EqEq, Ne, Minus, Star, Slash, Caret, Percent,
+  End,
+};
+
+const char* tok_name(Tok t) {
+  switch (t) {
+    case Tok::Ident: return "a name";
+    case Tok::Number: return "a number";
+    case Tok::String: return "a string";
+    case Tok::Colour: return "a colour";
+    case Tok::LBrace: return "'{'";
+    case Tok::RBrace: return "'}'";
+    case Tok::LParen: return "'('";
+    case Tok::RParen: return "')'";
+    case Tok::LBracket: return "'['";
+    case Tok::RBracket: return "']'";
+    case Tok::Comma: return "','";
+    case Tok::Semicolon: return "';'";
+    case Tok::Equals: return "'='";
+    case Tok::Colon: return "':'";
+    case Tok::DotDot: return "'..'";
+    case Tok::Lt: return "'<'";
+    case Tok::Le: return "'<='";
+    case Tok::Gt: return "'>'";
+    case Tok::Ge: return "'>='";
+    case Tok::EqEq: return "'=='";
+    case Tok::Ne: return "'!='";
+    case Tok::Minus: return "'-'";
+    case Tok::Star: return "'*'";
+    case Tok::Slash: return "'/'";
+    case Tok::Caret: return "'^'";
+    case Tok::Percent: return "'%'";
+    case Tok::End: return "the end of the file";
+  }
+  return "?";
+}
+
+struct Token {
+  Tok kind = Tok::End;
+  uint32_t begin = 0, end = 0;
+  bool newline_before = false;  // a line break separates this token from the previous one
+  double number = 0.0;
+  std::string text;  // identifier, string content (unescaped)
+};
+
+bool ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
+bool ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+bool is_hex(char c) { return std::isxdigit(static_cast<unsigned char>(c)) != 0; }
+
+class Lexer {
+ public:
+  Lexer(const SourceFile& f, int source, Diagnostics& diags) : f_(f), text_(f.text), source_(source), diags_(diags) {}
+
+  std::vector<Token> run() {
+    std::vector<Token> out;
+    bool newline = true;
+    size_t i = 0;
+    const size_t n = text_.size();
+    while (true) {
+      // Whitespace and comments.
+      while (i < n) {
+        char c = text_[i];
+        if (c == '\n') { newline = true; ++i; }
+        else if (c == ' ' || c == '\t' || c == '\r') ++i;
+        else if (c == '/' && i + 1 < n && text_[i + 1] == '/') { while (i < n && text_[i] != '\n') ++i; }
+        else break;
+      }
+      Token t;
+      t.newline_before = newline;
+      newline = false;
+      t.begin = static_cast<uint32_t>(i);
+      if (i >= n) {
+        t.kind = Tok::End;
+        t.end = t.begin;
+        out.push_back(t);
+        return out;
+      }
+      char c = text_[i];
+      if (ident_start(c)) {
+        size_t s = i;
+        while (i < n) {
+          if (ident_char(text_[i])) ++i;
+          else if (text_[i] == '.' && i + 1 < n && ident_start(text_[i + 1])) ++i;
+          else break;
+        }
+        t.kind = Tok::Ident;
+        t.text = text_.substr(s, i - s);
+      } else if (std::isdigit(static_cast<unsigned char>(c)) ||
+                 (c == '.' && i + 1 < n && std::isdigit(static_cast<unsigned char>(text_[i + 1])))) {
+        size_t s = i;
+        while (i < n && std::isdigit(static_cast<unsigned char>(text_[i]))) ++i;
+        if (i < n && text_[i] == '.' && !(i + 1 < n && text_[i + 1] == '.')) {
+          ++i;
+          while (i < n && std::isdigit(static_cast<unsigned char>(text_[i]))) ++i;
+        }
+        bool bad = false;
+        if (i < n && (text_[i] == 'e' || text_[i] == 'E') && i + 1 < n &&
+            (std::isdigit(static_cast<unsigned char>(text_[i + 1])) ||
+             ((text_[i + 1] == '+' || text_[i + 1] == '-') && i + 2 < n &&
+              std::isdigit(static_cast<unsigned char>(text_[i + 2]))))) {
+          i += 2;
+          while (i < n && std::isdigit(static_cast<unsigned char>(text_[i]))) ++i;
+        }
+        // A second decimal point (1.2.3) is malformed.
+        if (i < n && text_[i] == '.' && i + 1 < n && std::isdigit(static_cast<unsigned char>(text_[i + 1]))) {
+          bad = true;
+          while (i < n && (std::isdigit(static_cast<unsigned char>(text_[i])) || text_[i] == '.')) ++i;
+        }
+        std::string num(text_.substr(s, i - s));
+        char* endp = nullptr;
+        double v = std::strtod(num.c_str(), &endp);
+        t.end = static_cast<uint32_t>(i);
+        if (bad || endp != num.c_str() + num.size() || !std::isfinite(v)) {
+          error("E007", t.begin, t.end, fmt::format("malformed number '{}'", num));
+          v = 0.0;
+        }
+        t.kind = Tok::Number;
+        t.number = v;
+        t.text = num;
+      } else if (c == '"') {
+        ++i;
+        std::string value;
+        bool closed = false;
+        while (i < n && text_[i] != '\n') {
+          char d = text_[i];
+          if (d == '"') { closed = true; ++i; break; }
+          if (d == '\\' && i + 1 < n) {
+            char e = text_[i + 1];
+            if (e == 'n') value += '\n';
+            else if (e == 't') value += '\t';
+            else if (e == '"' || e == '\\') value += e;
+            else {
+              error("E006", static_cast<uint32_t>(i), static_cast<uint32_t>(i + 2),
+                    fmt::format("unknown escape '\\{}' in string", e))
+                  .help("the escapes are \\\", \\\\, \\n and \\t");
+              value += e;
+            }
+            i += 2;
+            continue;
+          }
+          value += d;
+          ++i;
+        }
+        if (!closed) {
+          error("E006", t.begin, static_cast<uint32_t>(i), "unterminated string")
+              .help("close the string with '\"' on the same line");
+        }
+        t.kind = Tok::String;
+        t.text = std::move(value);
+      } else if (c == '#') {
+        size_t s = i++;
+        while (i < n && ident_char(text_[i])) ++i;
+        std::string_view body = text_.substr(s + 1, i - s - 1);
+        bool ok = body.size() == 6;
+        for (char d : body) ok = ok && is_hex(d);
+        t.end = static_cast<uint32_t>(i);
+        if (!ok) {
+          error("E008", t.begin, t.end, fmt::format("malformed colour '{}'", text_.substr(s, i - s)))
+              .help("write colours as #rrggbb with six hexadecimal digits, e.g. #40ff80, or by name (red, green, ...)");
+        }
+        t.kind = Tok::Colour;
+        t.number = ok ? static_cast<double>(std::strtol(std::string(body).c_str(), nullptr, 16)) : 0.0;
+      } else {
+        auto two = [&](char a, char b) { return c == a && i + 1 < n && text_[i + 1] == b; };
+        int len = 1;
+        if (two('.', '.')) { t.kind = Tok::DotDot; len = 2; }
+        else if (two('<', '=')) { t.kind = Tok::Le; len = 2; }
+        else if (two('>', '=')) { t.kind = Tok::Ge; len = 2; }
+        else if (two('=', '=')) { t.kind = Tok::EqEq; len = 2; }
+        else if (two('!', '=')) { t.kind = Tok::Ne; len = 2; }
+        else {
+          switch (c) {
+            case '{': t.kind = Tok::LBrace; break;
+            case '}': t.kind = Tok::RBrace; break;
+            case '(': t.kind = Tok::LParen; break;
+            case ')': t.kind = Tok::RParen; break;
+            case '[': t.kind = Tok::LBracket; break;
+            case ']': t.kind = Tok::RBracket; break;
+            case ',': t.kind = Tok::Comma; break;
+            case ';': t.kind = Tok::Semicolon; break;
+            case '=': t.kind = Tok::Equals; break;
+            case ':': t.kind = Tok::Colon; break;
+            case '<': t.kind = Tok::Lt; break;
+            case '>': t.kind = Tok::Gt; break;
+            case '-': t.kind = Tok::Minus; break;
+            case '*': t.kind = Tok::Star; break;
+            case '/': t.kind = Tok::Slash; break;
+            case '^': t.kind = Tok::Caret; break;
+            case '%': t.kind = Tok::Percent; break;
+            default: {
+              // One diagnostic per run of unexpected bytes (a UTF-8 sequence counts as one).
+              size_t s = i;
+              ++i;
+              while (i < n && (static_cast<unsigned char>(text_[i]) & 0xC0) == 0x80) ++i;
+              unsigned char uc = static_cast<unsigned char>(c);
+              std::string shown = (uc >= 0x20 && uc < 0x7f) ? fmt::format("'{}'", c)
+                                  : uc >= 0x80 ? fmt::format("'{}'", text_.substr(s, i - s))
+                                               : fmt::format("byte 0x{:02x}", uc);
+              error("E005", static_cast<uint32_t>(s), static_cast<uint32_t>(i), fmt::format("unexpected character {}", shown));
+              newline = t.newline_before;
+              continue;
+            }
+          }
+        }
+        i += static_cast<size_t>(len);
+      }
+      t.end = static_cast<uint32_t>(i);
+      out.push_back(std::move(t));
+    }
+  }
+
+ private:
+  Diagnostic& error(const char* code, uint32_t b, uint32_t e, std::string msg) {
+    return diags_.error(code, SourceRange{source_, b, e}, std::move(msg));
+  }
+  const SourceFile& f_;
+  std::string_view text_;
+  int source_;
+  Diagnostics& diags_;
+};
+
+struct ParseAbort {};  // thrown internally when the error budget of one file is exhausted
+
+class Parser {
+ public:
+  Parser(std::vector<Token> toks, int source, Diagnostics& diags)
+      : toks_(std::move(toks)), source_(source), diags_(diags) {}
+
+  File parse_file(std::string_view file_text) {
+    File file;
+    file.source = source_;
+    try {
+      parse_header(file, file_text);
+      while (!at(Tok::End)) {
+        size_t before = pos_;
+        if (at(Tok::RBrace)) {
+          error("E009", cur_range(), "unexpected '}' at the top level").help("this '}' closes no block");
+          ++pos_;
+          continue;
+        }
+        parse_entry_or_recover(file.entries, 0);
+        if (pos_ == before) ++pos_;
+      }
+    } catch (const ParseAbort&) {
+      file.aborted = true;
+    }
+    return file;
+  }
+
+  bool parse_lone_expr(Expr& out) {
+    try {
+      out = parse_expr(0);
+      if (!at(Tok::End)) {
+        error("E009", cur_range(), fmt::format("expected the end of the value, got {}", describe(cur())));
+        return false;
+      }
+      return true;
+    } catch (const ParseAbort&) {
+      return false;
+    } catch (const SyntaxError&) {
+      return false;
+    }
+  }
+
+ private:
+  // ---- tokens
+  const Token& cur() const { return toks_[pos_]; }
+  const Token& peek(size_t k = 1) const { return toks_[std::min(pos_ + k, toks_.size() - 1)]; }
+  bool at(Tok k) const { return cur().kind == k; }
+  bool at_ident(std::string_view word) const { return at(Tok::Ident) && cur().text == word; }
+  SourceRange range_of(const Token& t) const { return {source_, t.begin, t.end}; }
+  SourceRange cur_range() const { return range_of(cur()); }
+  SourceRange prev_range() const { return range_of(toks_[pos_ > 0 ? pos_ - 1 : 0]); }
+  std::string describe(const Token& t) const {
+    switch (t.kind) {
+      case Tok::Ident: return fmt::format("'{}'", t.text);
+      case Tok::Number: return fmt::format("the number {}", t.text);
+      case Tok::String: return "a string";
+      case Tok::Colour: return "a colour";
+      default: return tok_name(t.kind);
+    }
+  }
+  Diagnostic& error(const char* code, SourceRange r, std::string msg) {
+    Diagnostic& d = diags_.error(code, r, std::move(msg));
+    if (++errors_ >= kMaxErrorsPerFile) {
+      d.note("too many errors in this file; stopping here");
+      throw ParseAbort{};
+    }
+    return d;
+  }
+  void expect(Tok k, std::string_view context) {
+    if (at(k)) {
+      ++pos_;
+      return;
+    }
+    error("E009", cur_range(), fmt::format("expected {} {}, got {}", tok_name(k), context, describe(cur())));
+    throw SyntaxError{};
+  }
+  struct SyntaxError {};  // unwinds one entry; the entry loop recovers at the next line
+
+  static bool is_keyword(std::string_view w) {
+    return w == "when" || w == "for" || w == "and" || w == "or" || w == "not" || w == "in" ||
+           w == "deadband" || w == "enter" || w == "leave";
+  }
+
+  // ---- header
+  void parse_header(File& file, std::string_view text) {
+    const Token& t = cur();
+    SourceRange line{source_, 0, 0};
+    {
+      uint32_t e = 0;
+      while (e < text.size() && text[e] != '\n' && text[e] != '\r') ++e;
+      line.end = e;
+    }
+    file.header_range = line;
+    if (!(t.kind == Tok::Ident && t.text == "hudsim") || t.begin != 0 || text.empty()) {
+      error("E002", t.kind == Tok::End ? line : cur_range(),
+            "the first line must declare the language version and the content kind")
+          .help("start the file with e.g. `hudsim 1 scenario` (kinds: machine, world, hud, scenario)");
+      // Without a header the first line is content: parse everything for as many errors as possible.
+      return;
+    }
+    ++pos_;
+    if (!at(Tok::Number) || cur().newline_before) {
+      error("E002", at(Tok::End) || cur().newline_before ? range_of(toks_[pos_ - 1]) : cur_range(),
+            "expected the language version after 'hudsim'")
+          .help(fmt::format("write `hudsim {} <kind>`", kLanguageVersion));
+      while (!at(Tok::End) && !cur().newline_before) ++pos_;
+      return;
+    }
+    const Token& v = cur();
+    ++pos_;
+    if (v.number != std::floor(v.number) || v.text.find_first_of(".eE") != std::string::npos) {
+      error("E002", range_of(v), fmt::format("the language version must be a whole number, got {}", v.text));
+      while (!at(Tok::End) && !cur().newline_before) ++pos_;
+      return;
+    }
+    file.version = static_cast<int>(std::min(v.number, 1e6));
+    bool version_ok = file.version == kLanguageVersion;
+    if (!version_ok) {
+      error("E003", range_of(v), fmt::format("unsupported language version {}", v.text))
+          .note(fmt::format("this build of hudsim reads version {}", kLanguageVersion));
+    }
+    if (!at(Tok::Ident) || cur().newline_before) {
+      error("E002", at(Tok::End) || cur().newline_before ? range_of(v) : cur_range(),
+            "expected the content kind after the version")
+          .help("the kinds are: machine, world, hud, scenario");
+      while (!at(Tok::End) && !cur().newline_before) ++pos_;
+      return;
+    }
+    const Token& k = cur();
+    ++pos_;
+    bool kind_ok = false;
+    for (auto kind : content_kinds()) kind_ok = kind_ok || kind == k.text;
+    if (!kind_ok) {
+      Diagnostic& d = error("E004", range_of(k), fmt::format("unknown content kind '{}'", k.text));
+      auto near = nearest(k.text, content_kinds());
+      if (!near.empty()) d.help(fmt::format("did you mean '{}'?", near));
+      d.note("the kinds are: machine, world, hud, scenario");
+    }
+    file.kind = k.text;
+    if (!at(Tok::End) && !cur().newline_before) {
+      error("E009", cur_range(), fmt::format("expected a line break after the header, got {}", describe(cur())));
+      while (!at(Tok::End) && !cur().newline_before) ++pos_;
+    }
+    file.header_ok = version_ok && kind_ok;
+  }
+
+  // ---- entries
+  void parse_entry_or_recover(std::vector<Entry>& out, int depth) {
+    size_t start = pos_;
+    try {
+      Entry e;
+      parse_entry(e, depth);
+      out.push_back(std::move(e));
+    } catch (const SyntaxError&) {
+      recover(start);
+    }
+  }
+
+  // Skips to the first token that starts a new line at the nesting level where the broken entry began.
+  void recover(size_t start) {
+    if (pos_ == start && !at(Tok::End)) ++pos_;
+    int nesting = 0;
+    for (size_t i = start; i < pos_; ++i) {
+      if (toks_[i].kind == Tok::LBrace) ++nesting;
+      if (toks_[i].kind == Tok::RBrace) --nesting;
+    }
+    if (nesting < 0) nesting = 0;
+    while (!at(Tok::End)) {
+      if (nesting == 0 && (cur().newline_before || at(Tok::RBrace))) return;
+      if (at(Tok::LBrace)) ++nesting;
+      if (at(Tok::RBrace)) --nesting;
+      ++pos_;
+    }
+  }
+
+  void parse_entry(Entry& e, int depth) {
+    if (depth > kMaxDepth) {
+      error("E026", cur_range(), fmt::format("blocks nested deeper than {} levels", kMaxDepth));
+      throw ParseAbort{};
+    }
+    const Token& key = cur();
+    if (key.kind == Tok::Semicolon) {
+      ++pos_;
+      throw SyntaxError{};  // an empty entry: skip it quietly
+    }
+    if (key.kind != Tok::Ident) {
+      error("E009", cur_range(), fmt::format("expected a key, got {}", describe(key)))
+          .help("an entry starts with a key: `key = value`, `key label... { ... }` or `when condition { ... }`");
+      throw SyntaxError{};
+    }
+    e.key = key.text;
+    e.key_range = range_of(key);
+    ++pos_;
+    if (e.key == "when") {
+      e.has_when = true;
+      e.when = parse_expr(depth);
+    } else {
+      // Positional labels, up to the end of the line.
+      while (!at(Tok::End) && !cur().newline_before && !at(Tok::Equals) && !at(Tok::LBrace) &&
+             !at(Tok::RBrace) && !at(Tok::Semicolon) && !at_ident("when")) {
+        if (at(Tok::Colon)) {
+          error("E009", cur_range(), "unexpected ':'").help(fmt::format("write `{} = value`", e.key));
+          throw SyntaxError{};
+        }
+        e.labels.push_back(parse_range(depth));
+        if (at(Tok::Comma)) ++pos_;
+      }
+      if (at(Tok::Equals)) {
+        ++pos_;
+        e.has_value = true;
+        if (at(Tok::End) || cur().newline_before) {
+          error("E009", prev_range(), fmt::format("expected a value after '{} ='", e.key));
+          throw SyntaxError{};
+        }
+        e.value = parse_expr(depth);
+      }
+      if (at_ident("when") && !cur().newline_before) {
+        ++pos_;
+        e.has_when = true;
+        e.when = parse_expr(depth);
+      }
+    }
+    if (at(Tok::LBrace) && !(cur().newline_before && (e.has_value))) {
+      e.has_block = true;
+      uint32_t open = cur().begin;
+      ++pos_;
+      while (!at(Tok::RBrace)) {
+        if (at(Tok::End)) {
+          error("E009", SourceRange{source_, open, open + 1}, fmt::format("unclosed block of '{}'", e.key))
+              .help("add '}' to close the block");
+          e.block_range = {source_, open, cur().begin};
+          e.range = e.key_range.to(e.block_range);
+          return;
+        }
+        size_t before = pos_;
+        parse_entry_or_recover(e.children, depth + 1);
+        if (pos_ == before) ++pos_;
+      }
+      e.block_range = {source_, open, cur().end};
+      ++pos_;
+      e.range = e.key_range.to(e.block_range);
+      return;
+    }
+    e.range = e.key_range.to(prev_range());
+    // What may follow an entry on the same line.
+    if (at(Tok::End) || cur().newline_before || at(Tok::RBrace)) return;
+    if (at(Tok::Semicolon)) {
+      ++pos_;
+      return;
+    }
+    if (e.has_value && at(Tok::Ident)) return;  // `a = 1  b = 2` on one line
+    error("E009", cur_range(), fmt::format("expected a line break after '{}' entry, got {}", e.key, describe(cur())))
+        .help("put each entry on its own line or separate entries with ';'");
+    throw SyntaxError{};
+  }
+
+  // ---- expressions
+  Expr make(ExprKind k, SourceRange r) {
+    Expr x;
+    x.kind = k;
+    x.range = r;
+    return x;
+  }
+  Expr binary(ExprKind k, Expr a, Expr b) {
+    Expr x = make(k, a.range.to(b.range));
+    x.args.push_back(std::move(a));
+    x.args.push_back(std::move(b));
+    return x;
+  }
+  void enter(int& depth) {
+    if (++depth > kMaxDepth) {
+      error("E026", cur_range(), fmt::format("expression nested deeper than {} levels", kMaxDepth));
+      throw ParseAbort{};
+    }
+  }
+
+  Expr parse_expr(int depth) {
+    enter(depth);
+    Expr x = parse_or(depth);
+    if (at_ident("for") && !cur().newline_before) {
+      ++pos_;
+      Expr d = parse_range(depth);
+      x = binary(ExprKind::For, std::move(x), std::move(d));
+    }
+    return x;
+  }
+  Expr parse_or(int depth) {
+    Expr x = parse_and(depth);
+    while (at_ident("or")) {
+      ++pos_;
+      x = binary(ExprKind::Or, std::move(x), parse_and(depth));
+    }
+    return x;
+  }
+  Expr parse_and(int depth) {
+    Expr x = parse_not(depth);
+    while (at_ident("and")) {
+      ++pos_;
+      x = binary(ExprKind::And, std::move(x), parse_not(depth));
+    }
+    return x;
+  }
+  Expr parse_not(int depth) {
+    enter(depth);
+    if (at_ident("not")) {
+      SourceRange r = cur_range();
+      ++pos_;
+      Expr a = parse_not(depth);
+      Expr x = make(ExprKind::Not, r.to(a.range));
+      x.args.push_back(std::move(a));
+      return x;
+    }
+    if (at_ident("enter")) {
+      SourceRange r = cur_range();
+      ++pos_;
+      Expr a = parse_cmp(depth);
+      if (!at_ident("leave")) {
+        error("E009", cur_range(), fmt::format("expected 'leave' after the enter condition, got {}", describe(cur())))
+            .help("write `enter <condition> leave <condition>`");
+        throw SyntaxError{};
+      }
+      ++pos_;
+      Expr b = parse_cmp(depth);
+      Expr x = binary(ExprKind::Latch, std::move(a), std::move(b));
+      x.range = r.to(x.range);
+      return x;
+    }
+    return parse_cmp(depth);
+  }
+  Expr parse_cmp(int depth) {
+    Expr lhs = parse_range(depth);
+    std::optional<CmpOp> op;
+    switch (cur().kind) {
+      case Tok::Lt: op = CmpOp::Lt; break;
+      case Tok::Le: op = CmpOp::Le; break;
+      case Tok::Gt: op = CmpOp::Gt; break;
+      case Tok::Ge: op = CmpOp::Ge; break;
+      case Tok::EqEq: op = CmpOp::Eq; break;
+      case Tok::Ne: op = CmpOp::Ne; break;
+      default: break;
+    }
+    Expr x;
+    if (op) {
+      ++pos_;
+      x = binary(ExprKind::Compare, std::move(lhs), parse_range(depth));
+      x.op = *op;
+    } else if (at_ident("in")) {
+      ++pos_;
+      Expr r = parse_range(depth);
+      x = binary(ExprKind::In, std::move(lhs), std::move(r));
+    } else {
+      return lhs;
+    }
+    if (at_ident("deadband") && !cur().newline_before) {
+      ++pos_;
+      x = binary(ExprKind::Deadband, std::move(x), parse_range(depth));
+    }
+    return x;
+  }
+  Expr parse_range(int depth) {
+    Expr lo = parse_unary(depth);
+    if (!at(Tok::DotDot)) return lo;
+    ++pos_;
+    Expr hi = parse_unary(depth);
+    // A unit written on one end only applies to both (0..2500 rpm).
+    if (lo.kind == ExprKind::Number && hi.kind == ExprKind::Number) {
+      if (!lo.has_unit && hi.has_unit) apply_unit(lo, hi);
+      else if (lo.has_unit && !hi.has_unit) apply_unit(hi, lo);
+    }
+    return binary(ExprKind::Range, std::move(lo), std::move(hi));
+  }
+  static void apply_unit(Expr& bare, const Expr& with) {
+    double factor = with.written != 0.0 ? with.number / with.written : unit_factor(with);
+    bare.number = bare.written * factor;
+    bare.dim = with.dim;
+    bare.has_unit = true;
+    bare.text = with.text;
+  }
+  static double unit_factor(const Expr& x) {
+    auto u = parse_unit(x.text);
+    return u ? u->factor : 1.0;
+  }
+  Expr parse_unary(int depth) {
+    if (at(Tok::Minus)) {
+      SourceRange r = cur_range();
+      ++pos_;
+      enter(depth);
+      Expr a = parse_unary(depth);
+      if (a.kind == ExprKind::Number) {
+        a.number = -a.number;
+        a.written = -a.written;
+        a.range = r.to(a.range);
+        return a;
+      }
+      Expr x = make(ExprKind::Neg, r.to(a.range));
+      x.args.push_back(std::move(a));
+      return x;
+    }
+    return parse_primary(depth);
+  }
+
+  // A unit may follow a number on the same line: names of the unit table (and %), joined by
+  // spaces, '*' or '/', each with an optional integer power.
+  bool unit_name_ahead() const {
+    if (cur().newline_before) return false;
+    if (at(Tok::Percent)) return true;
+    if (!at(Tok::Ident) || is_keyword(cur().text)) return false;
+    Tok next = peek().kind;
+    if (!peek().newline_before && (next == Tok::Equals || next == Tok::LBrace)) return false;  // a new entry
+    return true;
+  }
+  void parse_unit_suffix(Expr& x) {
+    Unit unit;
+    std::string text;
+    bool divide = false;
+    while (true) {
+      if (!unit_name_ahead()) break;
+      const Token& t = cur();
+      std::string name = t.kind == Tok::Percent ? "%" : t.text;
+      auto u = find_unit(name);
+      if (!u) {
+        if (!text.empty() && !divide) break;  // "1 m label": stop the unit before a non-unit name
+        std::vector<std::string_view> names;
+        for (const auto& entry : unit_table()) names.push_back(entry.name);
+        Diagnostic& d = error("E010", cur_range(), fmt::format("unknown unit '{}'", name));
+        auto near = nearest(name, names);
+        if (!near.empty()) d.help(fmt::format("did you mean '{}'?", near));
+        d.note("units: m cm mm km kg t s ms min h Hz rad deg arcmin rpm N kN Pa kPa bar MPa L mL W kW J %, "
+               "and products/quotients such as km/h, N m, L/min, m^3");
+        throw SyntaxError{};
+      }
+      ++pos_;
+      int power = 1;
+      std::string power_text;
+      if (at(Tok::Caret) && !cur().newline_before) {
+        ++pos_;
+        bool negative = false;
+        if (at(Tok::Minus)) { negative = true; ++pos_; }
+        if (!at(Tok::Number) || cur().number != std::floor(cur().number) || cur().number > 9) {
+          error("E010", cur_range(), "expected a whole power from 1 to 9 after '^' in a unit");
+          throw SyntaxError{};
+        }
+        power = static_cast<int>(cur().number) * (negative ? -1 : 1);
+        power_text = fmt::format("^{}", power);
+        ++pos_;
+      }
+      double factor = 1.0;
+      for (int k = 0; k < std::abs(power); ++k) factor *= u->factor;
+      if (power < 0) factor = 1.0 / factor;
+      Dim dim = u->dim.pow(power);
+      if (divide) {
+        unit.factor /= factor;
+        unit.dim = unit.dim / dim;
+        text += "/";
+      } else {
+        unit.factor *= factor;
+        unit.dim = unit.dim * dim;
+        if (!text.empty()) text += " ";
+      }
+      text += name + power_text;
+      divide = false;
+      if (at(Tok::Slash) && !cur().newline_before) {
+        ++pos_;
+        divide = true;
+        if (!unit_name_ahead()) {
+          error("E010", prev_range(), "expected a unit after '/'");
+          throw SyntaxError{};
+        }
+      } else if (at(Tok::Star) && !cur().newline_before) {
+        ++pos_;
+        if (!unit_name_ahead()) {
+          error("E010", prev_range(), "expected a unit after '*'");
+          throw SyntaxError{};
+        }
+      }
+    }
+    if (text.empty()) return;
+    x.has_unit = true;
+    x.dim = unit.dim;
+    x.number = x.written * unit.factor;
+    x.text = text;
+    x.range = x.range.to(prev_range());
+  }
+
+  Expr parse_primary(int depth) {
+    const Token& t = cur();
+    SourceRange r = cur_range();
+    switch (t.kind) {
+      case Tok::Number: {
+        ++pos_;
+        Expr x = make(ExprKind::Number, r);
+        x.number = x.written = t.number;
+        parse_unit_suffix(x);
+        return x;
+      }
+      case Tok::String: {
+        ++pos_;
+        Expr x = make(ExprKind::String, r);
+        x.text = t.text;
+        return x;
+      }
+      case Tok::Colour: {
+        ++pos_;
+        Expr x = make(ExprKind::Colour, r);
+        x.number = t.number;
+        return x;
+      }
+      case Tok::Ident: {
+        if (is_keyword(t.text)) {
+          error("E009", r, fmt::format("expected a value, got the keyword '{}'", t.text));
+          throw SyntaxError{};
+        }
+        ++pos_;
+        if (t.text == "true" || t.text == "false" || t.text == "on" || t.text == "off") {
+          Expr x = make(ExprKind::Bool, r);
+          x.number = (t.text == "true" || t.text == "on") ? 1.0 : 0.0;
+          x.text = t.text;
+          return x;
+        }
+        if (at(Tok::LParen) && !cur().newline_before) {
+          ++pos_;
+          Expr x = make(ExprKind::Call, r);
+          x.text = t.text;
+          if (!at(Tok::RParen)) {
+            x.args.push_back(parse_expr(depth));
+            while (at(Tok::Comma)) {
+              ++pos_;
+              x.args.push_back(parse_expr(depth));
+            }
+          }
+          expect(Tok::RParen, fmt::format("to close the arguments of '{}'", t.text));
+          x.range = r.to(prev_range());
+          return x;
+        }
+        Expr x = make(ExprKind::Name, r);
+        x.text = t.text;
+        return x;
+      }
+      case Tok::LParen: {
+        ++pos_;
+        enter(depth);
+        Expr first = parse_expr(depth);
+        if (at(Tok::RParen)) {
+          ++pos_;
+          first.range = r.to(prev_range());
+          return first;
+        }
+        Expr x = make(ExprKind::Tuple, r);
+        x.args.push_back(std::move(first));
+        while (at(Tok::Comma)) {
+          ++pos_;
+          x.args.push_back(parse_expr(depth));
+        }
+        expect(Tok::RParen, "to close the tuple");
+        x.range = r.to(prev_range());
+        // A unit after the tuple applies to its components written without one: (10, 0) m.
+        if (unit_name_ahead()) {
+          Expr unit = make(ExprKind::Number, prev_range());
+          unit.written = unit.number = 1.0;
+          parse_unit_suffix(unit);
+          for (auto& c : x.args)
+            if (c.kind == ExprKind::Number && !c.has_unit) {
+              c.number = c.written * unit.number;
+              c.dim = unit.dim;
+              c.has_unit = true;
+              c.text = unit.text;
+            }
+          x.range = r.to(prev_range());
+        }
+        return x;
+      }
+      case Tok::LBracket: {
+        ++pos_;
+        enter(depth);
+        Expr x = make(ExprKind::List, r);
+        if (!at(Tok::RBracket)) {
+          x.args.push_back(parse_expr(depth));
+          while (at(Tok::Comma)) {
+            ++pos_;
+            if (at(Tok::RBracket)) break;  // trailing comma
+            x.args.push_back(parse_expr(depth));
+          }
+        }
+        expect(Tok::RBracket, "to close the list");
+        x.range = r.to(prev_range());
+        return x;
+      }
+      default:
+        error("E009", r, fmt::format("expected a value, got {}", describe(t)));
+        throw SyntaxError{};
+    }
+  }
+
+  std::vector<Token> toks_;
+  size_t pos_ = 0;
+  int source_;
+  Diagnostics& diags_;
+  int errors_ = 0;
+};
+
+}  // namespace
+
+File parse_file(const SourceManager& sources, int source, Diagnostics& diags) {
+  const SourceFile& f = sources.file(source);
+  if (f.text.size() > kMaxFileSize) {
+    diags.error("E026", SourceRange{source, 0, 0}, fmt::format("file larger than {} MB", kMaxFileSize >> 20));
+    File file;
+    file.source = source;
+    return file;
+  }
+  Lexer lexer(f, source, diags);
+  Parser parser(lexer.run(), source, diags);
+  return parser.parse_file(f.text);
+}
+
+bool parse_expr(const SourceManager& sources, int source, Diagnostics& diags, Expr& out) {
+  Lexer lexer(sources.file(source), source, diags);
+  Parser parser(lexer.run(), source, diags);
+  return parser.parse_lone_expr(out);
+}
+
+}  // namespace hudsim::dsl

@@ -1,0 +1,299 @@
+#include "dsl/dsl_session.h"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace hudsim::dsl {
+
+namespace fs = std::filesystem;
+
+void Session::add_virtual_file(const std::string& path, std::string text) {
+  virtual_files_[fs::path(path).lexically_normal().string()] = std::move(text);
+}
+
+bool Session::file_exists(const std::string& path) const {
+  std::string key = fs::path(path).lexically_normal().string();
+  if (virtual_files_.count(key)) return true;
+  if (!filesystem_) return false;
+  std::error_code ec;
+  return fs::is_regular_file(path, ec);
+}
+
+bool Session::read_file(const std::string& path, std::string& text) const {
+  std::string key = fs::path(path).lexically_normal().string();
+  if (auto it = virtual_files_.find(key); it != virtual_files_.end()) {
+    text = it->second;
+    return true;
+  }
+  if (!filesystem_) return false;
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return false;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) return false;
+  text = ss.str();
+  return true;
+}
+
+std::string Session::dir_of_source(int source) const {
+  if (source < 0 || source >= sources.size()) return ".";
+  fs::path p(sources.file(source).path);
+  return p.has_parent_path() ? p.parent_path().string() : std::string(".");
+}
+
+std::string Session::resolve(int source, std::string_view relative) const {
+  fs::path rel{std::string(relative)};
+  if (rel.is_absolute()) return rel.lexically_normal().string();
+  fs::path base = dir_of_source(source);
+  return (base / rel).lexically_normal().string();
+}
+
+int Session::loaded_of_source(int source) const {
+  for (size_t i = 0; i < files_.size(); ++i)
+    if (files_[i].ast.source == source) return static_cast<int>(i);
+  return -1;
+}
+
+int Session::import_of(int index, Kind kind) const {
+  for (int i : loaded(index).imports)
+    if (loaded(i).ast.kind == kind_name(kind)) return i;
+  return -1;
+}
+
+namespace {
+bool kind_from_name(std::string_view name, Kind& out) {
+  for (Kind k : {Kind::Machine, Kind::World, Kind::Hud, Kind::Scenario})
+    if (name == kind_name(k)) {
+      out = k;
+      return true;
+    }
+  return false;
+}
+// Which kinds a file of kind `importer` may import, and how many of each.
+bool may_import(std::string_view importer, std::string_view imported) {
+  if (importer == "scenario") return imported == "machine" || imported == "world" || imported == "hud";
+  if (importer == "hud") return imported == "machine";
+  return false;
+}
+}  // namespace
+
+int Session::load(const std::string& path, SourceRange from) {
+  std::string normal = fs::path(path).lexically_normal().string();
+  std::string canonical = normal;
+  if (filesystem_ && !virtual_files_.count(normal)) {
+    std::error_code ec;
+    auto c = fs::weakly_canonical(normal, ec);
+    if (!ec) canonical = c.string();
+  }
+  for (size_t i = 0; i < stack_.size(); ++i) {
+    if (stack_[i] != canonical) continue;
+    std::string chain;
+    for (size_t j = i; j < stack_.size(); ++j) chain += fs::path(stack_[j]).filename().string() + " -> ";
+    chain += fs::path(canonical).filename().string();
+    diags.error("E019", from, fmt::format("import cycle: {}", chain))
+        .help("a file may not import itself, directly or through other files");
+    return -1;
+  }
+  if (auto it = by_canonical_.find(canonical); it != by_canonical_.end()) return it->second;
+
+  std::string text;
+  if (!read_file(normal, text)) {
+    if (from.valid())
+      diags.error("E018", from, fmt::format("imported file '{}' not found", normal));
+    else
+      diags.error("E001", from, fmt::format("cannot read file '{}'", normal)).file = normal;
+    by_canonical_[canonical] = -1;
+    return -1;
+  }
+  int source = sources.add(normal, std::move(text));
+  files_.emplace_back();
+  int index = static_cast<int>(files_.size()) - 1;
+  by_canonical_[canonical] = index;
+  files_[static_cast<size_t>(index)].canonical = canonical;
+  File ast = parse_file(sources, source, diags);
+  files_[static_cast<size_t>(index)].ast = std::move(ast);
+
+  stack_.push_back(canonical);
+  // Follow imports (top-level `import "path"` entries).
+  std::vector<std::string> kinds_seen;
+  const size_t count = files_[static_cast<size_t>(index)].ast.entries.size();
+  for (size_t i = 0; i < count; ++i) {
+    const Entry& e = files_[static_cast<size_t>(index)].ast.entries[i];
+    if (e.key != "import" || e.labels.size() != 1 || e.labels[0].kind != ExprKind::String) continue;
+    e.used = true;
+    std::string target = resolve(source, e.labels[0].text);
+    SourceRange where = e.labels[0].range;
+    int imported = load(target, where);
+    if (imported < 0) continue;
+    const LoadedFile& importer = files_[static_cast<size_t>(index)];
+    const LoadedFile& child = files_[static_cast<size_t>(imported)];
+    if (!importer.ast.header_ok || !child.ast.header_ok) continue;
+    const std::string& kind = child.ast.kind;
+    if (!may_import(importer.ast.kind, kind)) {
+      diags.error("E020", where, fmt::format("a {} file cannot import a {} file", importer.ast.kind, kind))
+          .note(importer.ast.kind == "scenario" ? "a scenario imports one machine, one world and one hud"
+                : importer.ast.kind == "hud"    ? "a hud may import the machine whose sensors it shows"
+                                                : fmt::format("a {} file imports nothing", importer.ast.kind));
+      continue;
+    }
+    bool twice = false;
+    for (const auto& k : kinds_seen) twice = twice || k == kind;
+    if (twice) {
+      diags.error("E020", where, fmt::format("second {} import", kind))
+          .note(fmt::format("a {} file imports at most one {} file", importer.ast.kind, kind));
+      continue;
+    }
+    kinds_seen.push_back(kind);
+    files_[static_cast<size_t>(index)].imports.push_back(imported);
+    files_[static_cast<size_t>(index)].import_ranges.push_back(where);
+  }
+  stack_.pop_back();
+  return index;
+}
+
+bool Session::check(int index) {
+  LoadedFile& f = loaded(index);
+  if (f.checked) return f.check_ok;
+  f.checked = true;
+  Kind kind;
+  if (!f.ast.header_ok || f.ast.aborted || !kind_from_name(f.ast.kind, kind)) {
+    f.check_ok = false;
+    return false;
+  }
+  int before = diags.error_count();
+  check_entries(*this, f.ast.entries, file_section(kind), f.ast.header_range, fmt::format("{} file", f.ast.kind));
+  f.check_ok = diags.error_count() == before;
+  return f.check_ok;
+}
+
+const Expr* Session::default_expr(const Key& key) {
+  if (auto it = defaults_.find(&key); it != defaults_.end()) return &it->second;
+  if (key.default_text.empty()) return nullptr;
+  // Defaults are parsed in a private source manager so they never appear in diagnostics.
+  int source = default_sources_.add(fmt::format("<default of {}>", key.name), std::string(key.default_text));
+  Diagnostics scratch(default_sources_);
+  Expr x;
+  if (!parse_expr(default_sources_, source, scratch, x)) return nullptr;
+  // Ranges of a default point nowhere.
+  std::function<void(Expr&)> clear = [&](Expr& e) {
+    e.range = {};
+    for (auto& a : e.args) clear(a);
+  };
+  clear(x);
+  return &defaults_.emplace(&key, std::move(x)).first->second;
+}
+
+void Session::report_unread(const Entry& e, const Section* section) {
+  if (!e.used) {
+    diags.error("E017", e.key_range, fmt::format("'{}' is accepted by the schema but no loader reads it", e.key))
+        .note("this is a bug in hudsim's schema tables: the entry would be silently ignored");
+    return;
+  }
+  if (!section || !e.has_block) return;
+  for (const Key& k : section->keys)
+    if (!queried_.count(&k))
+      diags.error("E017", e.key_range,
+                  fmt::format("key '{}' of '{}' is declared in the schema but its loader never reads it", k.name, e.key))
+          .note("this is a bug in hudsim's schema tables or lowering functions");
+  for (const Entry& c : e.children) {
+    const Key* k = section->find(c.key);
+    report_unread(c, k ? k->section : nullptr);
+  }
+}
+
+bool Session::lower_kind(int index, Kind kind, void* desc) {
+  if (index < 0) return false;
+  if (!check(index)) return false;
+  LoadedFile& f = loaded(index);
+  if (f.ast.kind != kind_name(kind)) {
+    diags.error("E020", f.ast.header_range,
+                fmt::format("expected a {} file, got a {} file", kind_name(kind), f.ast.kind));
+    return false;
+  }
+  const Entry* root = nullptr;
+  for (const Entry& e : f.ast.entries)
+    if (e.key == kind_name(kind)) root = &e;
+  if (!root) return false;
+  root->used = true;
+  const Section& section = kind_section(kind);
+  const Key* root_key = file_section(kind).find(kind_name(kind));
+  Block block(this, root, &section, root_key, f.ast.source);
+  int before = diags.error_count();
+  for (const Fragment* frag : fragments(kind)) frag->lower(block, desc);
+  report_unread(*root, &section);
+  return diags.error_count() == before;
+}
+
+// ---------------------------------------------------------------- per kind
+bool load_machine(Session& session, const std::string& path, MachineDesc& out) {
+  int index = session.load(path);
+  return session.lower(index, out);
+}
+bool load_world(Session& session, const std::string& path, WorldDesc& out) {
+  int index = session.load(path);
+  return session.lower(index, out);
+}
+bool load_hud(Session& session, const std::string& path, HudLayout& out) {
+  int index = session.load(path);
+  if (index < 0) return false;
+  bool ok = true;
+  if (int m = session.import_of(index, Kind::Machine); m >= 0) {
+    MachineDesc machine;
+    ok = session.lower(m, machine) && ok;
+  }
+  return session.lower(index, out) && ok;
+}
+
+namespace {
+bool lower_tree(Session& session, int index, ContentTree& out) {
+  out.scenario_file = index;
+  if (!session.loaded(index).ast.header_ok) return false;
+  bool ok = true;
+  out.machine_file = session.import_of(index, Kind::Machine);
+  out.world_file = session.import_of(index, Kind::World);
+  out.hud_file = session.import_of(index, Kind::Hud);
+  if (out.machine_file >= 0) ok = session.lower(out.machine_file, out.machine) && ok;
+  if (out.world_file >= 0) ok = session.lower(out.world_file, out.world) && ok;
+  if (out.hud_file >= 0) ok = session.lower(out.hud_file, out.hud) && ok;
+  const LoadedFile& f = session.loaded(index);
+  for (auto [kind, slot] : {std::pair{Kind::Machine, out.machine_file}, std::pair{Kind::Hud, out.hud_file}})
+    if (slot < 0 && f.ast.header_ok) {
+      session.diags.error("E033", f.ast.header_range, fmt::format("the scenario imports no {} file", kind_name(kind)))
+          .help(fmt::format("add `import \"../{}/....{}\"`", kind == Kind::Machine ? "machines" : "hud", kind_name(kind)));
+      ok = false;
+    }
+  return session.lower(index, out.scenario) && ok;
+}
+}  // namespace
+
+bool load_scenario(Session& session, const std::string& path, ContentTree& out) {
+  int index = session.load(path);
+  if (index < 0) return false;
+  return lower_tree(session, index, out);
+}
+
+int load_any(Session& session, const std::string& path, ContentTree& out) {
+  int index = session.load(path);
+  if (index < 0) return -1;
+  const File& ast = session.loaded(index).ast;
+  if (!ast.header_ok) return index;
+  if (ast.kind == "scenario") lower_tree(session, index, out);
+  else if (ast.kind == "machine") { out.machine_file = index; session.lower(index, out.machine); }
+  else if (ast.kind == "world") { out.world_file = index; session.lower(index, out.world); }
+  else if (ast.kind == "hud") {
+    out.hud_file = index;
+    if (int m = session.import_of(index, Kind::Machine); m >= 0) {
+      out.machine_file = m;
+      session.lower(m, out.machine);
+    }
+    session.lower(index, out.hud);
+  }
+  return index;
+}
+
+}  // namespace hudsim::dsl

@@ -1,0 +1,111 @@
+// Golden diagnostics: each tests/dsl/golden/<name>.in is one or more content files; the full text
+// of the diagnostics is compared with <name>.out. A case file holds its files after lines
+// `--- path` (the first file is the one loaded). HUDSIM_UPDATE_GOLDENS=1 rewrites the .out files.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "dsl/dsl.h"
+
+namespace fs = std::filesystem;
+using namespace hudsim::dsl;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Splits a case into (path, text) files.
+std::vector<std::pair<std::string, std::string>> split_case(const std::string& text) {
+  std::vector<std::pair<std::string, std::string>> files;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("--- ", 0) == 0) {
+      files.emplace_back(line.substr(4), "");
+      continue;
+    }
+    if (files.empty()) {
+      // Without a `--- path` line the file is named after its header's kind: case.<kind>.
+      std::string kind = "scenario";
+      std::istringstream header(line);
+      std::string word, version;
+      if (!(header >> word >> version >> kind) || word != "hudsim") kind = "scenario";  // NOLINT
+      files.emplace_back("case." + kind, "");
+    }
+    files.back().second += line + "\n";
+  }
+  return files;
+}
+
+// A deliberately incomplete fragment (test binary only, name starts with "test_" so the reference
+// leaves it out): its lowering reads `probe.kept` but never `probe.legacy`.
+const Section probe_section{"probe", "test only", {prop("kept", number(), "read"), prop("legacy", number(), "never read")}};
+void lower_probe(Block& root, WorldDesc&) {
+  Block probe = root.child("probe");
+  if (probe.present()) (void)probe.number("kept");
+}
+const bool probe_registered = register_schema<WorldDesc>(
+    "test_probe", "test only", {block("probe", {}, probe_section, "test only: a buggy fragment")}, &lower_probe);
+
+}  // namespace
+
+std::string run_golden_case(const std::string& text) {
+  Session session;
+  session.set_filesystem(false);
+  auto files = split_case(text);
+  // `--- load: PATH` names the file to load without providing it (unreadable input).
+  std::string first = files.front().first;
+  if (first.rfind("load: ", 0) == 0) {
+    first = first.substr(6);
+    files.erase(files.begin());
+  }
+  for (const auto& [path, body] : files) session.add_virtual_file(path, body);
+  ContentTree tree;
+  load_any(session, first, tree);
+  return session.diags.render_text();
+}
+
+TEST(Golden, AllCases) {
+  fs::path dir = fs::path(HUDSIM_TESTS_DIR) / "dsl" / "golden";
+  bool update = std::getenv("HUDSIM_UPDATE_GOLDENS") != nullptr;
+  int cases = 0;
+  std::set<std::string> codes_seen;
+  std::vector<fs::path> inputs;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".in") inputs.push_back(e.path());
+  std::sort(inputs.begin(), inputs.end());
+  for (const auto& in : inputs) {
+    ++cases;
+    std::string actual = run_golden_case(slurp(in));
+    fs::path out = in;
+    out.replace_extension(".out");
+    if (update) {
+      std::ofstream(out, std::ios::binary) << actual;
+      continue;
+    }
+    ASSERT_TRUE(fs::exists(out)) << out;
+    EXPECT_EQ(slurp(out), actual) << "golden case " << in.filename();
+    for (size_t p = actual.find("error["); p != std::string::npos; p = actual.find("error[", p + 1))
+      codes_seen.insert(actual.substr(p + 6, 4));
+    for (size_t p = actual.find("warning["); p != std::string::npos; p = actual.find("warning[", p + 1))
+      codes_seen.insert(actual.substr(p + 8, 4));
+  }
+  EXPECT_GE(cases, 34);  // raised to 40 with the scenario cases
+  if (update) return;
+  // Every error code the loader can report has at least one golden case (W1xx: hudlint tests).
+  for (const auto& c : diagnostic_codes())
+    // Codes of the scenario schema and conditions (next commit) are not reachable yet.
+    static const std::set<std::string> pending = {"E016", "E022", "E023", "E024", "E028", "E031",
+                                                  "E032", "E033", "E034", "E036"};
+    if (c.code[0] == 'E' && !pending.count(c.code)) {
+      EXPECT_TRUE(codes_seen.count(c.code)) << "no golden case for " << c.code << " " << c.title;
+    }
+}
