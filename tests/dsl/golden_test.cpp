@@ -101,11 +101,12 @@ TEST(Golden, AllCases) {
   EXPECT_GE(cases, 34);  // raised to 40 with the scenario cases
   if (update) return;
   // Every error code the loader can report has at least one golden case (W1xx: hudlint tests).
-  for (const auto& c : diagnostic_codes())
-    // Codes of the scenario schema and conditions (next commit) are not reachable yet.
-    static const std::set<std::string> pending = {"E016", "E022", "E023", "E024", "E028", "E031",
-                                                  "E032", "E033", "E034", "E036"};
+  // Codes of the scenario schema and conditions (next commit) are not reachable yet.
+  static const std::set<std::string> pending = {"E016", "E022", "E023", "E024", "E028", "E031",
+                                                "E032", "E033", "E034", "E036"};
+  for (const auto& c : diagnostic_codes()) {
     if (c.code[0] == 'E' && !pending.count(c.code)) {
       EXPECT_TRUE(codes_seen.count(c.code)) << "no golden case for " << c.code << " " << c.title;
     }
+  }
 }
