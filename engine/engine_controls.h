@@ -3,6 +3,9 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <span>
+#include <string_view>
 
 namespace hudsim::engine {
 
@@ -24,5 +27,24 @@ struct Controls {
   static constexpr std::int32_t kKeepGear = INT32_MIN;
   friend bool operator==(const Controls&, const Controls&) = default;
 };
+
+// The fields of Controls as a table, so file formats (input files, recordings) name them once.
+// Every field reads and writes as a double: bools as 0/1, gear_select as an integer (kKeepGear too).
+enum class ControlKind : std::uint8_t {
+  kAxis,   // continuous in [min, max]; input files may interpolate it linearly
+  kGear,   // integer in [min, max], or Controls::kKeepGear
+  kFlag,   // 0/1, held
+  kEdge,   // 0/1, true for one step only (gear_up, gear_down, alarm_ack)
+};
+struct ControlField {
+  std::string_view name;
+  ControlKind kind;
+  double min, max;
+  std::string_view doc;
+};
+std::span<const ControlField> control_fields();
+std::optional<std::size_t> control_field_index(std::string_view name);
+double get_control(const Controls& c, std::size_t field);
+void set_control(Controls& c, std::size_t field, double value);  // value must be valid for the field
 
 }  // namespace hudsim::engine

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
+#include <stdexcept>
 #include <span>
 #include <string>
 #include <string_view>
@@ -44,7 +46,39 @@ class SignalBus {
  private:
   std::vector<SignalInfo> infos_;
   std::vector<double> values_;
+  std::map<std::string, std::uint32_t, std::less<>> index_;  // name -> index, for find()
   bool frozen_ = false;
 };
+
+// Thrown when names cannot be bound: lists every unknown name (with a "did you mean"), and every
+// unit that differs from the one the binder expects.
+class SignalBindError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// Binds names to SignalIds once, at load; a reader or writer then only indexes the bus per step.
+//   SignalBinder b(bus, "hud gauge 'tach'");
+//   b.bind("engine.speed", speed_id_, "rad/s").bind("vehicle.gear", gear_id_);
+//   b.check();  // throws SignalBindError naming every problem
+// Unknown names leave the id invalid; nothing is thrown before check(), so all problems are reported at once.
+class SignalBinder {
+ public:
+  SignalBinder(const SignalBus& bus, std::string who) : bus_(bus), who_(std::move(who)) {}
+  // expected_unit empty: any unit is accepted.
+  SignalBinder& bind(std::string_view name, SignalId& out, std::string_view expected_unit = {});
+  bool ok() const { return problems_.empty(); }
+  const std::vector<std::string>& problems() const { return problems_; }
+  void check() const;
+
+ private:
+  const SignalBus& bus_;
+  std::string who_;
+  std::vector<std::string> problems_;
+};
+
+// Resolves one name; throws SignalBindError ("<who>: unknown signal 'x' (did you mean 'y'?)").
+SignalId bind_signal(const SignalBus& bus, std::string_view name, std::string_view who,
+                     std::string_view expected_unit = {});
 
 }  // namespace hudsim::engine

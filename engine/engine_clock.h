@@ -1,0 +1,82 @@
+// The run clock and step timing.
+//
+// Two modes: kHeadless steps as fast as possible; kRealTime paces every step to its boundary in wall
+// time (start + (n + 1) h, computed from the integer step counter, so pacing never drifts): it sleeps
+// until shortly before the boundary, then spins on the clock for the last stretch.
+// All times come from std::chrono::steady_clock (monotonic, nanosecond ticks on Linux; libstdc++'s
+// high_resolution_clock is the non-monotonic system_clock, so it is not used).
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hudsim::engine {
+
+enum class ClockMode { kHeadless, kRealTime };
+
+using MonoClock = std::chrono::steady_clock;
+
+class PacingClock {
+ public:
+  // h in seconds; spin_margin: how long before a boundary the sleep ends and the spin begins.
+  explicit PacingClock(double h, std::chrono::nanoseconds spin_margin = std::chrono::microseconds(200));
+  void start();                                 // boundary 0 is now
+  MonoClock::time_point boundary(std::int64_t n) const { return start_ + n * h_ns_; }
+  // Waits until boundary n (returns at once when it has passed). Returns how late the wait returned
+  // after the boundary (>= 0; large when the boundary had already passed).
+  std::chrono::nanoseconds wait_for_boundary(std::int64_t n) const;
+  std::chrono::nanoseconds h_ns() const { return h_ns_; }
+
+ private:
+  std::chrono::nanoseconds h_ns_;
+  std::chrono::nanoseconds spin_margin_;
+  MonoClock::time_point start_{};
+};
+
+// Summary statistics of a set of durations (ns).
+struct DurationStats {
+  std::int64_t count = 0;
+  std::int64_t min_ns = 0, median_ns = 0, p99_ns = 0, max_ns = 0;
+  double mean_ns = 0.0;
+};
+// Sorts a copy; p99 is the nearest-rank 99th percentile.
+DurationStats duration_stats(const std::vector<std::int64_t>& samples_ns);
+
+struct TimingSummary {
+  ClockMode mode = ClockMode::kHeadless;
+  double h = 0.0;                 // s
+  DurationStats step;             // compute time of each step (waiting excluded)
+  std::int64_t overruns = 0;      // steps whose compute time exceeded h
+  DurationStats lateness;         // real-time mode: how late each step started after its boundary
+  std::int64_t late_starts = 0;   // real-time mode: steps started more than h/10 after their boundary
+  double wall_s = 0.0;            // wall time of the whole run
+  double sim_s = 0.0;             // simulated time
+  // Multi-line human-readable summary.
+  std::string format() const;
+};
+
+// Records each step's compute time into a buffer allocated once (reserve), so recording never allocates.
+class StepTimer {
+ public:
+  void reserve(std::int64_t steps);
+  void clear();
+  MonoClock::time_point begin() const { return MonoClock::now(); }
+  void end(MonoClock::time_point began) { record(MonoClock::now() - began); }
+  void record(std::chrono::nanoseconds d) {
+    if (samples_.size() < samples_.capacity()) samples_.push_back(d.count());
+  }
+  void record_lateness(std::chrono::nanoseconds d) {
+    if (lateness_.size() < lateness_.capacity()) lateness_.push_back(d.count());
+  }
+  const std::vector<std::int64_t>& samples() const { return samples_; }
+  const std::vector<std::int64_t>& lateness() const { return lateness_; }
+  TimingSummary summarize(ClockMode mode, double h, double wall_s, double sim_s) const;
+
+ private:
+  std::vector<std::int64_t> samples_;
+  std::vector<std::int64_t> lateness_;
+};
+
+}  // namespace hudsim::engine

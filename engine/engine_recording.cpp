@@ -1,0 +1,210 @@
+#include "engine/engine_recording.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fmt/format.h>
+#include <fstream>
+#include <stdexcept>
+
+#include "engine/engine_text.h"
+
+namespace hudsim::engine {
+
+void ControlsRecorder::reserve(std::int64_t more_steps) {
+  changes_.reserve(changes_.size() +
+                   static_cast<std::size_t>(std::max<std::int64_t>(more_steps, 1)) * control_fields().size());
+}
+
+void ControlsRecorder::clear() {
+  changes_.clear();
+  last_ = Controls{};
+  steps_ = 0;
+  overflowed_ = false;
+}
+
+void ControlsRecorder::record(std::int64_t step, const Controls& c) {
+  const std::size_t n = control_fields().size();
+  for (std::size_t f = 0; f < n; ++f) {
+    const double v = get_control(c, f);
+    const double before = get_control(last_, f);
+    if (std::memcmp(&v, &before, sizeof v) != 0) {
+      if (changes_.size() == changes_.capacity()) {
+        overflowed_ = true;  // more steps than reserved: drop rather than allocate
+        continue;
+      }
+      changes_.push_back({step, static_cast<std::uint32_t>(f), v});
+    }
+  }
+  last_ = c;
+  ++steps_;
+}
+
+std::string format_recording(const Recording& r) {
+  std::string out = "hudsim-recording 1\n";
+  out += fmt::format("plugin {}\n", r.plugin);
+  out += fmt::format("h {}\n", format_exact(r.h));
+  out += fmt::format("steps {}\n", r.steps);
+  std::string source = r.source;
+  for (auto& c : source)
+    if (c == '\n' || c == '\r' || c == '#') c = ' ';
+  out += fmt::format("source {}\n", source);
+  out += fmt::format("hash 0x{:016x}\n", r.state_hash);
+  out += "controls\n";
+  const auto fields = control_fields();
+  for (const auto& c : r.changes) out += fmt::format("{} {} {}\n", c.step, fields[c.field].name, format_exact(c.value));
+  out += "end\n";
+  return out;
+}
+
+void write_recording(const Recording& r, const std::string& path) {
+  std::ofstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
+  f << format_recording(r);
+  f.close();
+  if (!f) throw std::runtime_error(fmt::format("{}: write error", path));
+}
+
+namespace {
+
+struct Lines {
+  std::string_view text;
+  std::size_t pos = 0;
+  int line = 0;
+  // Next non-empty line with the comment removed; false at the end.
+  bool next(std::string_view& out) {
+    while (pos <= text.size() && pos != std::string_view::npos) {
+      std::size_t end = text.find('\n', pos);
+      std::string_view raw = text.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos);
+      pos = end == std::string_view::npos ? std::string_view::npos : end + 1;
+      ++line;
+      std::string_view l = strip_comment(raw);
+      if (!trim(l).empty()) {
+        out = l;
+        return true;
+      }
+    }
+    return false;
+  }
+};
+
+}  // namespace
+
+Recording parse_recording(std::string_view text, std::string file) {
+  Recording r;
+  Lines lines{text};
+  std::string_view line;
+  std::vector<TextField> w;
+  const auto fail = [&](int col, std::string msg) { throw TextError(file, lines.line, col, std::move(msg)); };
+  if (text.find('\0') != std::string_view::npos) throw TextError(file, 0, 0, "unexpected NUL byte (binary file?)");
+
+  if (!lines.next(line)) throw TextError(file, lines.line, 0, "empty file: expected 'hudsim-recording 1'");
+  split_words(line, w);
+  if (w[0].text != "hudsim-recording") fail(w[0].col, fmt::format("expected 'hudsim-recording 1', got '{}'", w[0].text));
+  if (w.size() != 2 || w[1].text != "1")
+    fail(w.size() > 1 ? w[1].col : static_cast<int>(line.size()) + 1, "unsupported recording version (expected 1)");
+
+  // The header keys, each exactly once, in this order.
+  const char* keys[] = {"plugin", "h", "steps", "source", "hash"};
+  for (const char* key : keys) {
+    if (!lines.next(line)) throw TextError(file, lines.line, 0, fmt::format("unexpected end of file: expected '{}'", key));
+    split_words(line, w);
+    if (w[0].text != key) fail(w[0].col, fmt::format("expected '{}', got '{}'", key, w[0].text));
+    const std::string_view k = key;
+    if (k == "source") {
+      r.source = std::string(trim(line.substr(static_cast<std::size_t>(w[0].col - 1) + w[0].text.size())));
+      continue;
+    }
+    if (w.size() != 2) fail(w.size() > 2 ? w[2].col : static_cast<int>(line.size()) + 1,
+                            fmt::format("'{}' takes one value", key));
+    const TextField& v = w[1];
+    if (k == "plugin") {
+      r.plugin = std::string(v.text);
+    } else if (k == "h") {
+      auto h = parse_double(v.text);
+      if (!h || !std::isfinite(*h) || *h <= 0.0) fail(v.col, fmt::format("h must be a positive number of s, got '{}'", v.text));
+      r.h = *h;
+    } else if (k == "steps") {
+      auto n = parse_int(v.text);
+      if (!n || *n < 0 || *n > (std::int64_t{1} << 40)) fail(v.col, fmt::format("steps must be a step count, got '{}'", v.text));
+      r.steps = *n;
+    } else {
+      std::string_view hex = v.text;
+      if (hex.size() > 2 && hex[0] == '0' && (hex[1] == 'x' || hex[1] == 'X')) hex.remove_prefix(2);
+      std::uint64_t value = 0;
+      bool ok = !hex.empty() && hex.size() <= 16;
+      for (char c : hex) {
+        int d = (c >= '0' && c <= '9') ? c - '0' : (c >= 'a' && c <= 'f') ? c - 'a' + 10 : (c >= 'A' && c <= 'F') ? c - 'A' + 10 : -1;
+        if (d < 0) ok = false;
+        value = value * 16 + static_cast<std::uint64_t>(d < 0 ? 0 : d);
+      }
+      if (!ok) fail(v.col, fmt::format("hash must be a 64-bit hex number, got '{}'", v.text));
+      r.state_hash = value;
+    }
+  }
+  if (!lines.next(line)) throw TextError(file, lines.line, 0, "unexpected end of file: expected 'controls'");
+  split_words(line, w);
+  if (w.size() != 1 || w[0].text != "controls") fail(w[0].col, fmt::format("expected 'controls', got '{}'", trim(line)));
+
+  std::vector<std::string_view> names;
+  for (const auto& f : control_fields()) names.push_back(f.name);
+  bool ended = false;
+  while (lines.next(line)) {
+    split_words(line, w);
+    if (w.size() == 1 && w[0].text == "end") {
+      ended = true;
+      break;
+    }
+    if (w.size() != 3) fail(w[0].col, fmt::format("expected 'STEP CONTROL VALUE' or 'end', got '{}'", trim(line)));
+    auto step = parse_int(w[0].text);
+    if (!step || *step < 0) fail(w[0].col, fmt::format("expected a step number, got '{}'", w[0].text));
+    if (*step >= r.steps) fail(w[0].col, fmt::format("step {} is not below the recording's {} steps", *step, r.steps));
+    auto field = control_field_index(w[1].text);
+    if (!field) {
+      std::string msg = fmt::format("unknown control '{}'", w[1].text);
+      if (auto hint = closest_match(w[1].text, names)) msg += fmt::format(" (did you mean '{}'?)", *hint);
+      fail(w[1].col, msg);
+    }
+    if (!r.changes.empty()) {
+      const auto& prev = r.changes.back();
+      if (*step < prev.step || (*step == prev.step && *field <= prev.field))
+        fail(w[0].col, "changes must be ordered by step, then by control, without repeats");
+    }
+    auto value = parse_double(w[2].text);
+    if (!value) fail(w[2].col, fmt::format("expected a number, got '{}'", w[2].text));
+    const ControlField& cf = control_fields()[*field];
+    const bool gear_keep = cf.kind == ControlKind::kGear && *value == static_cast<double>(Controls::kKeepGear);
+    bool valid = std::isfinite(*value) && (gear_keep || (*value >= cf.min && *value <= cf.max));
+    if (cf.kind == ControlKind::kGear && *value != std::floor(*value)) valid = false;
+    if ((cf.kind == ControlKind::kFlag || cf.kind == ControlKind::kEdge) && *value != 0.0 && *value != 1.0) valid = false;
+    if (!valid) fail(w[2].col, fmt::format("{} = {} is not a valid value ({}..{})", cf.name, w[2].text, cf.min, cf.max));
+    r.changes.push_back({*step, static_cast<std::uint32_t>(*field), *value});
+  }
+  if (!ended) throw TextError(file, lines.line, 0, "unexpected end of file: expected 'end' (truncated recording?)");
+  if (lines.next(line)) fail(1, "text after 'end'");
+  return r;
+}
+
+Recording load_recording(const std::string& path) { return parse_recording(read_text_file(path), path); }
+
+ReplaySource::ReplaySource(std::vector<ControlChange> changes, std::string origin)
+    : changes_(std::move(changes)), origin_(std::move(origin)) {}
+
+std::string ReplaySource::describe() const {
+  return fmt::format("the replay of {} ({} recorded control changes)", origin_, changes_.size());
+}
+
+void ReplaySource::fill(std::int64_t step, double, const SignalBus&, Controls& out) {
+  if (step <= last_step_) {  // a new run
+    next_ = 0;
+    current_ = Controls{};
+  }
+  while (next_ < changes_.size() && changes_[next_].step <= step) {
+    set_control(current_, changes_[next_].field, changes_[next_].value);
+    ++next_;
+  }
+  last_step_ = step;
+  out = current_;
+}
+
+}  // namespace hudsim::engine
