@@ -12,6 +12,7 @@
 #include "engine/engine_recording.h"
 #include "engine/engine_registry.h"
 #include "engine/engine_scheduler.h"
+#include "engine/engine_signal_log.h"
 #include "engine/engine_signals.h"
 #include "engine/engine_simulation.h"
 #include "engine/engine_test_plugin.h"

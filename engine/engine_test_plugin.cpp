@@ -40,7 +40,7 @@ void EngineTestCart::apply_controls(const Controls& c) {
 
 double EngineTestCart::drive_force() const {
   const double f = throttle_ * (1.0 - clutch_) * p_.drive_force[gear_ + 1];
-  return gear_ < 0 ? -f : f;
+  return gear_ < 0 ? 0.0 - f : f;  // 0.0 - f: no -0 in neutral throttle
 }
 
 double EngineTestCart::resistance() const {

@@ -1,0 +1,37 @@
+// `hudsim run`: run the engine headless or paced in real time, from the built-in driver or an input
+// file, optionally recording the controls of every step.
+#include <memory>
+
+#include "tools/hudsim_commands.h"
+#include "tools/hudsim_engine_job.h"
+
+namespace {
+
+const bool registered = hudsim::tools::register_command([](CLI::App& app) -> hudsim::tools::CommandRun {
+  auto* sub = app.add_subcommand("run", "Run the engine (today: the engine's test plugin, a point-mass cart) and print "
+                                        "the timing summary and the final state hash");
+  auto job = std::make_shared<hudsim::tools::EngineJob>();
+  sub->add_option("--duration", job->duration, "Simulated time in s")
+      ->check(CLI::Range(1e-3, 86400.0))
+      ->capture_default_str();
+  sub->add_flag("--realtime", job->realtime, "Pace every step to real time (default: as fast as possible)");
+  sub->add_option("--input", job->input,
+                  "Input file (CSV 't,<control>,...'; see engine/engine_input.h) instead of the built-in driver")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--record", job->record, "Write the controls of every step to this recording file");
+  sub->add_option("--signals", job->signals, "Write every signal as CSV to this file");
+  sub->add_option("--signal-rate", job->signal_rate, "Sampling rate of --signals in Hz")
+      ->check(CLI::Range(0.01, 1000.0))
+      ->capture_default_str();
+  return [sub, job]() -> std::optional<int> {
+    if (!sub->parsed()) return std::nullopt;
+    try {
+      return hudsim::tools::run_engine_job(*job);
+    } catch (const hudsim::engine::TextError& e) {
+      fmt::print(stderr, "{}\n", e.what());
+      return 2;
+    }
+  };
+});
+
+}  // namespace
