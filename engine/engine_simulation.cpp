@@ -38,7 +38,7 @@ void Simulation::load(const dsl::MachineDesc& machine, const dsl::WorldDesc& wor
       const double v = get_control(controls_, f);
       const bool keep = fields[f].kind == ControlKind::kGear && controls_.gear_select == Controls::kKeepGear;
       if (!keep && !(v >= fields[f].min && v <= fields[f].max)) {
-        fail(fmt::format("step {} (t = {} s): the input source gave {} = {}, outside {}..{}", ctx.step, ctx.t,
+        fail(fmt::format("step {} (t = {:.9g} s): the input source gave {} = {}, outside {}..{}", ctx.step, ctx.t,
                          fields[f].name, v, fields[f].min, fields[f].max));
         return;
       }
@@ -50,7 +50,7 @@ void Simulation::load(const dsl::MachineDesc& machine, const dsl::WorldDesc& wor
     plugin_->apply_controls(controls_);
     StepStatus status = plugin_->step(ctx.h);
     if (!status.ok) {
-      fail(fmt::format("step {} (t = {} s): {}", ctx.step, ctx.t, status.message));
+      fail(fmt::format("step {} (t = {:.9g} s): {}", ctx.step, ctx.t, status.message));
       return;
     }
     plugin_->publish_signals(bus_);
