@@ -3,8 +3,12 @@
 // plainly what ran, the timing summary and the state hash.
 #pragma once
 
+#include <cerrno>
+#include <cstring>
 #include <fmt/format.h>
+#include <fstream>
 #include <memory>
+#include <stdexcept>
 #include <optional>
 #include <string>
 
@@ -35,8 +39,17 @@ inline void print_final_signals(const engine::SignalBus& bus) {
   fmt::print("final signals: {}\n", line);
 }
 
+// Fails early (before a long run) when an output file cannot be written.
+inline void check_writable(const std::string& path) {
+  if (path.empty()) return;
+  std::ofstream f(path, std::ios::app);
+  if (!f) throw std::runtime_error(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
+}
+
 // Returns the exit code: 0 ran to the end, 1 the run failed (plugin step failed), 2 bad input.
 inline int run_engine_job(const EngineJob& job) {
+  check_writable(job.record);
+  check_writable(job.signals);
   std::unique_ptr<engine::InputSource> source;
   if (job.input.empty()) source = std::make_unique<engine::ScriptedDriver>();
   else source = std::make_unique<engine::InputFileSource>(engine::load_input_table(job.input));  // throws TextError

@@ -139,3 +139,17 @@ TEST(InputFile, MissingFileIsAClearError) {
 
 }  // namespace
 }  // namespace hudsim::engine
+
+namespace hudsim::engine {
+namespace {
+
+TEST(InputFile, TheShippedExampleParses) {
+  InputTable t = load_input_table(std::string(HUDSIM_CONTENT_DIR) + "/inputs/engine_test_drive.csv");
+  EXPECT_EQ(t.rows(), 11u);
+  EXPECT_EQ(t.fields.size(), 5u);
+  EXPECT_EQ(t.hold, HoldMode::kLinear);
+  EXPECT_EQ(t.times.back(), 20.0);
+}
+
+}  // namespace
+}  // namespace hudsim::engine
