@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace hudsim::engine {
 
@@ -17,6 +18,7 @@ void ScriptedDriver::bind(const SignalBus& bus) {
 
 void ScriptedDriver::fill(std::int64_t, double t, const SignalBus& bus, Controls& out) {
   if (t < previous_t_) previous_t_ = -1.0;  // a new run
+  if (!speed_.valid()) throw std::logic_error("built-in driver: fill() called before bind()");
   const double v = bus.get(speed_);
   const auto crossed = [&](double at) { return previous_t_ < at && t >= at; };
   const auto hold_speed = [&](double target, double speed) {

@@ -14,6 +14,8 @@ TEST(ScriptedDriver, BindsVehicleSpeedOrFailsClearly) {
   } catch (const SignalBindError& e) {
     EXPECT_STREQ(e.what(), "built-in driver: unknown signal 'vehicle.speed' (no signals are registered)");
   }
+  Controls c;
+  EXPECT_THROW(d.fill(0, 0.0, empty, c), std::logic_error);  // unbound
   SignalBus wrong_unit;
   wrong_unit.add({"vehicle.speed", "km/h", ""});
   EXPECT_THROW(d.bind(wrong_unit), SignalBindError);
