@@ -98,13 +98,12 @@ RunResult Simulation::run_steps(std::int64_t steps) {
 void Simulation::prepare(std::int64_t steps) {
   if (!loaded_) throw std::logic_error("simulation: run before load()");
   if (steps < 0) throw std::invalid_argument("simulation: negative step count");
+  if (failed_) throw std::logic_error("simulation: cannot continue after a failed run (" + failure_ + ")");
   bus_.freeze();
   timer_.reserve(steps);
   if (config_.record_controls) recorder_.reserve(steps);
   prepared_ = steps;
   run_start_ = step_;
-  failed_ = false;
-  failure_.clear();
   failure_.reserve(256);
 }
 

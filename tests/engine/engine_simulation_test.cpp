@@ -209,6 +209,7 @@ TEST(Simulation, APluginFailureStopsTheRunAndNamesTheStep) {
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.message, "step 9 (t = 0.0117 s): joint 'boom_pivot' diverged (|z| > 1e6)");
   EXPECT_EQ(r.steps, 9);
+  EXPECT_THROW(sim.run_steps(1), std::logic_error);  // no continuing from a diverged state
 }
 
 TEST(Simulation, OutOfRangeControlsFromASourceStopTheRun) {
