@@ -1,5 +1,6 @@
 #include "engine/engine_recording.h"
 
+#include <bit>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -23,7 +24,23 @@ void ControlsRecorder::clear() {
   overflowed_ = false;
 }
 
+namespace {
+bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+// Bitwise equality of every field (unlike ==, tells -0 from +0).
+bool bitwise_equal(const Controls& a, const Controls& b) {
+  return same_bits(a.steering, b.steering) && same_bits(a.throttle, b.throttle) && same_bits(a.brake, b.brake) &&
+         same_bits(a.clutch, b.clutch) && same_bits(a.loader_lift, b.loader_lift) &&
+         same_bits(a.loader_tilt, b.loader_tilt) && a.gear_select == b.gear_select && a.gear_up == b.gear_up &&
+         a.gear_down == b.gear_down && a.parking_brake == b.parking_brake && a.diff_lock == b.diff_lock &&
+         a.four_wheel_drive == b.four_wheel_drive && a.alarm_ack == b.alarm_ack;
+}
+}  // namespace
+
 void ControlsRecorder::record(std::int64_t step, const Controls& c) {
+  if (bitwise_equal(c, last_)) {  // the common case: nothing changed
+    ++steps_;
+    return;
+  }
   const std::size_t n = control_fields().size();
   for (std::size_t f = 0; f < n; ++f) {
     const double v = get_control(c, f);

@@ -114,18 +114,26 @@ void Simulation::step_loop() {
   ctx.registry = &registry_;
   ctx.bus = &bus_;
   ctx.controls = &controls_;
-  wall_start_ = MonoClock::now();
+  // One clock reading per step: a step's end is the next step's start (headless), or the wait for
+  // the boundary returns the time it read (paced).
   clock_.start();
+  wall_start_ = clock_.boundary(0);
+  auto began = wall_start_;
   for (std::int64_t n = 0; n < prepared_ && !failed_; ++n) {
-    if (paced) timer_.record_lateness(clock_.wait_for_boundary(n));
-    const auto began = timer_.begin();
+    if (paced) {
+      const auto late = clock_.wait_for_boundary(n);
+      timer_.record_lateness(late);
+      began = clock_.boundary(n) + late;
+    }
     ctx.step = step_;
     ctx.t = static_cast<double>(step_) * config_.h;
     scheduler_.run_step(ctx);
-    timer_.end(began);
+    const auto ended = MonoClock::now();
+    timer_.record(ended - began);
+    began = ended;
     if (!failed_) ++step_;
   }
-  wall_s_ = std::chrono::duration<double>(MonoClock::now() - wall_start_).count();
+  wall_s_ = std::chrono::duration<double>(began - wall_start_).count();
 }
 
 RunResult Simulation::finish() {

@@ -72,6 +72,12 @@ void BM_CartStepAlone(benchmark::State& state) {
 }
 BENCHMARK(BM_CartStepAlone);
 
+// The cost of one reading of the monotonic clock (the step timer reads it twice per step).
+void BM_SteadyClockNow(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(MonoClock::now());
+}
+BENCHMARK(BM_SteadyClockNow);
+
 // The scheduler alone: run_step over N systems that do nothing but count. Per-step cost / N is the
 // cost of dispatching one system.
 void BM_SchedulerDispatch(benchmark::State& state) {
@@ -92,16 +98,27 @@ void BM_SchedulerDispatch(benchmark::State& state) {
 }
 BENCHMARK(BM_SchedulerDispatch)->Arg(1)->Arg(4)->Arg(16);
 
-// The whole headless Simulation step (input + record + physics + poses at 60 Hz + step timing),
-// with the test cart driven by a periodic input file. Items = steps.
+// The same drive-and-coast pattern as BM_CartStepAlone, as an input source.
+class DriveCoastSource final : public InputSource {
+ public:
+  std::string describe() const override { return "drive and coast"; }
+  void fill(std::int64_t step, double, const SignalBus&, Controls& out) override {
+    out = Controls{};
+    out.gear_select = 1;
+    out.throttle = (step & 1024) ? 0.6 : 0.0;
+    out.brake = (step & 1024) ? 0.0 : 0.1;
+  }
+};
+
+// The whole headless Simulation step (input + checks + record + physics + poses at 60 Hz + step
+// timing) around the same cart and controls as BM_CartStepAlone. Arg: record controls. Items = steps.
 void BM_SimulationStep(benchmark::State& state) {
   const bool record = state.range(0) != 0;
   SimulationConfig config;
   config.record_controls = record;
-  auto table = parse_input_table("hold = linear\nt,gear_select,throttle,brake\n0,1,0,0\n1.3,1,0.6,0\n2.6,1,0,0.1\n", "bench");
-  Simulation sim(std::make_unique<EngineTestCart>(), std::make_unique<InputFileSource>(table), config);
+  Simulation sim(std::make_unique<EngineTestCart>(), std::make_unique<DriveCoastSource>(), config);
   sim.load({}, {});
-  constexpr std::int64_t kBatch = 2000;  // 2.6 s: the input cycle
+  constexpr std::int64_t kBatch = 2048;  // one drive-and-coast cycle
   for (auto _ : state) {
     state.PauseTiming();
     sim.prepare(kBatch);
