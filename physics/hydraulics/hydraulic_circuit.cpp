@@ -246,6 +246,38 @@ void HydraulicCircuit::solve_pressures(double h) {
   }
 }
 
+// Baseline for comparison: explicit Euler on Eq 10 in n sub-steps with the kinematics frozen at t_n
+// (the swept volume spread evenly). Qf is the mean net inflow over the sub-steps.
+void HydraulicCircuit::substep_pressures_explicitly(double h) {
+  const std::size_t nv = model_.volume_count;
+  const int n = explicit_substeps_;
+  const double dt = h / n;
+  for (std::size_t i = 0; i < nv; ++i) ws_p_[i] = ws_p_n_[i], ws_qf_[i] = 0.0;
+  for (std::size_t bi = 0; bi < model_.branch.size(); ++bi) ws_branch_q_[bi] = 0.0;
+  for (int k = 0; k < n; ++k) {
+    for (std::size_t i = 0; i < nv; ++i) ws_res_[i] = 0.0;
+    for (std::size_t j = 0; j < model_.pump.size(); ++j) {
+      const auto& p = model_.pump[j];
+      if (static_cast<std::size_t>(p.outlet) < nv) ws_res_[p.outlet] += ws_pump_q_[j];
+      if (static_cast<std::size_t>(p.inlet) < nv) ws_res_[p.inlet] -= ws_pump_q_[j];
+    }
+    for (std::size_t bi = 0; bi < model_.branch.size(); ++bi) {
+      const auto& b = model_.branch[bi];
+      double q, dq;
+      branch_flow(bi, ws_p_[b.from] - ws_p_[b.to], q, dq);
+      ws_branch_q_[bi] += q / n;
+      if (static_cast<std::size_t>(b.from) < nv) ws_res_[b.from] -= q;
+      if (static_cast<std::size_t>(b.to) < nv) ws_res_[b.to] += q;
+    }
+    for (std::size_t i = 0; i < nv; ++i) {
+      ws_qf_[i] += ws_res_[i] / n;
+      ws_p_[i] = std::max(ws_p_[i] + (dt * ws_res_[i] - ws_dv_[i] / n) / ws_cap_[i], model_.cavitation_pressure);
+    }
+  }
+  ws_newton_iterations_ = 0;
+  for (std::size_t i = 0; i < ws_p_.size(); ++i) ws_p_pred_[i] = ws_p_[i];
+}
+
 void HydraulicCircuit::begin_step(const ElementContext& ctx, double h, std::span<double> x) {
   const std::size_t nv = model_.volume_count;
   ws_t_n_ = ctx.t;
@@ -284,7 +316,10 @@ void HydraulicCircuit::begin_step(const ElementContext& ctx, double h, std::span
     ws_dv_[cyl.node_a] += cyl.area_a * ws_v_n_[c] * h;
     ws_dv_[cyl.node_b] -= cyl.area_b * ws_v_n_[c] * h;
   }
-  solve_pressures(h);
+  if (explicit_substeps_ > 0)
+    substep_pressures_explicitly(h);
+  else
+    solve_pressures(h);
   ws_in_step_ = true;
 }
 

@@ -142,6 +142,9 @@ class HydraulicCircuit final : public ForceElement {
 
   // Cylinder kinematics at ctx: stroke s (m) and rate sdot (m/s).
   void cylinder_kinematics(const ElementContext& ctx, std::size_t c, double& s, double& sdot) const;
+  // Numerics: 0 = implicit pressures (default); n > 0 = explicit Euler in n sub-steps per step with
+  // frozen kinematics (the baseline the benchmark compares against).
+  void set_explicit_substeps(int n) { explicit_substeps_ = n; }
   // Newton iterations of the last pressure solve (diagnostics, benchmarks).
   int last_newton_iterations() const { return ws_newton_iterations_; }
 
@@ -152,12 +155,14 @@ class HydraulicCircuit final : public ForceElement {
   // Flow from -> to of branch b and its slope d q / d (p_from - p_to), with the step's openings.
   void branch_flow(std::size_t b, double dp, double& q, double& dq) const;
   void solve_pressures(double h);
+  void substep_pressures_explicitly(double h);
   double cylinder_force(std::size_t c, double s, double v, double p_a, double p_b, double* friction) const;
   double end_pressure(std::size_t i, double dv) const;
   void check_finite(std::span<const double> x, double t) const;
 
   HydraulicsModel model_;
   std::string name_;
+  int explicit_substeps_ = 0;
 
   // Workspace, sized once at construction (no allocation in the step).
   bool ws_in_step_ = false;
