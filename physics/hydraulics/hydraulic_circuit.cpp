@@ -52,6 +52,9 @@ HydraulicCircuit::HydraulicCircuit(HydraulicsModel model, std::string name)
   ws_p_n_.assign(nv, 0.0);
   ws_cap_.assign(nv, 0.0);
   ws_vol_.assign(nv, 0.0);
+  ws_p_sub_.assign(nv, 0.0);
+  ws_qf_sum_.assign(nv, 0.0);
+  ws_branch_q_sum_.assign(model_.branch.size(), 0.0);
   ws_qf_.assign(nv, 0.0);
   ws_dv_.assign(nv, 0.0);
   ws_res_.assign(nv, 0.0);
@@ -176,19 +179,19 @@ void HydraulicCircuit::branch_flow(std::size_t bi, double dp, double& q, double&
 
 // Implicit Euler for the volume pressures with the predicted swept volume ws_dv_:
 //   C_i (p_i - p_n,i) = h (sum of branch and pump inflows at p) - dV_i.
-void HydraulicCircuit::solve_pressures(double h) {
+void HydraulicCircuit::solve_pressures(double h, const double* p_base) {
   const std::size_t nv = model_.volume_count;
-  for (std::size_t i = 0; i < nv; ++i) ws_p_[i] = ws_p_n_[i];
+  for (std::size_t i = 0; i < nv; ++i) ws_p_[i] = p_base[i];
   int it = 0;
   for (; it < kMaxNewton && nv > 0; ++it) {
     for (std::size_t i = 0; i < nv; ++i) {
       const auto& law = model_.volume_bulk[i];
       for (std::size_t j = 0; j < nv; ++j) ws_jac_[i * nv + j] = 0.0;
       if (law.constant()) {
-        ws_res_[i] = ws_cap_[i] * (ws_p_[i] - ws_p_n_[i]) + ws_dv_[i];
+        ws_res_[i] = ws_cap_[i] * (ws_p_[i] - p_base[i]) + ws_dv_[i];
         ws_jac_[i * nv + i] = ws_cap_[i];
       } else {  // V (G(p) - G(p_n)): exact swallowed volume with a pressure-dependent modulus
-        ws_res_[i] = ws_vol_[i] * (law.swallowed(ws_p_[i]) - law.swallowed(ws_p_n_[i])) + ws_dv_[i];
+        ws_res_[i] = ws_vol_[i] * (law.swallowed(ws_p_[i]) - law.swallowed(p_base[i])) + ws_dv_[i];
         ws_jac_[i * nv + i] = ws_vol_[i] / law(ws_p_[i]);
       }
     }
@@ -316,10 +319,27 @@ void HydraulicCircuit::begin_step(const ElementContext& ctx, double h, std::span
     ws_dv_[cyl.node_a] += cyl.area_a * ws_v_n_[c] * h;
     ws_dv_[cyl.node_b] -= cyl.area_b * ws_v_n_[c] * h;
   }
-  if (explicit_substeps_ > 0)
+  if (explicit_substeps_ > 0) {
     substep_pressures_explicitly(h);
-  else
-    solve_pressures(h);
+  } else if (implicit_substeps_ <= 1) {
+    solve_pressures(h, ws_p_n_.data());
+  } else {
+    // Implicit Euler in n sub-steps (the swept volume spread evenly); Qf and the branch flows are
+    // the means over the sub-steps, so the step stays volume-consistent.
+    const int n = implicit_substeps_;
+    for (std::size_t i = 0; i < nv; ++i) ws_dv_[i] /= n, ws_p_sub_[i] = ws_p_n_[i], ws_qf_sum_[i] = 0.0;
+    for (std::size_t bi = 0; bi < model_.branch.size(); ++bi) ws_branch_q_sum_[bi] = 0.0;
+    int iterations = 0;
+    for (int k = 0; k < n; ++k) {
+      solve_pressures(h / n, ws_p_sub_.data());
+      iterations += ws_newton_iterations_;
+      for (std::size_t i = 0; i < nv; ++i) ws_p_sub_[i] = ws_p_[i], ws_qf_sum_[i] += ws_qf_[i] / n;
+      for (std::size_t bi = 0; bi < model_.branch.size(); ++bi) ws_branch_q_sum_[bi] += ws_branch_q_[bi] / n;
+    }
+    for (std::size_t i = 0; i < nv; ++i) ws_qf_[i] = ws_qf_sum_[i];
+    for (std::size_t bi = 0; bi < model_.branch.size(); ++bi) ws_branch_q_[bi] = ws_branch_q_sum_[bi];
+    ws_newton_iterations_ = iterations;
+  }
   ws_in_step_ = true;
 }
 

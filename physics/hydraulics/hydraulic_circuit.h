@@ -145,6 +145,8 @@ class HydraulicCircuit final : public ForceElement {
   // Numerics: 0 = implicit pressures (default); n > 0 = explicit Euler in n sub-steps per step with
   // frozen kinematics (the baseline the benchmark compares against).
   void set_explicit_substeps(int n) { explicit_substeps_ = n; }
+  // Implicit pressures in n sub-steps per step (default 1).
+  void set_implicit_substeps(int n) { implicit_substeps_ = n; }
   // Newton iterations of the last pressure solve (diagnostics, benchmarks).
   int last_newton_iterations() const { return ws_newton_iterations_; }
 
@@ -154,7 +156,7 @@ class HydraulicCircuit final : public ForceElement {
   double pump_speed(const ElementContext& ctx, std::size_t k) const;
   // Flow from -> to of branch b and its slope d q / d (p_from - p_to), with the step's openings.
   void branch_flow(std::size_t b, double dp, double& q, double& dq) const;
-  void solve_pressures(double h);
+  void solve_pressures(double h, const double* p_base);
   void substep_pressures_explicitly(double h);
   double cylinder_force(std::size_t c, double s, double v, double p_a, double p_b, double* friction) const;
   double end_pressure(std::size_t i, double dv) const;
@@ -163,6 +165,7 @@ class HydraulicCircuit final : public ForceElement {
   HydraulicsModel model_;
   std::string name_;
   int explicit_substeps_ = 0;
+  int implicit_substeps_ = 1;
 
   // Workspace, sized once at construction (no allocation in the step).
   bool ws_in_step_ = false;
@@ -171,6 +174,9 @@ class HydraulicCircuit final : public ForceElement {
   std::vector<double> ws_p_n_;        // (volumes) pressures at t_n
   std::vector<double> ws_cap_;        // (volumes) capacitance C = V / B at t_n
   std::vector<double> ws_vol_;        // (volumes) volume V at t_n
+  std::vector<double> ws_p_sub_;      // (volumes) implicit sub-steps: start of the sub-step
+  std::vector<double> ws_qf_sum_;     // (volumes) implicit sub-steps: mean net inflow
+  std::vector<double> ws_branch_q_sum_;  // (branches) implicit sub-steps: mean branch flows
   std::vector<double> ws_qf_;         // (volumes) net valve + pump inflow at the implicit solution
   std::vector<double> ws_dv_;         // (volumes) swept volume (scratch)
   std::vector<double> ws_p_;          // (nodes) pressures (Newton iterate / stage pressures)

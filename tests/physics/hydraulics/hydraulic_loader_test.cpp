@@ -123,9 +123,10 @@ void drive(Harness& hs, double t) {
   hs.inputs.loader_tilt = (t >= 1.2 && t < 2.6) ? -0.7 : 0.0;
 }
 
-LoaderRun simulate(double h, int every, double t_end) {
+LoaderRun simulate(double h, int every, double t_end, int explicit_substeps = 0) {
   LoaderGeometry g;
   HydraulicCircuit c(compile_hydraulics(tractor_loader_desc(g), body_by_name));
+  c.set_explicit_substeps(explicit_substeps);
   Harness hs({g.boom, g.bucket}, c);
   LoaderRun r;
   const int n = static_cast<int>(std::lround(t_end / h));
@@ -182,6 +183,15 @@ TEST(HydraulicLoader, TractorCircuitAtSimulatorStepMatchesFineReference) {
   EXPECT_LT(e_p_end, 1 * kBar);
   // the lift and the tilt really moved
   EXPECT_GT(coarse.s[1200][0] - coarse.s[200][0], 0.1);
+  EXPECT_GT(std::abs(coarse.s[2000][1] - coarse.s[900][1]), 0.05);
+
+  // The same pressures integrated explicitly at h (one sub-step) chatter: the stiffness is real.
+  const LoaderRun naive = simulate(kH, 1, t_end, 1);
+  double e_naive = 0.0;
+  for (std::size_t k = 0; k < naive.t.size(); ++k)
+    for (std::size_t i = 0; i < naive.p[k].size(); ++i) e_naive = std::max(e_naive, std::abs(naive.p[k][i] - fine.p[k][i]));
+  std::printf("explicit Euler pressures at h = 1.3 ms: max pressure error %.3g bar\n", e_naive / kBar);
+  EXPECT_GT(e_naive, 10 * e_p);
 }
 
 // Same input, same result, bit for bit.

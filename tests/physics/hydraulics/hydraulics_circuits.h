@@ -127,6 +127,7 @@ struct LoaderGeometry {
 
 // The tractor's loader circuit: pump (30 cm^3/rev) -> pump line with the relief valve (190/200 bar)
 // -> lift valve (open centre, bypass feeding the tilt valve) and tilt valve (open centre to tank);
+// port reliefs (210/220 bar) on the four cylinder lines;
 // two lift cylinders 70/40x650 on b1, two tilt cylinders 63/35x550 on b2; 0.2-0.4 L hoses.
 inline dsl::HydraulicsDesc tractor_loader_desc(const LoaderGeometry& g, double rpm = 2000.0) {
   dsl::HydraulicsDesc d;
@@ -136,6 +137,14 @@ inline dsl::HydraulicsDesc tractor_loader_desc(const LoaderGeometry& g, double r
   d.fixed_nodes = {tank()};
   d.pumps = {pump("pump", "tank", "pump_line", rpm)};
   d.relief_valves = {relief("relief", "pump_line", "tank")};
+  // Port (shock) reliefs on the cylinder lines: 210 bar cracking, 220 bar at 20 L/min.
+  for (const char* port : {"lift_a", "lift_b", "tilt_a", "tilt_b"}) {
+    auto r = relief(std::string(port) + "_shock", port, "tank");
+    r.cracking_pressure = 210 * kBar;
+    r.full_flow_pressure = 220 * kBar;
+    r.rated_flow = 20 * kLitre / 60.0;
+    d.relief_valves.push_back(r);
+  }
   auto lift = valve("lift_valve", "pump_line", "tank", "lift_a", "lift_b");
   lift.open_centre = true;
   lift.bypass = "tilt_supply";
