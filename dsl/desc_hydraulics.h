@@ -121,8 +121,8 @@ struct HydraulicDirectionalValveDesc {
 struct HydraulicCylinderDesc {
   std::string name;
   std::string body_a, body_b;                // body names of the mechanism
-  std::array<double, 3> point_a{};           // m, in body_a's frame (from its centre of mass)
-  std::array<double, 3> point_b{};           // m, in body_b's frame
+  std::array<double, 3> point_a{};           // m, in body_a's frame (authored origin and axes)
+  std::array<double, 3> point_b{};           // m, in body_b's frame (authored origin and axes)
   std::string port_a, port_b;                // volume names
   double bore = 0.0;                         // m
   double rod = 0.0;                          // m

@@ -113,9 +113,14 @@ struct HydraulicsModel {
 
 // Resolves a mechanism body name to its index (invalid index = unknown body).
 using BodyResolver = std::function<BodyIndex(std::string_view)>;
+// The centre of mass of a body in its authored body frame (p_BoBcm_B); cylinder points are authored
+// from the body origin and converted to the centre-of-mass frame the kinematics uses.
+using ComResolver = std::function<Vec3(BodyIndex)>;
 
 // Checks the description and compiles it; throws HydraulicsError naming the offending entry.
-HydraulicsModel compile_hydraulics(const dsl::HydraulicsDesc& desc, const BodyResolver& body_of);
+// Without com_of, authored points are taken as already relative to the centre of mass.
+HydraulicsModel compile_hydraulics(const dsl::HydraulicsDesc& desc, const BodyResolver& body_of,
+                                   const ComResolver& com_of = {});
 
 class HydraulicCircuit final : public ForceElement {
  public:

@@ -28,7 +28,8 @@ void require_non_negative(const dsl::HydraulicsSource& w, std::string_view entry
 
 }  // namespace
 
-HydraulicsModel compile_hydraulics(const dsl::HydraulicsDesc& desc, const BodyResolver& body_of) {
+HydraulicsModel compile_hydraulics(const dsl::HydraulicsDesc& desc, const BodyResolver& body_of,
+                                   const ComResolver& com_of) {
   HydraulicsModel m;
   const auto& fl = desc.fluid;
   const dsl::HydraulicsSource none;
@@ -222,6 +223,10 @@ HydraulicsModel compile_hydraulics(const dsl::HydraulicsDesc& desc, const BodyRe
     if (k.body_a == k.body_b) fail(c.where, fmt::format("{}: both ends on the same body '{}'", e, c.body_a));
     k.p_AcmA_A = Vec3(c.point_a[0], c.point_a[1], c.point_a[2]);
     k.p_BcmB_B = Vec3(c.point_b[0], c.point_b[1], c.point_b[2]);
+    if (com_of) {
+      k.p_AcmA_A -= com_of(k.body_a);
+      k.p_BcmB_B -= com_of(k.body_b);
+    }
     k.node_a = volume(e, "port_a", c.port_a, c.where);
     k.node_b = volume(e, "port_b", c.port_b, c.where);
     if (k.node_a == k.node_b) fail(c.where, fmt::format("{}: both chambers open into volume '{}'", e, c.port_a));
