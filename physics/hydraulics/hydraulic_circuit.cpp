@@ -281,8 +281,20 @@ void HydraulicCircuit::substep_pressures_explicitly(double h) {
   for (std::size_t i = 0; i < ws_p_.size(); ++i) ws_p_pred_[i] = ws_p_[i];
 }
 
+void HydraulicCircuit::check_context(const ElementContext& ctx) const {
+  for (const auto& cyl : model_.cylinder)
+    if (static_cast<std::size_t>(cyl.body_a.value) >= ctx.bodies.size() ||
+        static_cast<std::size_t>(cyl.body_b.value) >= ctx.bodies.size())
+      throw HydraulicsError(fmt::format("hydraulics '{}': cylinder '{}' is attached to body {} / {}, but the model "
+                                        "has {} bodies",
+                                        name_, cyl.name, cyl.body_a.value, cyl.body_b.value, ctx.bodies.size()));
+}
+
 void HydraulicCircuit::begin_step(const ElementContext& ctx, double h, std::span<double> x) {
   const std::size_t nv = model_.volume_count;
+  if (!(h > 0.0) || !std::isfinite(h))
+    throw HydraulicsError(fmt::format("hydraulics '{}': step size must be positive, got {}", name_, h));
+  check_context(ctx);
   ws_t_n_ = ctx.t;
   for (std::size_t c = 0; c < model_.cylinder.size(); ++c) cylinder_kinematics(ctx, c, ws_s_n_[c], ws_v_n_[c]);
 
@@ -366,6 +378,7 @@ void HydraulicCircuit::evaluate(const ElementContext& ctx, std::span<const doubl
                                 Loads& loads) {
   const std::size_t nv = model_.volume_count;
   for (double& d : xdot) d = 0.0;
+  check_context(ctx);
   for (std::size_t c = 0; c < model_.cylinder.size(); ++c) cylinder_kinematics(ctx, c, ws_s_[c], ws_v_[c]);
 
   // Stage pressures: p_n + (Qf (t - t_n) - swept volume since t_n) / C; outside a step: the states.

@@ -165,6 +165,7 @@ class HydraulicCircuit final : public ForceElement {
   void substep_pressures_explicitly(double h);
   double cylinder_force(std::size_t c, double s, double v, double p_a, double p_b, double* friction) const;
   double end_pressure(std::size_t i, double dv) const;
+  void check_context(const ElementContext& ctx) const;
   void check_finite(std::span<const double> x, double t) const;
 
   HydraulicsModel model_;

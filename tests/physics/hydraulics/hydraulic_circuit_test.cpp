@@ -353,5 +353,44 @@ TEST(HydraulicCircuit, DescriptionErrorsNameTheEntry) {
   EXPECT_EQ(message(d), "error: hydraulics: cylinder 'lift': unknown body 'boom'");
 }
 
+// Bad input at run time is reported with a message, never a crash or NaN.
+TEST(HydraulicCircuit, RunTimeErrorsAreReported) {
+  dsl::HydraulicsDesc d;
+  d.volumes = {volume("a", 0.2 * kLitre), volume("b", 0.2 * kLitre)};
+  d.fixed_nodes = {tank()};
+  auto cyl = cylinder("lift", 0.07, 0.04, 0.6);
+  cyl.body_a = "ground";
+  cyl.body_b = "b3";  // the harness below has one body
+  cyl.closed_length = 0.8;
+  cyl.port_a = "a";
+  cyl.port_b = "b";
+  d.cylinders = {cyl};
+  HydraulicCircuit c = make(d);
+  OneDofBody body;
+  body.mass = 10;
+  Harness hs({body}, c);
+  try {
+    hs.step(kH);
+    ADD_FAILURE() << "no error";
+  } catch (const HydraulicsError& e) {
+    EXPECT_STREQ(e.what(), "hydraulics 'hydraulics': cylinder 'lift' is attached to body 0 / 3, but the model has 2 bodies");
+  }
+  dsl::HydraulicsDesc v;
+  v.fixed_nodes = {source("P", 100 * kBar), tank("T"), tank("A"), tank("B")};
+  auto dcv = valve("dcv", "P", "T", "A", "B");
+  dcv.input = dsl::HydraulicDirectionalValveDesc::Input::kLoaderTilt;
+  v.directional_valves = {dcv};
+  HydraulicCircuit cv = make(v);
+  Harness hv({}, cv);
+  hv.inputs.loader_tilt = NAN;
+  try {
+    hv.step(kH);
+    ADD_FAILURE() << "no error";
+  } catch (const HydraulicsError& e) {
+    EXPECT_STREQ(e.what(), "hydraulics 'hydraulics': spool of valve 'dcv' is not finite at t = 0.0013 s");
+  }
+  EXPECT_THROW(hv.step(0.0), HydraulicsError);
+}
+
 }  // namespace
 }  // namespace hudsim::test
