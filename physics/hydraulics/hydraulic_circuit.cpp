@@ -296,6 +296,7 @@ void HydraulicCircuit::begin_step(const ElementContext& ctx, double h, std::span
     throw HydraulicsError(fmt::format("hydraulics '{}': step size must be positive, got {}", name_, h));
   check_context(ctx);
   ws_t_n_ = ctx.t;
+  ws_h_ = h;
   for (std::size_t c = 0; c < model_.cylinder.size(); ++c) cylinder_kinematics(ctx, c, ws_s_n_[c], ws_v_n_[c]);
 
   // Spools (Eq 12), exact for U_ref held over the step; flows use the mean opening over the step.
@@ -382,8 +383,8 @@ void HydraulicCircuit::evaluate(const ElementContext& ctx, std::span<const doubl
   for (std::size_t c = 0; c < model_.cylinder.size(); ++c) cylinder_kinematics(ctx, c, ws_s_[c], ws_v_[c]);
 
   // Stage pressures: p_n + (Qf (t - t_n) - swept volume since t_n) / C; outside a step: the states.
-  if (ws_in_step_) {
-    const double dt = ctx.t - ws_t_n_;
+  const double dt = ctx.t - ws_t_n_;
+  if (ws_in_step_ && dt >= -1e-9 * ws_h_ && dt <= ws_h_ * (1.0 + 1e-9)) {
     for (std::size_t i = 0; i < nv; ++i) ws_dv_[i] = -ws_qf_[i] * dt;
     for (std::size_t c = 0; c < model_.cylinder.size(); ++c) {
       const auto& cyl = model_.cylinder[c];

@@ -13,7 +13,8 @@
 //     t_n; the resulting net valve/pump flow Qf of every volume is kept for the step.
 //   evaluate (every stage): chamber pressure p(t) = p_n + (Qf (t - t_n) - dV(t)) / C with dV the
 //     volume swept since t_n at the stage's kinematics, so the integrator sees the hydraulic stiffness
-//     B A^2 / V within the step; valves act implicitly through Qf.
+//     B A^2 / V within the step; valves act implicitly through Qf. Outside [t_n, t_n + h] (before the
+//     first step, after a failed step) evaluate uses the pressure states as they are.
 //   end_step: p_{n+1} from the same formula with the actual swept volume (volume-consistent), clamped
 //     to the cavitation floor.
 // No heap allocation after construction.
@@ -176,6 +177,7 @@ class HydraulicCircuit final : public ForceElement {
   // Workspace, sized once at construction (no allocation in the step).
   bool ws_in_step_ = false;
   double ws_t_n_ = 0.0;
+  double ws_h_ = 0.0;
   int ws_newton_iterations_ = 0;
   std::vector<double> ws_p_n_;        // (volumes) pressures at t_n
   std::vector<double> ws_cap_;        // (volumes) capacitance C = V / B at t_n
