@@ -3,3 +3,13 @@
 #pragma once
 
 #include "physics/physics_element.h"
+#include "physics/multibody/mb_assembly.h"
+#include "physics/multibody/mb_build.h"
+#include "physics/multibody/mb_dynamics.h"
+#include "physics/multibody/mb_examples.h"
+#include "physics/multibody/mb_kinematics.h"
+#include "physics/multibody/mb_loop_closure.h"
+#include "physics/multibody/mb_mass_matrix.h"
+#include "physics/multibody/mb_model.h"
+#include "physics/multibody/mb_state.h"
+#include "physics/multibody/mb_step.h"

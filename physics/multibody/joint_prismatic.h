@@ -1,0 +1,22 @@
+// Prismatic joint: one translation d along F's z axis (no relative rotation).
+#pragma once
+
+#include "physics/multibody/joint_common.h"
+
+namespace hudsim::physics::joint {
+
+struct Prismatic {
+  static constexpr int nq = 1, nv = 1;
+  static void pose(const double* q, Mat3& R_FM, Vec3& p_FM) {
+    R_FM.setIdentity();
+    p_FM = Vec3(0, 0, q[0]);
+  }
+  static void columns(const double* q, const Mat3& R_WF, const Vec3& p_WMo, Vec6* b) {
+    b[0] = translation_column(R_WF.col(2));
+  }
+  static void qdot(const double* q, const double* v, double* qd) { qd[0] = v[0]; }
+  static void advance(double* q, const double* dv) { q[0] += dv[0]; }
+  static void normalize(double*) {}
+};
+
+}  // namespace hudsim::physics::joint

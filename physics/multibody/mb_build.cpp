@@ -1,0 +1,94 @@
+#include "physics/multibody/mb_build.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace hudsim::physics {
+
+namespace {
+Vec3 vec(const dsl::Vec3d& a) { return Vec3(a[0], a[1], a[2]); }
+Mat3 mat(const dsl::Mat3d& a) {
+  Mat3 M;
+  M << a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8];
+  return M;
+}
+std::string where(const dsl::SourceRef& w) {
+  if (w.file.empty() && w.line == 0) return "";
+  return w.file + ":" + std::to_string(w.line) + ":" + std::to_string(w.column) + ": ";
+}
+ModelBuilder::Frame frame(const dsl::FrameDesc& f, const std::string& who) {
+  const auto& e = f.orientation;
+  const double n = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3]);
+  if (!(n > 1e-12)) throw std::invalid_argument(who + ": frame orientation (Euler parameters) must not be zero");
+  const Quat qt(e[0] / n, e[1] / n, e[2] / n, e[3] / n);
+  return ModelBuilder::Frame{vec(f.position), qt.toRotationMatrix()};
+}
+JointType type(dsl::JointType t) {
+  switch (t) {
+    case dsl::JointType::kRevolute: return JointType::kRevolute;
+    case dsl::JointType::kPrismatic: return JointType::kPrismatic;
+    case dsl::JointType::kCylindrical: return JointType::kCylindrical;
+    case dsl::JointType::kUniversal: return JointType::kUniversal;
+    case dsl::JointType::kSpherical: return JointType::kSpherical;
+    case dsl::JointType::kPlanar: return JointType::kPlanar;
+    case dsl::JointType::kFixed: return JointType::kFixed;
+    case dsl::JointType::kFloating: return JointType::kFloating;
+  }
+  return JointType::kFixed;
+}
+}  // namespace
+
+Model build_model(const dsl::MechanismDesc& d) {
+  ModelBuilder b(d.name.empty() ? "mechanism" : d.name);
+  auto body = [&](const std::string& name, const dsl::SourceRef& w, const std::string& who) {
+    if (name.empty() || name == "ground" || name == "world") return 0;
+    for (std::size_t i = 0; i < d.bodies.size(); ++i)
+      if (d.bodies[i].name == name) return static_cast<int>(i) + 1;
+    throw std::invalid_argument(where(w) + who + ": unknown body '" + name + "'");
+  };
+  for (const auto& bd : d.bodies) {
+    try {
+      b.add_body(bd.name, bd.mass, vec(bd.com), mat(bd.inertia));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(where(bd.where) + e.what());
+    }
+  }
+  for (const auto& jd : d.joints) {
+    const std::string who = "joint '" + jd.name + "'";
+    try {
+      const int p = body(jd.parent, jd.where, who), c = body(jd.child, jd.where, who);
+      if (jd.cut)
+        b.add_cut_joint(jd.name, type(jd.type), p, frame(jd.frame_on_parent, who), c, frame(jd.frame_on_child, who));
+      else
+        b.add_joint(jd.name, type(jd.type), p, frame(jd.frame_on_parent, who), c, frame(jd.frame_on_child, who),
+                    jd.initial_position, jd.initial_velocity, jd.locked_for_assembly);
+    } catch (const std::invalid_argument& e) {
+      const std::string msg = e.what(), at = where(jd.where);
+      throw std::invalid_argument(!at.empty() && msg.rfind(at, 0) == 0 ? msg : at + msg);
+    }
+  }
+  for (const auto& s : d.springs) {
+    const std::string who = "spring '" + s.name + "'";
+    try {
+      b.add_spring(s.name, body(s.body_a, s.where, who), vec(s.point_a), body(s.body_b, s.where, who), vec(s.point_b),
+                   s.stiffness, s.damping, s.rest_length);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(where(s.where) + e.what());
+    }
+  }
+  for (const auto& f : d.joint_forces) b.add_joint_force(f.name, f.joint, f.coordinate, f.value);
+  for (const auto& l : d.point_loads) {
+    const int bi = body(l.body, l.where, "load '" + l.name + "'");
+    if (bi == 0) throw std::invalid_argument(where(l.where) + "load '" + l.name + "': cannot load the ground");
+    b.add_point_load(l.name, bi, vec(l.point), vec(l.force), vec(l.torque));
+  }
+  b.set_gravity(vec(d.gravity));
+  b.set_integrator(d.integrator == dsl::IntegratorType::kRk4 ? Integrator::kRk4 : Integrator::kTrapezoidal);
+  b.set_loop(d.loop_method == dsl::LoopMethod::kPenalty ? LoopMethod::kPenalty : LoopMethod::kAli3p, d.penalty_alpha,
+             d.penalty_xi, d.penalty_omega);
+  b.set_step(d.step);
+  b.set_newton(d.max_newton_iterations, d.newton_tolerance);
+  return b.build();
+}
+
+}  // namespace hudsim::physics

@@ -1,0 +1,106 @@
+#include "physics/multibody/mb_dynamics.h"
+
+#include <cmath>
+
+#include "physics/multibody/mb_forces.h"
+#include "physics/multibody/mb_kinematics.h"
+#include "physics/multibody/mb_ldlt.h"
+#include "physics/multibody/mb_loop_closure.h"
+#include "physics/multibody/mb_mass_matrix.h"
+
+namespace hudsim::physics {
+
+bool evaluate_terms(const Model& m, double t, const double* q, const double* v, const double* x, Workspace& ws) {
+  fwd_position_base_to_tip(m, q, ws);
+  fwd_velocity_base_to_tip(m, v, ws);
+  if (!applied_loads(m, t, q, v, x, ws)) return false;
+  mass_matrix_tip_to_base(m, ws);
+  if (!m.rows.empty()) closure_terms(m, ws);
+  return true;
+}
+
+void add_constraint_stiffness(const Model& m, double s, const double* Pz, double* A) {
+  const int nv = m.nv, nc = m.constraint_count();
+  for (int r = 0; r < nc; ++r) {
+    const double* row = Pz + r * nv;
+    for (int i = 0; i < nv; ++i) {
+      const double ri = s * row[i];
+      if (ri == 0.0) continue;  // sparse rows: most columns are off the loop
+      double* Ai = A + i * nv;
+      for (int k = 0; k <= i; ++k) Ai[k] += ri * row[k];
+    }
+  }
+  for (int i = 0; i < nv; ++i)
+    for (int k = 0; k < i; ++k) A[k * nv + i] = A[i * nv + k];
+}
+
+void add_constraint_force(const Model& m, double s, const double* Pz, const double* c, double* y) {
+  const int nv = m.nv, nc = m.constraint_count();
+  for (int r = 0; r < nc; ++r) {
+    const double sc = s * c[r];
+    const double* row = Pz + r * nv;
+    for (int i = 0; i < nv; ++i) y[i] += sc * row[i];
+  }
+}
+
+static bool factor_and_solve(const Model& m, Workspace& ws, double* a) {
+  const int bad = ldlt_factor(ws.A.data(), m.nv, ws.tmp.data());
+  if (bad >= 0) {
+    ws.status = Status{Status::kSingular, m.v_body[bad], m.v_body[bad] - 1, -1, 0.0};
+    return false;
+  }
+  ldlt_solve(ws.A.data(), m.nv, a);
+  return true;
+}
+
+bool penalty_dynamics(const Model& m, double* a, Workspace& ws) {
+  const int nv = m.nv;
+  std::copy(ws.Mz.begin(), ws.Mz.end(), ws.A.begin());
+  for (int i = 0; i < nv; ++i) a[i] = ws.Qz[i];
+  const int nc = m.constraint_count();
+  if (nc > 0) {
+    const double alpha = m.loop.alpha, xi = m.loop.xi, om = m.loop.omega;
+    add_constraint_stiffness(m, alpha, ws.Phi_z.data(), ws.A.data());
+    for (int r = 0; r < nc; ++r) ws.tmp_c[r] = ws.bias[r] + 2.0 * xi * om * ws.phidot[r] + om * om * ws.phi[r];
+    add_constraint_force(m, -alpha, ws.Phi_z.data(), ws.tmp_c.data(), a);
+  }
+  return factor_and_solve(m, ws, a);
+}
+
+bool forward_dynamics(const Model& m, double t, const double* q, const double* v, const double* x, double* a,
+                      Workspace& ws) {
+  if (!evaluate_terms(m, t, q, v, x, ws)) return false;
+  return penalty_dynamics(m, a, ws);
+}
+
+double mechanical_energy(const Model& m, double t, const double* q, const double* v, const double* x, Workspace& ws) {
+  fwd_position_base_to_tip(m, q, ws);
+  fwd_velocity_base_to_tip(m, v, ws);
+  double E = 0.0;
+  for (int j = 1; j < m.body_count(); ++j) {
+    const BodyKinematics& K = ws.body[j];
+    const Body& B = m.bodies[j];
+    const Vec3 vG = K.point_velocity(K.p_WBcm);
+    const Vec3 w_B = K.R_WB.transpose() * K.w_WB;
+    E += 0.5 * B.mass * vG.squaredNorm() + 0.5 * w_B.dot(B.I_Bcm_B * w_B) - B.mass * m.gravity_W.dot(K.p_WBcm);
+  }
+  for (const Spring& s : m.springs) {
+    const Vec3 d = ws.body[s.body_b].point_position(s.p_BcmB_B) - ws.body[s.body_a].point_position(s.p_AcmA_A);
+    const double e = d.norm() - s.rest_length;
+    E += 0.5 * s.stiffness * e * e;
+  }
+  if (!m.elements.empty()) {
+    const ElementContext ctx = element_context(m, t, q, v, ws);
+    for (std::size_t e = 0; e < m.elements.size(); ++e) {
+      const std::size_t n = m.elements[e]->state_count();
+      E += m.elements[e]->stored_energy(ctx, std::span<const double>(x + m.element_state_start[e], n));
+    }
+  }
+  return E;
+}
+
+double mechanical_energy(const Model& m, const State& s, Workspace& ws) {
+  return mechanical_energy(m, s.t, s.q.data(), s.v.data(), s.x.data(), ws);
+}
+
+}  // namespace hudsim::physics

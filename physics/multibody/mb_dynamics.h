@@ -1,0 +1,27 @@
+// One evaluation of the equations of motion at (t, q, v, x):
+//   evaluate_terms:      kinematics, applied loads, Mz and Qz (Eq 9), loop-closure terms
+//   penalty_dynamics:    (Mz + Phi_z^T a Phi_z) zddot = Qz - Phi_z^T a (Phidot_z zdot + 2 xi om Phidot + om^2 Phi)
+//   forward_dynamics:    the two above (open trees: Mz zddot = Qz)
+// and the mechanical energy.
+#pragma once
+
+#include "physics/multibody/mb_state.h"
+
+namespace hudsim::physics {
+
+bool evaluate_terms(const Model& m, double t, const double* q, const double* v, const double* x, Workspace& ws);
+// Solves for zddot after evaluate_terms (penalty closure). Returns false with ws.status on failure.
+bool penalty_dynamics(const Model& m, double* a, Workspace& ws);
+bool forward_dynamics(const Model& m, double t, const double* q, const double* v, const double* x, double* a,
+                      Workspace& ws);
+
+// Kinetic + gravity potential + spring + element stored energy at (q, v, x) (recomputes kinematics).
+double mechanical_energy(const Model& m, double t, const double* q, const double* v, const double* x, Workspace& ws);
+double mechanical_energy(const Model& m, const State& s, Workspace& ws);
+
+// A += s * Phi_z^T Phi_z (row-major nv x nv).
+void add_constraint_stiffness(const Model& m, double s, const double* Phi_z, double* A);
+// y += s * Phi_z^T c
+void add_constraint_force(const Model& m, double s, const double* Phi_z, const double* c, double* y);
+
+}  // namespace hudsim::physics

@@ -1,0 +1,156 @@
+// Implicit trapezoidal rule in relative coordinates. Unknown: zddot_{n+1} = a; then
+//   zdot_{n+1} = zdot_n + h/2 (a_n + a),  z_{n+1} = z_n "+" h/2 (zdot_n + zdot_{n+1})
+// (Euler parameters advanced by the exact finite rotation of the mean angular velocity).
+// Penalty closure: Newton on (Mz + a Phi_z^T Phi_z) a = Q~ with that matrix as tangent.
+// ALI3-P: Newton on  Mz a - Qz + Phi_z^T (alpha Phi + lambda) = 0, tangent Mz + h^2/4 alpha Phi_z^T Phi_z,
+// lambda <- lambda + alpha Phi per iteration; then mass-orthogonal projections
+//   T zdot* = Mz zdot,   T zddot* = Mz zddot - h^2/4 alpha Phi_z^T (Phidot_z zdot*)
+// (T = Mz + h^2/4 alpha Phi_z^T Phi_z is positive definite even for redundant constraints).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "physics/multibody/mb_dynamics.h"
+#include "physics/multibody/mb_integrators.h"
+#include "physics/multibody/mb_kinematics.h"
+#include "physics/multibody/mb_ldlt.h"
+#include "physics/multibody/mb_loop_closure.h"
+
+namespace hudsim::physics {
+
+bool refresh_derivatives(const Model& m, State& s, Workspace& ws) {
+  if (!forward_dynamics(m, s.t, s.q.data(), s.v.data(), s.x.data(), s.a.data(), ws)) return false;
+  std::copy(ws.xdot.begin(), ws.xdot.end(), ws.xd_prev.begin());
+  s.derivatives_valid = true;
+  return true;
+}
+
+namespace {
+
+// (q, v, x) at the end of the step for the acceleration guess a.
+void predict(const Model& m, const State& s0q, Workspace& ws, const double* a, double h, State& s) {
+  const int nv = m.nv;
+  for (int i = 0; i < nv; ++i) {
+    s.v[i] = ws.v_prev[i] + 0.5 * h * (ws.a_prev[i] + a[i]);
+    ws.tmp[i] = 0.5 * h * (ws.v_prev[i] + s.v[i]);
+  }
+  std::copy(ws.q_prev.begin(), ws.q_prev.end(), s.q.begin());
+  advance_positions(m, s.q.data(), ws.tmp.data());
+  for (int i = 0; i < m.nx; ++i) s.x[i] = ws.x_prev[i] + 0.5 * h * (ws.xd_prev[i] + ws.xdot[i]);
+}
+
+double max_abs_diff(int n, const double* a, const double* b) {
+  double d = 0.0;
+  for (int i = 0; i < n; ++i) d = std::max(d, std::abs(a[i] - b[i]));
+  return d;
+}
+
+}  // namespace
+
+bool integrate_trapezoidal(const Model& m, State& s, Workspace& ws, double h) {
+  const int nv = m.nv, nc = m.constraint_count();
+  if (!s.derivatives_valid && !refresh_derivatives(m, s, ws)) return false;
+  std::copy(s.q.begin(), s.q.end(), ws.q_prev.begin());
+  std::copy(s.v.begin(), s.v.end(), ws.v_prev.begin());
+  std::copy(s.a.begin(), s.a.end(), ws.a_prev.begin());
+  std::copy(s.x.begin(), s.x.end(), ws.x_prev.begin());
+  std::copy(ws.xd_prev.begin(), ws.xd_prev.end(), ws.xdot.begin());
+  double* a = s.a.data();  // guess: a_n
+  const double t1 = s.t + h;
+  const double h2_4 = 0.25 * h * h;
+  const bool ali3p = m.loop.method == LoopMethod::kAli3p && nc > 0;
+  const double alpha = m.loop.alpha;
+  const double tol = m.newton_tolerance;
+  bool converged = false;
+  int it = 0;
+  for (; it < m.max_newton_iterations; ++it) {
+    predict(m, s, ws, a, h, s);
+    if (!evaluate_terms(m, t1, s.q.data(), s.v.data(), s.x.data(), ws)) return false;
+    double step_size;
+    if (!ali3p) {
+      std::copy(a, a + nv, ws.a_iter.begin());
+      if (!penalty_dynamics(m, ws.a_iter.data(), ws)) return false;
+      step_size = h2_4 * max_abs_diff(nv, a, ws.a_iter.data());
+      std::copy(ws.a_iter.begin(), ws.a_iter.end(), a);
+    } else {
+      // lambda_{i+1} = lambda_i + alpha Phi_{i+1} (Phi after the previous Newton correction)
+      if (it > 0)
+        for (int c = 0; c < nc; ++c) s.lambda[c] += alpha * ws.phi[c];
+      // residual r = Mz a - Qz + Phi_z^T (alpha Phi + lambda);  T da = -r
+      for (int i = 0; i < nv; ++i) {
+        double r = -ws.Qz[i];
+        const double* Mi = ws.Mz.data() + i * nv;
+        for (int k = 0; k < nv; ++k) r += Mi[k] * a[k];
+        ws.rhs[i] = -r;
+      }
+      for (int c = 0; c < nc; ++c) ws.tmp_c[c] = alpha * ws.phi[c] + s.lambda[c];
+      add_constraint_force(m, -1.0, ws.Phi_z.data(), ws.tmp_c.data(), ws.rhs.data());
+      std::copy(ws.Mz.begin(), ws.Mz.end(), ws.A.begin());
+      add_constraint_stiffness(m, h2_4 * alpha, ws.Phi_z.data(), ws.A.data());
+      const int bad = ldlt_factor(ws.A.data(), nv, ws.tmp.data());
+      if (bad >= 0) {
+        ws.status = Status{Status::kSingular, m.v_body[bad], m.v_body[bad] - 1, -1, t1};
+        return false;
+      }
+      ldlt_solve(ws.A.data(), nv, ws.rhs.data());
+      double dmax = 0.0;
+      for (int i = 0; i < nv; ++i) {
+        a[i] += ws.rhs[i];
+        dmax = std::max(dmax, std::abs(ws.rhs[i]));
+      }
+      step_size = h2_4 * dmax;
+    }
+    if (!std::isfinite(step_size)) break;
+    if (step_size <= tol) {
+      converged = true;
+      ++it;
+      break;
+    }
+  }
+  ws.newton_iterations = it;
+  if (!converged) {
+    // name the coordinate that moved most in the last iteration
+    ws.status = Status{Status::kNewtonFailed, -1, -1, -1, t1};
+    return false;
+  }
+  predict(m, s, ws, a, h, s);
+  if (ali3p) {
+    // Mass-orthogonal projections at the converged positions.
+    fwd_position_base_to_tip(m, s.q.data(), ws);
+    fwd_velocity_base_to_tip(m, s.v.data(), ws);
+    closure_terms(m, ws);
+    std::copy(ws.Mz.begin(), ws.Mz.end(), ws.A.begin());
+    add_constraint_stiffness(m, h2_4 * alpha, ws.Phi_z.data(), ws.A.data());
+    const int bad = ldlt_factor(ws.A.data(), nv, ws.tmp.data());
+    if (bad >= 0) {
+      ws.status = Status{Status::kSingular, m.v_body[bad], m.v_body[bad] - 1, -1, t1};
+      return false;
+    }
+    for (int i = 0; i < nv; ++i) {
+      double r = 0.0;
+      const double* Mi = ws.Mz.data() + i * nv;
+      for (int k = 0; k < nv; ++k) r += Mi[k] * s.v[k];
+      ws.rhs[i] = r;
+    }
+    ldlt_solve(ws.A.data(), nv, ws.rhs.data());
+    std::copy(ws.rhs.begin(), ws.rhs.end(), s.v.begin());
+    fwd_velocity_base_to_tip(m, s.v.data(), ws);
+    closure_terms(m, ws);
+    for (int i = 0; i < nv; ++i) {
+      double r = 0.0;
+      const double* Mi = ws.Mz.data() + i * nv;
+      for (int k = 0; k < nv; ++k) r += Mi[k] * a[k];
+      ws.rhs[i] = r;
+    }
+    add_constraint_force(m, -h2_4 * alpha, ws.Phi_z.data(), ws.bias.data(), ws.rhs.data());
+    ldlt_solve(ws.A.data(), nv, ws.rhs.data());
+    std::copy(ws.rhs.begin(), ws.rhs.end(), s.a.begin());
+  }
+  normalize_positions(m, s.q.data());
+  std::copy(ws.xdot.begin(), ws.xdot.end(), ws.xd_prev.begin());
+  s.derivatives_valid = true;
+  return true;
+}
+
+}  // namespace hudsim::physics

@@ -1,0 +1,87 @@
+#include "physics/multibody/mb_kinematics.h"
+
+#include "physics/multibody/joint_dispatch.h"
+
+namespace hudsim::physics {
+
+void fwd_position_base_to_tip(const Model& m, const double* q, Workspace& ws) {
+  ws.body[0] = BodyKinematics{};
+  const int nj = static_cast<int>(m.joints.size());
+  for (int j = 0; j < nj; ++j) {
+    const Joint& J = m.joints[j];
+    const BodyKinematics& P = ws.body[J.parent];
+    const Mat3 R_WF = P.R_WB * J.R_PF;
+    const Vec3 p_WFo = P.p_WBcm + P.R_WB * J.p_PcmF_P;
+    const double* qj = q + J.q_start;
+    joint::dispatch(J.type, [&](auto jt) {
+      Mat3 R_FM;
+      Vec3 p_FM;
+      jt.pose(qj, R_FM, p_FM);
+      const Vec3 p_WMo = p_WFo + R_WF * p_FM;
+      BodyKinematics& C = ws.body[J.child];
+      C.R_WB.noalias() = R_WF * R_FM * J.R_CM.transpose();
+      C.p_WBcm = p_WMo - C.R_WB * J.p_CcmM_C;
+      ws.p_WFo[j] = p_WMo;
+      ws.R_WF[j] = R_WF;
+      jt.columns(qj, R_WF, p_WMo, ws.b.data() + J.v_start);
+    });
+  }
+}
+
+void fwd_velocity_base_to_tip(const Model& m, const double* v, Workspace& ws) {
+  ws.Z[0].setZero();
+  ws.D[0].setZero();
+  const int nj = static_cast<int>(m.joints.size());
+  for (int j = 0; j < nj; ++j) {
+    const Joint& J = m.joints[j];
+    const Vec6& Zi = ws.Z[J.parent];
+    Vec6 dZ = Vec6::Zero();
+    const Vec6* b = ws.b.data() + J.v_start;
+    const double* vj = v + J.v_start;
+    for (int k = 0; k < J.nv; ++k) dZ += b[k] * vj[k];
+    const Vec3 o = ws.p_WFo[j];
+    const Vec3 w_rel = dZ.tail<3>();
+    const Vec3 v_rel = dZ.head<3>() - o.cross(w_rel);  // relative translational velocity of o
+    const Vec3 w_i = Zi.tail<3>();
+    const Vec3 odot = Zi.head<3>() + w_i.cross(o) + v_rel;
+    // bdot zdot for axes fixed in the parent's frame (see joint_common.h)
+    Vec3 bias_w = w_i.cross(w_rel);
+    Vec3 bias_s = w_i.cross(v_rel) + odot.cross(w_rel) + o.cross(bias_w);
+    if (J.type == JointType::kUniversal) {  // the second axis also turns with the first
+      const Vec3 extra = (b[0].tail<3>() * vj[0]).cross(b[1].tail<3>() * vj[1]);
+      bias_w += extra;
+      bias_s += o.cross(extra);
+    }
+    ws.Z[J.child] = Zi + dZ;
+    Vec6& Dj = ws.D[J.child];
+    Dj.head<3>() = ws.D[J.parent].head<3>() + bias_s;
+    Dj.tail<3>() = ws.D[J.parent].tail<3>() + bias_w;
+    BodyKinematics& C = ws.body[J.child];
+    C.v_WO = ws.Z[J.child].head<3>();
+    C.w_WB = ws.Z[J.child].tail<3>();
+  }
+}
+
+void body_accelerations(const Model& m, const double* a, const Workspace& ws, Vec6* Zdot) {
+  Zdot[0].setZero();
+  for (const Joint& J : m.joints) {
+    Vec6 z = Zdot[J.parent] - ws.D[J.parent] + ws.D[J.child];
+    for (int k = 0; k < J.nv; ++k) z += ws.b[J.v_start + k] * a[J.v_start + k];
+    Zdot[J.child] = z;
+  }
+}
+
+void position_derivative(const Model& m, const double* q, const double* v, double* qdot) {
+  for (const Joint& J : m.joints)
+    joint::dispatch(J.type, [&](auto jt) { jt.qdot(q + J.q_start, v + J.v_start, qdot + J.q_start); });
+}
+
+void advance_positions(const Model& m, double* q, const double* dv) {
+  for (const Joint& J : m.joints) joint::dispatch(J.type, [&](auto jt) { jt.advance(q + J.q_start, dv + J.v_start); });
+}
+
+void normalize_positions(const Model& m, double* q) {
+  for (const Joint& J : m.joints) joint::dispatch(J.type, [&](auto jt) { jt.normalize(q + J.q_start); });
+}
+
+}  // namespace hudsim::physics

@@ -1,0 +1,380 @@
+#include "physics/multibody/mb_model.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+
+namespace hudsim::physics {
+
+const char* joint_type_name(JointType t) {
+  switch (t) {
+    case JointType::kRevolute: return "revolute";
+    case JointType::kPrismatic: return "prismatic";
+    case JointType::kCylindrical: return "cylindrical";
+    case JointType::kUniversal: return "universal";
+    case JointType::kSpherical: return "spherical";
+    case JointType::kPlanar: return "planar";
+    case JointType::kFixed: return "fixed";
+    case JointType::kFloating: return "floating";
+  }
+  return "?";
+}
+
+int joint_nq(JointType t) {
+  switch (t) {
+    case JointType::kRevolute: case JointType::kPrismatic: return 1;
+    case JointType::kCylindrical: case JointType::kUniversal: return 2;
+    case JointType::kSpherical: return 4;
+    case JointType::kPlanar: return 3;
+    case JointType::kFixed: return 0;
+    case JointType::kFloating: return 7;
+  }
+  return 0;
+}
+
+int joint_nv(JointType t) {
+  switch (t) {
+    case JointType::kRevolute: case JointType::kPrismatic: return 1;
+    case JointType::kCylindrical: case JointType::kUniversal: return 2;
+    case JointType::kSpherical: return 3;
+    case JointType::kPlanar: return 3;
+    case JointType::kFixed: return 0;
+    case JointType::kFloating: return 6;
+  }
+  return 0;
+}
+
+int Model::find_body(std::string_view n) const {
+  for (int i = 0; i < body_count(); ++i)
+    if (bodies[i].name == n) return i;
+  return -1;
+}
+
+int Model::find_joint(std::string_view n) const {
+  for (int i = 0; i < static_cast<int>(joints.size()); ++i)
+    if (joints[i].name == n) return i;
+  return -1;
+}
+
+double Model::total_mass() const {
+  double s = 0.0;
+  for (const Body& b : bodies) s += b.mass;
+  return s;
+}
+
+std::vector<std::string> Model::coordinate_names() const {
+  std::vector<std::string> out;
+  for (const Joint& j : joints) {
+    if (j.nq == 1) out.push_back(j.name);
+    else
+      for (int k = 0; k < j.nq; ++k) out.push_back(j.name + "." + std::to_string(k));
+  }
+  return out;
+}
+
+ModelBuilder::ModelBuilder(std::string name) {
+  m_.name = std::move(name);
+  m_.bodies.push_back(Body{"ground", 0.0, Mat3::Zero(), Vec3::Zero()});
+  com_.push_back(Vec3::Zero());
+}
+
+int ModelBuilder::add_body(std::string name, double mass, const Vec3& com_B, const Mat3& I_Bcm_B) {
+  if (name.empty()) throw std::invalid_argument("a body needs a name");
+  for (const Body& b : m_.bodies)
+    if (b.name == name) throw std::invalid_argument("body '" + name + "' is defined twice");
+  if (!(mass > 0.0) || !std::isfinite(mass))
+    throw std::invalid_argument("body '" + name + "': mass must be positive and finite");
+  if (!I_Bcm_B.allFinite() || (I_Bcm_B - I_Bcm_B.transpose()).norm() > 1e-9 * (1.0 + I_Bcm_B.norm()))
+    throw std::invalid_argument("body '" + name + "': inertia must be a finite symmetric matrix");
+  Eigen::SelfAdjointEigenSolver<Mat3> es(I_Bcm_B);
+  const Vec3 ev = es.eigenvalues();
+  if (ev.minCoeff() < -1e-12 * (1.0 + ev.maxCoeff()) ||
+      ev(0) + ev(1) < ev(2) * (1 - 1e-9) - 1e-12)
+    throw std::invalid_argument("body '" + name + "': inertia is not physically possible (principal moments " +
+                                std::to_string(ev(0)) + ", " + std::to_string(ev(1)) + ", " + std::to_string(ev(2)) +
+                                " violate the triangle inequality)");
+  m_.bodies.push_back(Body{std::move(name), mass, I_Bcm_B, com_B});
+  com_.push_back(com_B);
+  return static_cast<int>(m_.bodies.size()) - 1;
+}
+
+static void check_body(const Model& m, int b, const std::string& who) {
+  if (b < 0 || b >= m.body_count()) throw std::invalid_argument(who + ": unknown body index " + std::to_string(b));
+}
+
+int ModelBuilder::add_joint(std::string name, JointType type, int parent, const Frame& F, int child, const Frame& M,
+                            std::vector<double> q0, std::vector<double> v0, bool locked) {
+  check_body(m_, parent, "joint '" + name + "'");
+  check_body(m_, child, "joint '" + name + "'");
+  if (child == 0) throw std::invalid_argument("joint '" + name + "': the ground cannot be a child");
+  if (parent == child) throw std::invalid_argument("joint '" + name + "': parent and child are the same body");
+  for (const auto& j : joints_)
+    if (j.name == name) throw std::invalid_argument("joint '" + name + "' is defined twice");
+  joints_.push_back(PendingJoint{std::move(name), type, parent, child, F, M, std::move(q0), std::move(v0), locked, false});
+  return static_cast<int>(joints_.size()) - 1;
+}
+
+void ModelBuilder::add_cut_joint(std::string name, JointType type, int a, const Frame& F, int b, const Frame& M) {
+  check_body(m_, a, "cut joint '" + name + "'");
+  check_body(m_, b, "cut joint '" + name + "'");
+  if (a == b) throw std::invalid_argument("cut joint '" + name + "': both sides are the same body");
+  if (type == JointType::kFloating) throw std::invalid_argument("cut joint '" + name + "': a floating joint closes no loop");
+  for (const auto& j : joints_)
+    if (j.name == name) throw std::invalid_argument("joint '" + name + "' is defined twice");
+  joints_.push_back(PendingJoint{std::move(name), type, a, b, F, M, {}, {}, false, true});
+}
+
+void ModelBuilder::add_spring(std::string name, int a, const Vec3& p_A, int b, const Vec3& p_B, double k, double c,
+                              double rest) {
+  check_body(m_, a, "spring '" + name + "'");
+  check_body(m_, b, "spring '" + name + "'");
+  if (k < 0 || c < 0 || rest < 0 || !std::isfinite(k + c + rest))
+    throw std::invalid_argument("spring '" + name + "': stiffness, damping and rest length must be >= 0");
+  Spring s;
+  s.name = std::move(name);
+  s.body_a = a;
+  s.body_b = b;
+  s.stiffness = k;
+  s.damping = c;
+  s.rest_length = rest;
+  springs_.push_back(PendingSpring{s, p_A, p_B});
+}
+
+void ModelBuilder::add_joint_force(std::string name, std::string_view joint, int coordinate, double value) {
+  forces_.push_back(PendingForce{std::move(name), std::string(joint), coordinate, value});
+}
+
+void ModelBuilder::add_point_load(std::string name, int body, const Vec3& p_B, const Vec3& f_W, const Vec3& t_W) {
+  check_body(m_, body, "load '" + name + "'");
+  loads_.push_back(PointLoad{std::move(name), body, p_B, f_W, t_W});
+}
+
+void ModelBuilder::add_element(std::shared_ptr<ForceElement> e) { m_.elements.push_back(std::move(e)); }
+void ModelBuilder::set_gravity(const Vec3& g) { m_.gravity_W = g; }
+void ModelBuilder::set_integrator(Integrator i) { m_.integrator = i; }
+void ModelBuilder::set_loop(LoopMethod method, double alpha, double xi, double omega) {
+  m_.loop.method = method;
+  alpha_ = alpha;
+  m_.loop.xi = xi;
+  m_.loop.omega = omega;
+}
+void ModelBuilder::set_step(double h) {
+  if (!(h > 0.0) || !std::isfinite(h)) throw std::invalid_argument("step must be positive");
+  m_.h = h;
+}
+void ModelBuilder::set_newton(int it, double tol) {
+  m_.max_newton_iterations = it;
+  m_.newton_tolerance = tol;
+}
+
+Model ModelBuilder::build() const {
+  Model m = m_;
+  const int nb = m.body_count();
+  // Tree: each moving body has exactly one tree joint to its parent.
+  std::vector<int> joint_of(nb, -1);
+  for (int i = 0; i < static_cast<int>(joints_.size()); ++i) {
+    const PendingJoint& j = joints_[i];
+    if (j.cut) continue;
+    if (joint_of[j.child] >= 0)
+      throw std::invalid_argument("body '" + m.bodies[j.child].name + "' is the child of two tree joints ('" +
+                                  joints_[joint_of[j.child]].name + "' and '" + j.name +
+                                  "'): declare one of them a cut joint to close the loop");
+    joint_of[j.child] = i;
+  }
+  for (int b = 1; b < nb; ++b)
+    if (joint_of[b] < 0)
+      throw std::invalid_argument("body '" + m.bodies[b].name +
+                                  "' has no joint to a parent (use a floating joint for a free body)");
+  // Order parent-before-child (depth first from the ground); detects loops of tree joints.
+  std::vector<int> order;  // new index -> old index
+  order.push_back(0);
+  std::vector<std::vector<int>> children(nb);
+  for (int b = 1; b < nb; ++b) children[joints_[joint_of[b]].parent].push_back(b);
+  std::function<void(int)> visit = [&](int b) {
+    for (int c : children[b]) {
+      order.push_back(c);
+      visit(c);
+    }
+  };
+  visit(0);
+  if (static_cast<int>(order.size()) != nb) {
+    for (int b = 1; b < nb; ++b)
+      if (std::find(order.begin(), order.end(), b) == order.end())
+        throw std::invalid_argument("body '" + m.bodies[b].name +
+                                    "' is in a loop of tree joints not connected to the ground: declare a cut joint");
+  }
+  std::vector<int> new_of(nb);
+  for (int i = 0; i < nb; ++i) new_of[order[i]] = i;
+  m.bodies.clear();
+  for (int i = 0; i < nb; ++i) m.bodies.push_back(m_.bodies[order[i]]);
+  auto com = [&](int old) { return com_[old]; };
+
+  // Tree joints.
+  m.joints.clear();
+  int q = 0, v = 0;
+  for (int i = 1; i < nb; ++i) {
+    const PendingJoint& pj = joints_[joint_of[order[i]]];
+    Joint J;
+    J.name = pj.name;
+    J.type = pj.type;
+    J.parent = new_of[pj.parent];
+    J.child = i;
+    J.p_PcmF_P = pj.F.p - com(pj.parent);
+    J.R_PF = pj.F.R;
+    J.p_CcmM_C = pj.M.p - com(pj.child);
+    J.R_CM = pj.M.R;
+    J.nq = joint_nq(pj.type);
+    J.nv = joint_nv(pj.type);
+    J.q_start = q;
+    J.v_start = v;
+    J.locked_for_assembly = pj.locked;
+    for (const Mat3* R : {&pj.F.R, &pj.M.R})
+      if (((*R) * R->transpose() - Mat3::Identity()).norm() > 1e-9 || R->determinant() < 0)
+        throw std::invalid_argument("joint '" + pj.name + "': frame orientation is not a rotation");
+    // Initial coordinates.
+    std::vector<double> q0 = pj.q0, v0 = pj.v0;
+    if (q0.empty()) {
+      q0.assign(J.nq, 0.0);
+      if (J.type == JointType::kSpherical) q0[0] = 1.0;
+      if (J.type == JointType::kFloating) q0[3] = 1.0;
+    }
+    if (v0.empty()) v0.assign(J.nv, 0.0);
+    if (static_cast<int>(q0.size()) != J.nq)
+      throw std::invalid_argument("joint '" + pj.name + "' (" + joint_type_name(J.type) + ") needs " +
+                                  std::to_string(J.nq) + " initial position values, got " + std::to_string(q0.size()));
+    if (static_cast<int>(v0.size()) != J.nv)
+      throw std::invalid_argument("joint '" + pj.name + "' (" + joint_type_name(J.type) + ") needs " +
+                                  std::to_string(J.nv) + " initial velocity values, got " + std::to_string(v0.size()));
+    if (J.type == JointType::kSpherical || J.type == JointType::kFloating) {
+      double* e = q0.data() + (J.type == JointType::kFloating ? 3 : 0);
+      const double n = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3]);
+      if (!(n > 1e-9)) throw std::invalid_argument("joint '" + pj.name + "': Euler parameters must not be all zero");
+      for (int k = 0; k < 4; ++k) e[k] /= n;
+    }
+    for (double x : q0)
+      if (!std::isfinite(x)) throw std::invalid_argument("joint '" + pj.name + "': non-finite initial position");
+    for (double x : v0)
+      if (!std::isfinite(x)) throw std::invalid_argument("joint '" + pj.name + "': non-finite initial velocity");
+    m.q0.insert(m.q0.end(), q0.begin(), q0.end());
+    m.v0.insert(m.v0.end(), v0.begin(), v0.end());
+    q += J.nq;
+    v += J.nv;
+    m.joints.push_back(J);
+  }
+  m.nq = q;
+  m.nv = v;
+  m.v_body.assign(v, 0);
+  m.v_parent.assign(v, -1);
+  for (const Joint& J : m.joints) {
+    for (int k = 0; k < J.nv; ++k) m.v_body[J.v_start + k] = J.child;
+    int prev = -1;
+    for (int b = J.parent; b > 0 && prev < 0; b = m.joints[b - 1].parent)
+      if (m.joints[b - 1].nv > 0) prev = m.joints[b - 1].v_start + m.joints[b - 1].nv - 1;
+    for (int k = 0; k < J.nv; ++k) m.v_parent[J.v_start + k] = (k == 0) ? prev : J.v_start + k - 1;
+  }
+
+  // Cut joints -> closure rows.
+  m.cuts.clear();
+  m.rows.clear();
+  for (const PendingJoint& pj : joints_) {
+    if (!pj.cut) continue;
+    CutJoint c;
+    c.name = pj.name;
+    c.type = pj.type;
+    c.body_a = new_of[pj.parent];
+    c.body_b = new_of[pj.child];
+    c.row_start = static_cast<int>(m.rows.size());
+    const Vec3 pF = pj.F.p - com(pj.parent), pM = pj.M.p - com(pj.child);
+    const int ci = static_cast<int>(m.cuts.size());
+    auto point_rows = [&] {
+      for (int k = 0; k < 3; ++k) {
+        ClosureRow r;
+        r.kind = ClosureRow::kPoint;
+        r.cut = ci;
+        r.body_a = c.body_a;
+        r.body_b = c.body_b;
+        r.axis = k;
+        r.p_AcmF_A = pF;
+        r.p_BcmM_B = pM;
+        m.rows.push_back(r);
+      }
+    };
+    auto dot_row = [&](int fa, int mb) {
+      ClosureRow r;
+      r.kind = ClosureRow::kDot;
+      r.cut = ci;
+      r.body_a = c.body_a;
+      r.body_b = c.body_b;
+      r.u_A = pj.F.R.col(fa);
+      r.u_B = pj.M.R.col(mb);
+      m.rows.push_back(r);
+    };
+    auto line_row = [&](int fa) {
+      ClosureRow r;
+      r.kind = ClosureRow::kLine;
+      r.cut = ci;
+      r.body_a = c.body_a;
+      r.body_b = c.body_b;
+      r.u_A = pj.F.R.col(fa);
+      r.p_AcmF_A = pF;
+      r.p_BcmM_B = pM;
+      m.rows.push_back(r);
+    };
+    switch (pj.type) {
+      case JointType::kRevolute: point_rows(); dot_row(2, 0); dot_row(2, 1); break;
+      case JointType::kSpherical: point_rows(); break;
+      case JointType::kUniversal: point_rows(); dot_row(0, 1); break;
+      case JointType::kFixed: point_rows(); dot_row(2, 0); dot_row(2, 1); dot_row(0, 1); break;
+      case JointType::kPrismatic: line_row(0); line_row(1); dot_row(2, 0); dot_row(2, 1); dot_row(0, 1); break;
+      case JointType::kCylindrical: line_row(0); line_row(1); dot_row(2, 0); dot_row(2, 1); break;
+      case JointType::kPlanar: line_row(2); dot_row(2, 0); dot_row(2, 1); break;
+      case JointType::kFloating: break;
+    }
+    c.row_count = static_cast<int>(m.rows.size()) - c.row_start;
+    m.cuts.push_back(c);
+  }
+
+  // Force elements.
+  m.springs.clear();
+  for (const PendingSpring& ps : springs_) {
+    Spring s = ps.s;
+    s.p_AcmA_A = ps.pa - com(s.body_a);
+    s.p_BcmB_B = ps.pb - com(s.body_b);
+    s.body_a = new_of[s.body_a];
+    s.body_b = new_of[s.body_b];
+    m.springs.push_back(s);
+  }
+  m.point_loads.clear();
+  for (const PointLoad& l0 : loads_) {
+    PointLoad l = l0;
+    l.p_BcmP_B = l0.p_BcmP_B - com(l0.body);
+    l.body = new_of[l0.body];
+    m.point_loads.push_back(l);
+  }
+  m.joint_forces.clear();
+  for (const PendingForce& f : forces_) {
+    const int j = m.find_joint(f.joint);
+    if (j < 0) throw std::invalid_argument("joint force '" + f.name + "': unknown tree joint '" + f.joint + "'");
+    if (f.coordinate < 0 || f.coordinate >= m.joints[j].nv)
+      throw std::invalid_argument("joint force '" + f.name + "': joint '" + f.joint + "' has no coordinate " +
+                                  std::to_string(f.coordinate));
+    m.joint_forces.push_back(JointForce{f.name, m.joints[j].v_start + f.coordinate, f.value});
+  }
+  m.element_state_start.clear();
+  int nx = 0;
+  for (const auto& e : m.elements) {
+    m.element_state_start.push_back(nx);
+    nx += static_cast<int>(e->state_count());
+  }
+  m.nx = nx;
+  // Penalty factor: scale with the heaviest body (1e7 for ~1 kg bodies, reference/semirecursive.md).
+  double mmax = 1.0;
+  for (const Body& b : m.bodies) mmax = std::max(mmax, b.mass);
+  m.loop.alpha = alpha_ > 0.0 ? alpha_ : 1e7 * mmax;
+  if (!(m.loop.xi >= 0) || !(m.loop.omega >= 0)) throw std::invalid_argument("loop closure: xi and omega must be >= 0");
+  return m;
+}
+
+}  // namespace hudsim::physics

@@ -1,0 +1,84 @@
+#include "physics/multibody/mb_state.h"
+
+#include <fmt/format.h>
+
+namespace hudsim::physics {
+
+State make_state(const Model& m) {
+  State s;
+  s.q = m.q0;
+  s.v = m.v0;
+  s.a.assign(m.nv, 0.0);
+  s.x.assign(m.nx, 0.0);
+  for (std::size_t e = 0; e < m.elements.size(); ++e) {
+    const std::size_t n = m.elements[e]->state_count();
+    m.elements[e]->initial_state(std::span<double>(s.x.data() + m.element_state_start[e], n));
+  }
+  s.lambda.assign(m.constraint_count(), 0.0);
+  return s;
+}
+
+Workspace make_workspace(const Model& m) {
+  Workspace ws;
+  const std::size_t nb = m.bodies.size(), nj = m.joints.size();
+  const std::size_t nv = m.nv, nq = m.nq, nc = m.rows.size(), nx = m.nx;
+  ws.body.assign(nb, BodyKinematics{});
+  ws.p_WFo.assign(nj, Vec3::Zero());
+  ws.R_WF.assign(nj, Mat3::Identity());
+  ws.J_Bcm_W.assign(nb, Mat3::Zero());
+  ws.b.assign(nv, Vec6::Zero());
+  ws.Z.assign(nb, Vec6::Zero());
+  ws.D.assign(nb, Vec6::Zero());
+  ws.MA.assign(nb, Workspace::Composite{0.0, Vec3::Zero(), Mat3::Zero()});
+  ws.QA.assign(nb, Vec6::Zero());
+  ws.Mz.assign(nv * nv, 0.0);
+  ws.Qz.assign(nv, 0.0);
+  ws.Qjoint.assign(nv, 0.0);
+  ws.phi.assign(nc, 0.0);
+  ws.phidot.assign(nc, 0.0);
+  ws.bias.assign(nc, 0.0);
+  ws.Phi_z.assign(nc * nv, 0.0);
+  ws.G_a.assign(nc, Vec6::Zero());
+  ws.G_b.assign(nc, Vec6::Zero());
+  ws.A.assign(nv * nv, 0.0);
+  ws.rhs.assign(nv, 0.0);
+  ws.tmp.assign(nv, 0.0);
+  ws.tmp_c.assign(nc, 0.0);
+  ws.loads.resize(nb, nv);
+  ws.xdot.assign(nx, 0.0);
+  ws.q_stage.assign(nq, 0.0);
+  ws.v_stage.assign(nv, 0.0);
+  ws.x_stage.assign(nx, 0.0);
+  for (int k = 0; k < 4; ++k) {
+    ws.kq[k].assign(nq, 0.0);
+    ws.kv[k].assign(nv, 0.0);
+    ws.kx[k].assign(nx, 0.0);
+  }
+  ws.q_prev.assign(nq, 0.0);
+  ws.v_prev.assign(nv, 0.0);
+  ws.a_prev.assign(nv, 0.0);
+  ws.x_prev.assign(nx, 0.0);
+  ws.a_iter.assign(nv, 0.0);
+  ws.xd_prev.assign(nx, 0.0);
+  return ws;
+}
+
+std::string describe(const Model& m, const Status& s) {
+  const char* what = "ok";
+  switch (s.code) {
+    case Status::kOk: return "ok";
+    case Status::kNonFinite: what = "non-finite value (NaN or infinity)"; break;
+    case Status::kDiverged: what = "divergence (velocity beyond the model's limit)"; break;
+    case Status::kNewtonFailed: what = "Newton iterations did not converge"; break;
+    case Status::kSingular: what = "singular mass matrix"; break;
+  }
+  std::string where;
+  if (s.joint >= 0 && s.joint < static_cast<int>(m.joints.size()))
+    where += fmt::format(" at joint '{}'", m.joints[s.joint].name);
+  if (s.body >= 0 && s.body < m.body_count()) where += fmt::format(" (body '{}')", m.bodies[s.body].name);
+  if (s.element >= 0 && s.element < static_cast<int>(m.elements.size()))
+    where += fmt::format(" in element '{}'", m.elements[s.element]->name());
+  return fmt::format("t = {:.6g} s: {}{}", s.t, what, where);
+}
+
+}  // namespace hudsim::physics

@@ -1,0 +1,86 @@
+// State (everything that changes per step) and Workspace (scratch, allocated once by
+// make_workspace(); nothing in the step allocates).
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "physics/multibody/mb_model.h"
+
+namespace hudsim::physics {
+
+// Outcome of a step. On failure the state is left at the last good step.
+struct Status {
+  enum Code { kOk = 0, kNonFinite, kDiverged, kNewtonFailed, kSingular } code = kOk;
+  int body = -1;   // body involved (-1: none)
+  int joint = -1;  // tree joint involved (-1: none)
+  int element = -1;
+  double t = 0.0;
+  bool ok() const { return code == kOk; }
+};
+// A one-line message naming the body/joint/element (formatting allocates; call outside the step).
+std::string describe(const Model& m, const Status& s);
+
+struct State {
+  double t = 0.0;
+  std::vector<double> q;  // (nq) joint position coordinates
+  std::vector<double> v;  // (nv) joint velocities
+  std::vector<double> a;  // (nv) joint accelerations (last evaluated; ALI3-P keeps them consistent)
+  std::vector<double> x;  // (nx) element internal states
+  std::vector<double> lambda;  // (nconstraint) ALI3-P multipliers (times alpha-scaled)
+  long steps = 0;
+  bool derivatives_valid = false;  // a (and the element rates) belong to (q, v, x)
+};
+
+State make_state(const Model& m);
+
+// Scratch buffers sized for one model.
+struct Workspace {
+  // ---- POSITION dependent (fwd_position_base_to_tip)
+  std::vector<BodyKinematics> body;  // (nbody)
+  std::vector<Vec3> p_WFo;           // (njoint) joint origin o (F origin moved with M for translations)
+  std::vector<Mat3> R_WF;            // (njoint)
+  std::vector<Mat3> J_Bcm_W;         // (nbody) inertia about the centre of mass, world axes
+  // ---- VELOCITY dependent (fwd_velocity_base_to_tip): b columns and bias accelerations
+  std::vector<Vec6> b;               // (nv) joint vectors [o x u; u] or [u; 0]
+  std::vector<Vec6> Z;               // (nbody) [v_WO; w_WB]
+  std::vector<Vec6> D;               // (nbody) body accelerations with zddot = 0
+  // ---- composite inertias and forces (mass_matrix_tip_to_base)
+  struct Composite {
+    double m;
+    Vec3 h;     // first moment about the world origin (sum m p_WBcm)
+    Mat3 J_O;   // inertia about the world origin
+  };
+  std::vector<Composite> MA;  // (nbody)
+  std::vector<Vec6> QA;       // (nbody) accumulated residual wrenches about the world origin
+  std::vector<double> Mz;     // (nv*nv) row-major reduced mass matrix
+  std::vector<double> Qz;     // (nv)
+  std::vector<double> Qjoint; // (nv) joint forces
+  // ---- loop closure
+  std::vector<double> phi;     // (nc)
+  std::vector<double> phidot;  // (nc)
+  std::vector<double> bias;    // (nc) Phidot_z zdot
+  std::vector<double> Phi_z;   // (nc*nv) row-major
+  std::vector<Vec6> G_a, G_b;  // (nc) row wrench directions on body a / b
+  // ---- linear algebra
+  std::vector<double> A;       // (nv*nv) matrix being factorised
+  std::vector<double> rhs;     // (nv)
+  std::vector<double> tmp;     // (nv)
+  std::vector<double> tmp_c;   // (nc)
+  // ---- elements
+  Loads loads;
+  Coupling coupling;
+  ActuatorInputs inputs;
+  std::vector<double> xdot;    // (nx)
+  // ---- integrator stages (RK4: 4 stages; trapezoidal: previous step)
+  std::vector<double> q_stage, v_stage, x_stage;  // (nq), (nv), (nx)
+  std::array<std::vector<double>, 4> kq, kv, kx;  // stage derivatives
+  std::vector<double> q_prev, v_prev, a_prev, x_prev, a_iter, xd_prev;
+  // Last evaluation's failure (inside dynamics).
+  Status status;
+  int newton_iterations = 0;   // of the last implicit step
+};
+
+Workspace make_workspace(const Model& m);
+
+}  // namespace hudsim::physics

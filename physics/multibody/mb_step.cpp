@@ -1,0 +1,94 @@
+#include "physics/multibody/mb_step.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "physics/multibody/mb_forces.h"
+#include "physics/multibody/mb_integrators.h"
+#include "physics/multibody/mb_kinematics.h"
+
+namespace hudsim::physics {
+
+namespace {
+int joint_of_q(const Model& m, int i) {
+  for (int j = 0; j < static_cast<int>(m.joints.size()); ++j)
+    if (i >= m.joints[j].q_start && i < m.joints[j].q_start + m.joints[j].nq) return j;
+  return -1;
+}
+int element_of_x(const Model& m, int i) {
+  int e = -1;
+  for (int k = 0; k < static_cast<int>(m.element_state_start.size()); ++k)
+    if (i >= m.element_state_start[k]) e = k;
+  return e;
+}
+void element_hooks(const Model& m, State& s, Workspace& ws, bool begin) {
+  fwd_position_base_to_tip(m, s.q.data(), ws);
+  fwd_velocity_base_to_tip(m, s.v.data(), ws);
+  const ElementContext ctx = element_context(m, s.t, s.q.data(), s.v.data(), ws);
+  for (std::size_t e = 0; e < m.elements.size(); ++e) {
+    const std::size_t n = m.elements[e]->state_count();
+    const std::span<double> x(s.x.data() + m.element_state_start[e], n);
+    if (begin) m.elements[e]->begin_step(ctx, m.h, x);
+    else m.elements[e]->end_step(ctx, m.h, x);
+  }
+}
+}  // namespace
+
+Status check_state(const Model& m, const State& s) {
+  for (int i = 0; i < m.nq; ++i)
+    if (!std::isfinite(s.q[i])) {
+      const int j = joint_of_q(m, i);
+      return Status{Status::kNonFinite, j >= 0 ? j + 1 : -1, j, -1, s.t};
+    }
+  for (int i = 0; i < m.nv; ++i) {
+    if (!std::isfinite(s.v[i])) return Status{Status::kNonFinite, m.v_body[i], m.v_body[i] - 1, -1, s.t};
+    if (std::abs(s.v[i]) > m.divergence_speed) return Status{Status::kDiverged, m.v_body[i], m.v_body[i] - 1, -1, s.t};
+  }
+  for (int i = 0; i < m.nx; ++i)
+    if (!std::isfinite(s.x[i])) return Status{Status::kNonFinite, -1, -1, element_of_x(m, i), s.t};
+  return Status{};
+}
+
+Status step(const Model& m, State& s, Workspace& ws) {
+  // keep the last good state (the integrators overwrite s)
+  std::copy(s.q.begin(), s.q.end(), ws.q_prev.begin());
+  std::copy(s.v.begin(), s.v.end(), ws.v_prev.begin());
+  std::copy(s.x.begin(), s.x.end(), ws.x_prev.begin());
+  std::copy(s.a.begin(), s.a.end(), ws.a_prev.begin());
+  if (!m.elements.empty()) {
+    element_hooks(m, s, ws, true);
+    s.derivatives_valid = false;
+  }
+  ws.status = Status{};
+  const bool ok = m.integrator == Integrator::kRk4 ? integrate_rk4(m, s, ws, m.h) : integrate_trapezoidal(m, s, ws, m.h);
+  Status st = ok ? check_state(m, s) : ws.status;
+  const double t0 = s.t;
+  if (st.ok()) {
+    s.t += m.h;
+    if (!m.elements.empty()) element_hooks(m, s, ws, false);
+    st = check_state(m, s);
+    if (st.ok()) {
+      ++s.steps;
+      return st;
+    }
+  }
+  s.t = t0;
+  st.t = t0 + m.h;
+  // restore the last good state
+  std::copy(ws.q_prev.begin(), ws.q_prev.end(), s.q.begin());
+  std::copy(ws.v_prev.begin(), ws.v_prev.end(), s.v.begin());
+  std::copy(ws.x_prev.begin(), ws.x_prev.end(), s.x.begin());
+  std::copy(ws.a_prev.begin(), ws.a_prev.end(), s.a.begin());
+  s.derivatives_valid = false;
+  return st;
+}
+
+Status simulate_until(const Model& m, State& s, Workspace& ws, double t_end) {
+  while (s.t < t_end - 0.5 * m.h) {
+    const Status st = step(m, s, ws);
+    if (!st.ok()) return st;
+  }
+  return Status{};
+}
+
+}  // namespace hudsim::physics
