@@ -22,6 +22,13 @@ inline Vec6 rotation_column(const Vec3& u_W, const Vec3& p_WO) {
   b << p_WO.cross(u_W), u_W;
   return b;
 }
+// R_WM = R_WF Rz(theta), by combining F's first two columns (12 multiplications instead of 27).
+inline void rotate_about_z(double theta, const Mat3& R_WF, Mat3& R_WM) {
+  const double c = std::cos(theta), s = std::sin(theta);
+  R_WM.col(0) = c * R_WF.col(0) + s * R_WF.col(1);
+  R_WM.col(1) = c * R_WF.col(1) - s * R_WF.col(0);
+  R_WM.col(2) = R_WF.col(2);
+}
 inline Mat3 rot_x(double a) {
   const double c = std::cos(a), s = std::sin(a);
   Mat3 R;

@@ -11,6 +11,10 @@ struct Cylindrical {
     R_FM = rot_z(q[1]);
     p_FM = Vec3(0, 0, q[0]);
   }
+  static void pose_W(const double* q, const Mat3& R_WF, Mat3& R_WM, Vec3& p_FMo_W) {
+    rotate_about_z(q[1], R_WF, R_WM);
+    p_FMo_W = q[0] * R_WF.col(2);
+  }
   static void columns(const double* q, const Mat3& R_WF, const Vec3& p_WMo, Vec6* b) {
     b[0] = translation_column(R_WF.col(2));
     b[1] = rotation_column(R_WF.col(2), p_WMo);

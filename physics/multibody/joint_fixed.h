@@ -11,6 +11,10 @@ struct Fixed {
     R_FM.setIdentity();
     p_FM.setZero();
   }
+  static void pose_W(const double*, const Mat3& R_WF, Mat3& R_WM, Vec3& p_FMo_W) {
+    R_WM = R_WF;
+    p_FMo_W.setZero();
+  }
   static void columns(const double*, const Mat3&, const Vec3&, Vec6*) {}
   static void qdot(const double*, const double*, double*) {}
   static void advance(double*, const double*) {}

@@ -12,6 +12,13 @@ struct Floating {
     R_FM = euler_parameters_to_matrix(q + 3);
     p_FM = Vec3(q[0], q[1], q[2]);
   }
+  static void pose_W(const double* q, const Mat3& R_WF, Mat3& R_WM, Vec3& p_FMo_W) {
+    Mat3 R_FM;
+    Vec3 p_FM;
+    pose(q, R_FM, p_FM);
+    R_WM.noalias() = R_WF * R_FM;
+    p_FMo_W.noalias() = R_WF * p_FM;
+  }
   static void columns(const double* q, const Mat3& R_WF, const Vec3& p_WMo, Vec6* b) {
     for (int k = 0; k < 3; ++k) b[k] = translation_column(R_WF.col(k));
     for (int k = 0; k < 3; ++k) b[3 + k] = rotation_column(R_WF.col(k), p_WMo);

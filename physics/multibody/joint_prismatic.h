@@ -11,6 +11,10 @@ struct Prismatic {
     R_FM.setIdentity();
     p_FM = Vec3(0, 0, q[0]);
   }
+  static void pose_W(const double* q, const Mat3& R_WF, Mat3& R_WM, Vec3& p_FMo_W) {
+    R_WM = R_WF;
+    p_FMo_W = q[0] * R_WF.col(2);
+  }
   static void columns(const double* q, const Mat3& R_WF, const Vec3& p_WMo, Vec6* b) {
     b[0] = translation_column(R_WF.col(2));
   }

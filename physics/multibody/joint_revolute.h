@@ -11,6 +11,11 @@ struct Revolute {
     R_FM = rot_z(q[0]);
     p_FM.setZero();
   }
+  // R_WM = R_WF R_FM and p_FMo expressed in W.
+  static void pose_W(const double* q, const Mat3& R_WF, Mat3& R_WM, Vec3& p_FMo_W) {
+    rotate_about_z(q[0], R_WF, R_WM);
+    p_FMo_W.setZero();
+  }
   static void columns(const double* q, const Mat3& R_WF, const Vec3& p_WMo, Vec6* b) {
     b[0] = rotation_column(R_WF.col(2), p_WMo);
   }

@@ -13,6 +13,13 @@ struct Universal {
     R_FM = rot_x(q[0]) * rot_y(q[1]);
     p_FM.setZero();
   }
+  static void pose_W(const double* q, const Mat3& R_WF, Mat3& R_WM, Vec3& p_FMo_W) {
+    Mat3 R_FM;
+    Vec3 p_FM;
+    pose(q, R_FM, p_FM);
+    R_WM.noalias() = R_WF * R_FM;
+    p_FMo_W.noalias() = R_WF * p_FM;
+  }
   static void columns(const double* q, const Mat3& R_WF, const Vec3& p_WMo, Vec6* b) {
     const Vec3 u1 = R_WF.col(0);
     const Vec3 u2 = R_WF * rot_x(q[0]).col(1);

@@ -10,19 +10,24 @@ void fwd_position_base_to_tip(const Model& m, const double* q, Workspace& ws) {
   for (int j = 0; j < nj; ++j) {
     const Joint& J = m.joints[j];
     const BodyKinematics& P = ws.body[J.parent];
-    const Mat3 R_WF = P.R_WB * J.R_PF;
+    Mat3& R_WF = ws.R_WF[j];
+    if (J.R_PF_identity) R_WF = P.R_WB;
+    else R_WF.noalias() = P.R_WB * J.R_PF;
     const Vec3 p_WFo = P.p_WBcm + P.R_WB * J.p_PcmF_P;
     const double* qj = q + J.q_start;
+    BodyKinematics& C = ws.body[J.child];
     joint::dispatch(J.type, [&](auto jt) {
-      Mat3 R_FM;
-      Vec3 p_FM;
-      jt.pose(qj, R_FM, p_FM);
-      const Vec3 p_WMo = p_WFo + R_WF * p_FM;
-      BodyKinematics& C = ws.body[J.child];
-      C.R_WB.noalias() = R_WF * R_FM * J.R_CM.transpose();
+      Vec3 p_FMo_W;
+      if (J.R_CM_identity) {
+        jt.pose_W(qj, R_WF, C.R_WB, p_FMo_W);
+      } else {
+        Mat3 R_WM;
+        jt.pose_W(qj, R_WF, R_WM, p_FMo_W);
+        C.R_WB.noalias() = R_WM * J.R_MC;
+      }
+      const Vec3 p_WMo = p_WFo + p_FMo_W;
       C.p_WBcm = p_WMo - C.R_WB * J.p_CcmM_C;
       ws.p_WFo[j] = p_WMo;
-      ws.R_WF[j] = R_WF;
       jt.columns(qj, R_WF, p_WMo, ws.b.data() + J.v_start);
     });
   }
@@ -35,22 +40,33 @@ void fwd_velocity_base_to_tip(const Model& m, const double* v, Workspace& ws) {
   for (int j = 0; j < nj; ++j) {
     const Joint& J = m.joints[j];
     const Vec6& Zi = ws.Z[J.parent];
-    Vec6 dZ = Vec6::Zero();
     const Vec6* b = ws.b.data() + J.v_start;
     const double* vj = v + J.v_start;
-    for (int k = 0; k < J.nv; ++k) dZ += b[k] * vj[k];
     const Vec3 o = ws.p_WFo[j];
-    const Vec3 w_rel = dZ.tail<3>();
-    const Vec3 v_rel = dZ.head<3>() - o.cross(w_rel);  // relative translational velocity of o
     const Vec3 w_i = Zi.tail<3>();
-    const Vec3 odot = Zi.head<3>() + w_i.cross(o) + v_rel;
-    // bdot zdot for axes fixed in the parent's frame (see joint_common.h)
-    Vec3 bias_w = w_i.cross(w_rel);
-    Vec3 bias_s = w_i.cross(v_rel) + odot.cross(w_rel) + o.cross(bias_w);
-    if (J.type == JointType::kUniversal) {  // the second axis also turns with the first
-      const Vec3 extra = (b[0].tail<3>() * vj[0]).cross(b[1].tail<3>() * vj[1]);
-      bias_w += extra;
-      bias_s += o.cross(extra);
+    Vec6 dZ;
+    Vec3 bias_w, bias_s;
+    if (J.type == JointType::kRevolute) {
+      // b = [o x u; u]: w_rel = u thetadot, bias = [odot x w_rel + o x (w_i x w_rel); w_i x w_rel]
+      dZ = b[0] * vj[0];
+      const Vec3 w_rel = dZ.tail<3>();
+      const Vec3 odot = Zi.head<3>() + w_i.cross(o);
+      bias_w = w_i.cross(w_rel);
+      bias_s = odot.cross(w_rel) + o.cross(bias_w);
+    } else {
+      dZ.setZero();
+      for (int k = 0; k < J.nv; ++k) dZ += b[k] * vj[k];
+      const Vec3 w_rel = dZ.tail<3>();
+      const Vec3 v_rel = dZ.head<3>() - o.cross(w_rel);  // relative translational velocity of o
+      const Vec3 odot = Zi.head<3>() + w_i.cross(o) + v_rel;
+      // bdot zdot for axes fixed in the parent's frame (see joint_common.h)
+      bias_w = w_i.cross(w_rel);
+      bias_s = w_i.cross(v_rel) + odot.cross(w_rel) + o.cross(bias_w);
+      if (J.type == JointType::kUniversal) {  // the second axis also turns with the first
+        const Vec3 extra = (b[0].tail<3>() * vj[0]).cross(b[1].tail<3>() * vj[1]);
+        bias_w += extra;
+        bias_s += o.cross(extra);
+      }
     }
     ws.Z[J.child] = Zi + dZ;
     Vec6& Dj = ws.D[J.child];

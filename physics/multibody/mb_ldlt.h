@@ -1,41 +1,42 @@
-// In-place LDL^T of a small dense symmetric positive definite matrix (row-major, lower triangle
-// used; L unit lower triangular stored below the diagonal, D on the diagonal). No allocation.
+// In-place LDL^T of a small dense symmetric positive definite matrix (row-major). Only the upper
+// triangle is read; on return it holds L^T (unit diagonal implied) above the diagonal and D on the
+// diagonal. Right-looking: every update is a contiguous row operation (no reduction chains), so the
+// compiler vectorises it. No allocation.
 #pragma once
 
 namespace hudsim::physics {
 
 // Returns -1 on success, else the index of the first non-positive (or non-finite) pivot.
-// w: scratch of n doubles.
-inline int ldlt_factor(double* A, int n, double* w) {
-  for (int i = 0; i < n; ++i) {
-    double* Ai = A + i * n;
-    for (int j = 0; j < i; ++j) {
-      const double* Aj = A + j * n;
-      double s = Ai[j];
-      for (int k = 0; k < j; ++k) s -= w[k] * Aj[k];
-      w[j] = s;            // L(i,j) D(j)
-      Ai[j] = s / Aj[j];   // L(i,j)
+inline int ldlt_factor(double* A, int n, double* /*scratch, unused*/ = nullptr) {
+  for (int j = 0; j < n; ++j) {
+    double* Aj = A + j * n;
+    const double d = Aj[j];
+    if (!(d > 0.0) || !(d < 1e300)) return j;
+    const double inv = 1.0 / d;
+    for (int i = j + 1; i < n; ++i) {
+      const double f = Aj[i] * inv;
+      if (f == 0.0) continue;  // tree sparsity: no coupling between branches
+      double* __restrict Ai = A + i * n;
+      const double* __restrict Ajr = Aj;
+      for (int k = i; k < n; ++k) Ai[k] -= f * Ajr[k];
     }
-    double d = Ai[i];
-    for (int k = 0; k < i; ++k) d -= w[k] * Ai[k];
-    if (!(d > 0.0)) return i;
-    Ai[i] = d;
+    for (int i = j + 1; i < n; ++i) Aj[i] *= inv;
   }
   return -1;
 }
 
 // Solves (L D L^T) x = b in place (x holds b on entry).
 inline void ldlt_solve(const double* A, int n, double* x) {
-  for (int i = 0; i < n; ++i) {
-    const double* Ai = A + i * n;
-    double s = x[i];
-    for (int k = 0; k < i; ++k) s -= Ai[k] * x[k];
-    x[i] = s;
+  for (int k = 0; k < n; ++k) {
+    const double xk = x[k];
+    const double* Ak = A + k * n;
+    for (int i = k + 1; i < n; ++i) x[i] -= Ak[i] * xk;
   }
   for (int i = 0; i < n; ++i) x[i] /= A[i * n + i];
   for (int i = n - 1; i >= 0; --i) {
+    const double* Ai = A + i * n;
     double s = x[i];
-    for (int k = i + 1; k < n; ++k) s -= A[k * n + i] * x[k];
+    for (int k = i + 1; k < n; ++k) s -= Ai[k] * x[k];
     x[i] = s;
   }
 }

@@ -17,9 +17,40 @@ inline Vec6 wrench_dir(const Vec3& s, const Vec3& w) {
 }
 }  // namespace
 
+// Adds s * G . b_c to row r of Phi_z for every column c on the path from body to the root.
+inline void add_path(const Model& m, const Workspace& ws, int body, const Vec6& G, double* row) {
+  for (int b = body; b > 0; b = m.joints[b - 1].parent) {
+    const Joint& J = m.joints[b - 1];
+    for (int c = J.v_start; c < J.v_start + J.nv; ++c) row[c] += G.dot(ws.b[c]);
+  }
+}
+// Point rows r..r+2: column c gets +-(b_s + b_w x p), the velocity of point p for a unit rate of c.
+inline void add_point_path(const Model& m, const Workspace& ws, int body, const Vec3& p, double sign, double* r0,
+                           double* r1, double* r2) {
+  for (int b = body; b > 0; b = m.joints[b - 1].parent) {
+    const Joint& J = m.joints[b - 1];
+    for (int c = J.v_start; c < J.v_start + J.nv; ++c) {
+      const Vec6& bc = ws.b[c];
+      const Vec3 v = bc.head<3>() + bc.tail<3>().cross(p);
+      r0[c] += sign * v.x();
+      r1[c] += sign * v.y();
+      r2[c] += sign * v.z();
+    }
+  }
+}
+// Dot rows: column c gets +-(c_vec . b_w).
+inline void add_rotation_path(const Model& m, const Workspace& ws, int body, const Vec3& cv, double* row) {
+  for (int b = body; b > 0; b = m.joints[b - 1].parent) {
+    const Joint& J = m.joints[b - 1];
+    for (int c = J.v_start; c < J.v_start + J.nv; ++c) row[c] += cv.dot(ws.b[c].tail<3>());
+  }
+}
+
 void closure_terms(const Model& m, Workspace& ws) {
   const int nc = m.constraint_count();
   const int nv = m.nv;
+  double* Pz = ws.Phi_z.data();
+  for (int i = 0; i < nc * nv; ++i) Pz[i] = 0.0;
   for (int r = 0; r < nc; ++r) {
     const ClosureRow& row = m.rows[r];
     const BodyKinematics& A = ws.body[row.body_a];
@@ -33,13 +64,13 @@ void closure_terms(const Model& m, Workspace& ws) {
         const Vec3 dv = A.point_velocity(pF) - B.point_velocity(pM);
         const Vec3 da = accel_bias(ws, row.body_a, pF) - accel_bias(ws, row.body_b, pM);
         for (int k = 0; k < 3; ++k) {
-          const Vec3 e = Vec3::Unit(k);
           ws.phi[r + k] = dp[k];
           ws.phidot[r + k] = dv[k];
           ws.bias[r + k] = da[k];
-          ws.G_a[r + k] = wrench_dir(e, pF.cross(e));
-          ws.G_b[r + k] = -wrench_dir(e, pM.cross(e));
         }
+        double* r0 = Pz + r * nv;
+        add_point_path(m, ws, row.body_a, pF, 1.0, r0, r0 + nv, r0 + 2 * nv);
+        add_point_path(m, ws, row.body_b, pM, -1.0, r0, r0 + nv, r0 + 2 * nv);
         r += 2;
         break;
       }
@@ -53,8 +84,8 @@ void closure_terms(const Model& m, Workspace& ws) {
         ws.phi[r] = ua.dot(ub);
         ws.phidot[r] = c.dot(wa - wb);
         ws.bias[r] = ua_dd.dot(ub) + 2.0 * ua_d.dot(ub_d) + ua.dot(ub_dd);
-        ws.G_a[r] = wrench_dir(Vec3::Zero(), c);
-        ws.G_b[r] = wrench_dir(Vec3::Zero(), -c);
+        add_rotation_path(m, ws, row.body_a, c, Pz + r * nv);
+        add_rotation_path(m, ws, row.body_b, -c, Pz + r * nv);
         break;
       }
       case ClosureRow::kLine: {
@@ -69,25 +100,10 @@ void closure_terms(const Model& m, Workspace& ws) {
         ws.phi[r] = n.dot(d);
         ws.phidot[r] = n_d.dot(d) + n.dot(d_d);
         ws.bias[r] = n_dd.dot(d) + 2.0 * n_d.dot(d_d) + n.dot(d_dd);
-        ws.G_a[r] = wrench_dir(-n, n.cross(d) - pF.cross(n));
-        ws.G_b[r] = wrench_dir(n, pM.cross(n));
+        add_path(m, ws, row.body_a, wrench_dir(-n, n.cross(d) - pF.cross(n)), Pz + r * nv);
+        add_path(m, ws, row.body_b, wrench_dir(n, pM.cross(n)), Pz + r * nv);
         break;
       }
-    }
-  }
-  // Jacobian rows: G . b_c for every column on the path of body a (and body b) to the root.
-  double* Pz = ws.Phi_z.data();
-  for (int r = 0; r < nc; ++r) {
-    double* row = Pz + r * nv;
-    for (int c = 0; c < nv; ++c) row[c] = 0.0;
-    const ClosureRow& cr = m.rows[r];
-    for (int b = cr.body_a; b > 0; b = m.joints[b - 1].parent) {
-      const Joint& J = m.joints[b - 1];
-      for (int c = J.v_start; c < J.v_start + J.nv; ++c) row[c] += ws.G_a[r].dot(ws.b[c]);
-    }
-    for (int b = cr.body_b; b > 0; b = m.joints[b - 1].parent) {
-      const Joint& J = m.joints[b - 1];
-      for (int c = J.v_start; c < J.v_start + J.nv; ++c) row[c] += ws.G_b[r].dot(ws.b[c]);
     }
   }
 }

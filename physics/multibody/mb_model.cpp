@@ -209,6 +209,10 @@ Model ModelBuilder::build() const {
   for (int i = 0; i < nb; ++i) new_of[order[i]] = i;
   m.bodies.clear();
   for (int i = 0; i < nb; ++i) m.bodies.push_back(m_.bodies[order[i]]);
+  for (Body& bd : m.bodies) {
+    const Mat3& I = bd.I_Bcm_B;
+    bd.inertia_diagonal = I(0, 1) == 0 && I(0, 2) == 0 && I(1, 2) == 0 && I(1, 0) == 0 && I(2, 0) == 0 && I(2, 1) == 0;
+  }
   auto com = [&](int old) { return com_[old]; };
 
   // Tree joints.
@@ -225,6 +229,9 @@ Model ModelBuilder::build() const {
     J.R_PF = pj.F.R;
     J.p_CcmM_C = pj.M.p - com(pj.child);
     J.R_CM = pj.M.R;
+    J.R_MC = pj.M.R.transpose();
+    J.R_PF_identity = pj.F.R == Mat3::Identity();
+    J.R_CM_identity = pj.M.R == Mat3::Identity();
     J.nq = joint_nq(pj.type);
     J.nv = joint_nv(pj.type);
     J.q_start = q;

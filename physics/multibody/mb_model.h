@@ -35,6 +35,7 @@ struct Body {
   double mass = 0.0;
   Mat3 I_Bcm_B = Mat3::Zero();  // inertia about the centre of mass, body axes
   Vec3 p_BoBcm_B = Vec3::Zero(); // author's body origin -> centre of mass (for reporting poses)
+  bool inertia_diagonal = false;  // I_Bcm_B diagonal: J_W = sum_k I_kk r_k r_k^T
 };
 
 // A tree joint: frame F fixed on the parent P, frame M fixed on the child C; coordinates give X_FM.
@@ -47,6 +48,8 @@ struct Joint {
   Mat3 R_PF = Mat3::Identity();
   Vec3 p_CcmM_C = Vec3::Zero();
   Mat3 R_CM = Mat3::Identity();
+  Mat3 R_MC = Mat3::Identity();        // R_CM^T
+  bool R_PF_identity = true, R_CM_identity = true;  // skip multiplications by identities
   int q_start = 0, nq = 0;  // position coordinates in State::q
   int v_start = 0, nv = 0;  // velocity coordinates in State::v
   bool locked_for_assembly = false;
