@@ -377,9 +377,13 @@ Model ModelBuilder::build() const {
   }
   m.nx = nx;
   // Penalty factor: scale with the heaviest body (1e7 for ~1 kg bodies, reference/semirecursive.md).
+  // ALI3-P: alpha h^2/4 = 1e4 kg, so that the projections (Mz + h^2/4 alpha Phi_z^T Phi_z) remove
+  // the constraint violations to ~1e-4 per pass and the multiplier iteration contracts fast.
   double mmax = 1.0;
   for (const Body& b : m.bodies) mmax = std::max(mmax, b.mass);
-  m.loop.alpha = alpha_ > 0.0 ? alpha_ : 1e7 * mmax;
+  if (alpha_ > 0.0) m.loop.alpha = alpha_;
+  else if (m.loop.method == LoopMethod::kAli3p) m.loop.alpha = 4e4 * mmax / (m.h * m.h);
+  else m.loop.alpha = 1e7 * mmax;
   if (!(m.loop.xi >= 0) || !(m.loop.omega >= 0)) throw std::invalid_argument("loop closure: xi and omega must be >= 0");
   return m;
 }

@@ -51,16 +51,38 @@ Status check_state(const Model& m, const State& s) {
 
 Status step(const Model& m, State& s, Workspace& ws) {
   // keep the last good state (the integrators overwrite s)
-  std::copy(s.q.begin(), s.q.end(), ws.q_prev.begin());
-  std::copy(s.v.begin(), s.v.end(), ws.v_prev.begin());
-  std::copy(s.x.begin(), s.x.end(), ws.x_prev.begin());
-  std::copy(s.a.begin(), s.a.end(), ws.a_prev.begin());
+  std::copy(s.q.begin(), s.q.end(), ws.q_save.begin());
+  std::copy(s.v.begin(), s.v.end(), ws.v_save.begin());
+  std::copy(s.x.begin(), s.x.end(), ws.x_save.begin());
+  std::copy(s.a.begin(), s.a.end(), ws.a_save.begin());
   if (!m.elements.empty()) {
     element_hooks(m, s, ws, true);
     s.derivatives_valid = false;
   }
   ws.status = Status{};
-  const bool ok = m.integrator == Integrator::kRk4 ? integrate_rk4(m, s, ws, m.h) : integrate_trapezoidal(m, s, ws, m.h);
+  bool ok;
+  if (m.integrator == Integrator::kRk4) {
+    ok = integrate_rk4(m, s, ws, m.h);
+  } else {
+    ok = integrate_trapezoidal(m, s, ws, m.h);
+    // Newton failed (e.g. at a singular position of a loop): retry with 2, 4, then 8 sub-steps.
+    for (int n = 2; !ok && ws.status.code == Status::kNewtonFailed && n <= 8; n *= 2) {
+      std::copy(ws.q_save.begin(), ws.q_save.end(), s.q.begin());
+      std::copy(ws.v_save.begin(), ws.v_save.end(), s.v.begin());
+      std::copy(ws.x_save.begin(), ws.x_save.end(), s.x.begin());
+      std::copy(ws.a_save.begin(), ws.a_save.end(), s.a.begin());
+      s.derivatives_valid = false;
+      ws.status = Status{};
+      ok = true;
+      const double t0 = s.t;
+      for (int k = 0; k < n && ok; ++k) {
+        ok = integrate_trapezoidal(m, s, ws, m.h / n);
+        s.t += m.h / n;
+      }
+      s.t = t0;
+      if (ok) break;
+    }
+  }
   Status st = ok ? check_state(m, s) : ws.status;
   const double t0 = s.t;
   if (st.ok()) {
@@ -75,10 +97,10 @@ Status step(const Model& m, State& s, Workspace& ws) {
   s.t = t0;
   st.t = t0 + m.h;
   // restore the last good state
-  std::copy(ws.q_prev.begin(), ws.q_prev.end(), s.q.begin());
-  std::copy(ws.v_prev.begin(), ws.v_prev.end(), s.v.begin());
-  std::copy(ws.x_prev.begin(), ws.x_prev.end(), s.x.begin());
-  std::copy(ws.a_prev.begin(), ws.a_prev.end(), s.a.begin());
+  std::copy(ws.q_save.begin(), ws.q_save.end(), s.q.begin());
+  std::copy(ws.v_save.begin(), ws.v_save.end(), s.v.begin());
+  std::copy(ws.x_save.begin(), ws.x_save.end(), s.x.begin());
+  std::copy(ws.a_save.begin(), ws.a_save.end(), s.a.begin());
   s.derivatives_valid = false;
   return st;
 }
