@@ -3,6 +3,7 @@
 #pragma once
 
 #include "physics/physics_element.h"
+#include "physics/hydraulics/hydraulic_circuit.h"
 #include "physics/multibody/mb_assembly.h"
 #include "physics/multibody/mb_build.h"
 #include "physics/multibody/mb_dynamics.h"
