@@ -691,7 +691,7 @@ class Parser {
     if (at(Tok::Percent)) return true;
     if (!at(Tok::Ident) || is_keyword(cur().text)) return false;
     Tok next = peek().kind;
-    if (!peek().newline_before && (next == Tok::Equals || next == Tok::LBrace)) return false;  // a new entry
+    if (!peek().newline_before && next == Tok::Equals) return false;  // `key = ...`: a new entry
     return true;
   }
   void parse_unit_suffix(Expr& x) {

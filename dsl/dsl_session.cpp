@@ -229,6 +229,25 @@ bool Session::lower_kind(int index, Kind kind, void* desc) {
   return diags.error_count() == before;
 }
 
+ConditionScope Session::condition_scope() const {
+  ConditionScope scope;
+  if (!sensors) return scope;
+  const SensorCatalogue* catalogue = sensors;
+  scope.signal = [catalogue](std::string_view name) {
+    SignalInfo info;
+    if (const SensorDesc* d = catalogue->find(std::string(name))) {
+      info.known = true;
+      info.dim = d->dim;
+      info.lo = d->lo;
+      info.hi = d->hi;
+      info.unit = d->unit;
+    }
+    return info;
+  };
+  for (const auto& d : catalogue->sensors) scope.signal_names.push_back(d.name);
+  return scope;
+}
+
 // ---------------------------------------------------------------- per kind
 bool load_machine(Session& session, const std::string& path, MachineDesc& out) {
   int index = session.load(path);
@@ -242,11 +261,14 @@ bool load_hud(Session& session, const std::string& path, HudLayout& out) {
   int index = session.load(path);
   if (index < 0) return false;
   bool ok = true;
+  MachineDesc machine;
   if (int m = session.import_of(index, Kind::Machine); m >= 0) {
-    MachineDesc machine;
     ok = session.lower(m, machine) && ok;
+    session.sensors = &machine.sensors;
   }
-  return session.lower(index, out) && ok;
+  ok = session.lower(index, out) && ok;
+  session.sensors = nullptr;
+  return ok;
 }
 
 namespace {
@@ -257,9 +279,13 @@ bool lower_tree(Session& session, int index, ContentTree& out) {
   out.machine_file = session.import_of(index, Kind::Machine);
   out.world_file = session.import_of(index, Kind::World);
   out.hud_file = session.import_of(index, Kind::Hud);
-  if (out.machine_file >= 0) ok = session.lower(out.machine_file, out.machine) && ok;
+  if (out.machine_file >= 0) {
+    ok = session.lower(out.machine_file, out.machine) && ok;
+    session.sensors = &out.machine.sensors;
+  }
   if (out.world_file >= 0) ok = session.lower(out.world_file, out.world) && ok;
   if (out.hud_file >= 0) ok = session.lower(out.hud_file, out.hud) && ok;
+  session.hud = out.hud_file >= 0 ? &out.hud : nullptr;
   const LoadedFile& f = session.loaded(index);
   for (auto [kind, slot] : {std::pair{Kind::Machine, out.machine_file}, std::pair{Kind::Hud, out.hud_file}})
     if (slot < 0 && f.ast.header_ok) {
@@ -290,6 +316,7 @@ int load_any(Session& session, const std::string& path, ContentTree& out) {
     if (int m = session.import_of(index, Kind::Machine); m >= 0) {
       out.machine_file = m;
       session.lower(m, out.machine);
+      session.sensors = &out.machine.sensors;
     }
     session.lower(index, out.hud);
   }

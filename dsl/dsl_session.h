@@ -33,6 +33,12 @@ class Session {
 
   SourceManager sources;
   Diagnostics diags;
+  // Context for the kinds that refer to others, set by the load_* functions before lowering:
+  // the sensor catalogue of the machine in use and the HUD layout of the scenario.
+  const SensorCatalogue* sensors = nullptr;
+  const HudLayout* hud = nullptr;
+  // A ConditionScope over `sensors` (every signal name accepted when there is no catalogue).
+  ConditionScope condition_scope() const;
 
   // Serves `path` from memory instead of the file system (tests, fuzzing). With
   // set_filesystem(false), only such files exist.

@@ -1,0 +1,564 @@
+#include "dsl/dsl_condition.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "dsl/dsl_diag.h"
+#include "dsl/dsl_syntax.h"
+
+namespace hudsim::dsl {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct NumInfo {
+  Dim dim;
+  bool dimensional = false;  // has a unit or is a signal (a bare number is not)
+  std::string what;          // for messages: "'engine.speed' (angular velocity, rpm)"
+};
+
+std::string dim_text(const Dim& d) { return d.dimensionless() ? "dimensionless" : d.name(); }
+
+class Compiler {
+ public:
+  Compiler(const ConditionScope& scope, Diagnostics& diags, ConditionProgram& out)
+      : scope_(scope), diags_(diags), out_(out) {}
+
+  bool run(const Expr& x) {
+    int root = boolean(x);
+    return ok_ && root >= 0;
+  }
+
+ private:
+  int emit(CondNode n) {
+    out_.nodes.push_back(n);
+    return static_cast<int>(out_.nodes.size()) - 1;
+  }
+  int fail() {
+    ok_ = false;
+    return -1;
+  }
+
+  int signal_slot(const std::string& name) {
+    for (size_t i = 0; i < out_.signals.size(); ++i)
+      if (out_.signals[i] == name) return static_cast<int>(i);
+    out_.signals.push_back(name);
+    return static_cast<int>(out_.signals.size()) - 1;
+  }
+
+  const Expr* named(std::string_view name) const {
+    for (const auto& [n, x] : scope_.named)
+      if (n == name) return x;
+    return nullptr;
+  }
+
+  int numeric(const Expr& x, NumInfo& info) {
+    switch (x.kind) {
+      case ExprKind::Number: {
+        CondNode n;
+        n.op = CondOp::Const;
+        n.k = x.number;
+        info.dim = x.dim;
+        info.dimensional = x.has_unit;
+        info.what = x.has_unit ? fmt::format("{} {}", x.written, x.text) : fmt::format("{}", x.written);
+        return emit(n);
+      }
+      case ExprKind::Name: {
+        if (named(x.text)) {
+          diags_.error("E031", x.range, fmt::format("'{}' is a condition, not a value", x.text));
+          return fail();
+        }
+        SignalInfo s;
+        if (scope_.signal) {
+          s = scope_.signal(x.text);
+          if (!s.known) {
+            Diagnostic& d = diags_.error("E023", x.range, fmt::format("unknown signal '{}'", x.text));
+            auto near = nearest(x.text, scope_.signal_names);
+            if (!near.empty()) d.help(fmt::format("did you mean '{}'?", near));
+            d.note("signals come from the machine's sensor catalogue (`sensors { sensor ... }`)");
+            return fail();
+          }
+        }
+        CondNode n;
+        n.op = CondOp::Signal;
+        n.slot = signal_slot(x.text);
+        info.dim = s.dim;
+        info.dimensional = s.known;
+        info.what = s.known ? fmt::format("'{}' ({}{})", x.text, dim_text(s.dim), s.unit.empty() ? "" : ", " + s.unit)
+                            : fmt::format("'{}'", x.text);
+        if (!s.known) info.dim = Dim{};
+        unknown_dim_ = unknown_dim_ || !s.known;
+        return emit(n);
+      }
+      case ExprKind::Call: {
+        if (x.text != "abs") {
+          diags_.error("E022", x.range, fmt::format("unknown function '{}'", x.text))
+              .help("the one function of conditions is abs(value)");
+          return fail();
+        }
+        if (x.args.size() != 1) {
+          diags_.error("E021", x.range, fmt::format("abs takes 1 value, got {}", x.args.size()));
+          return fail();
+        }
+        int a = numeric(x.args[0], info);
+        if (a < 0) return -1;
+        CondNode n;
+        n.op = CondOp::Abs;
+        n.a = a;
+        info.what = "abs(" + info.what + ")";
+        return emit(n);
+      }
+      case ExprKind::Neg: {
+        int a = numeric(x.args[0], info);
+        if (a < 0) return -1;
+        CondNode n;
+        n.op = CondOp::Neg;
+        n.a = a;
+        return emit(n);
+      }
+      default:
+        diags_.error("E031", x.range, fmt::format("expected a value here, got a {}", expr_kind_name(x.kind)));
+        return fail();
+    }
+  }
+
+  // Both sides of a comparison must have the same dimension; a bare number takes the other side's.
+  bool compatible(const NumInfo& a, const NumInfo& b, const Expr& where_b) {
+    if (unknown_dim_) return true;
+    if (a.dimensional && b.dimensional && a.dim != b.dim) {
+      diags_.error("E024", where_b.range,
+                   fmt::format("incompatible units: {} is {} but {} is {}", a.what, dim_text(a.dim), b.what,
+                               dim_text(b.dim)));
+      return false;
+    }
+    if (a.dimensional != b.dimensional) {
+      const NumInfo& d = a.dimensional ? a : b;
+      if (!d.dim.dimensionless()) {
+        diags_.error("E024", where_b.range,
+                     fmt::format("incompatible units: {} is {} but {} has no unit", a.dimensional ? a.what : b.what,
+                                 dim_text(d.dim), a.dimensional ? b.what : a.what))
+            .help(fmt::format("write a unit, e.g. `{} {}`", a.dimensional ? b.what : a.what, d.dim.si_unit()));
+        return false;
+      }
+    }
+    return true;
+  }
+
+  int compare(const Expr& x) {
+    NumInfo li, ri;
+    int a = numeric(x.args[0], li);
+    int b = numeric(x.args[1], ri);
+    if (a < 0 || b < 0) return -1;
+    if (!compatible(li, ri, x.args[1])) return fail();
+    CondNode n;
+    switch (x.op) {
+      case CmpOp::Lt: n.op = CondOp::Lt; break;
+      case CmpOp::Le: n.op = CondOp::Le; break;
+      case CmpOp::Gt: n.op = CondOp::Gt; break;
+      case CmpOp::Ge: n.op = CondOp::Ge; break;
+      case CmpOp::Eq: n.op = CondOp::Eq; break;
+      case CmpOp::Ne: n.op = CondOp::Ne; break;
+    }
+    n.a = a;
+    n.b = b;
+    return emit(n);
+  }
+
+  int in_range(const Expr& x) {
+    NumInfo li;
+    int a = numeric(x.args[0], li);
+    if (a < 0) return -1;
+    const Expr& r = x.args[1];
+    if (r.kind != ExprKind::Range || r.args[0].kind != ExprKind::Number || r.args[1].kind != ExprKind::Number) {
+      diags_.error("E015", r.range, fmt::format("'in' expects a range of numbers a..b, got a {}", expr_kind_name(r.kind)));
+      return fail();
+    }
+    NumInfo lo, hi;
+    lo.dim = r.args[0].dim;
+    lo.dimensional = r.args[0].has_unit;
+    lo.what = fmt::format("{} {}", r.args[0].written, r.args[0].text);
+    hi = lo;
+    if (!compatible(li, lo, r)) return fail();
+    if (r.args[0].number > r.args[1].number) {
+      diags_.error("E035", r.range, fmt::format("inverted range: {} is above {}", r.args[0].written, r.args[1].written))
+          .help("write the lower end first");
+      return fail();
+    }
+    CondNode n;
+    n.op = CondOp::In;
+    n.a = a;
+    n.k = r.args[0].number;
+    n.k2 = r.args[1].number;
+    return emit(n);
+  }
+
+  int deadband(const Expr& x) {
+    const Expr& inner = x.args[0];
+    const Expr& width = x.args[1];
+    if (inner.kind != ExprKind::Compare && inner.kind != ExprKind::In) {
+      diags_.error("E031", inner.range, "a deadband applies to a comparison or a range test")
+          .help("write e.g. `engine.speed > 2200 rpm deadband 100 rpm`");
+      return fail();
+    }
+    if (inner.kind == ExprKind::Compare && (inner.op == CmpOp::Eq || inner.op == CmpOp::Ne)) {
+      diags_.error("E029", inner.range, "a deadband needs an ordered comparison (<, <=, >, >=) or a range test");
+      return fail();
+    }
+    int a = inner.kind == ExprKind::Compare ? compare(inner) : in_range(inner);
+    if (a < 0) return -1;
+    if (width.kind != ExprKind::Number) {
+      diags_.error("E015", width.range, "the deadband must be a number");
+      return fail();
+    }
+    // The width has the dimension of the compared value.
+    NumInfo vi;
+    vi.dim = width.dim;
+    vi.dimensional = width.has_unit;
+    vi.what = fmt::format("the deadband {} {}", width.written, width.text);
+    NumInfo ci;
+    {
+      const Expr& value = inner.args[0];
+      ConditionProgram scratch;
+      Diagnostics quiet(diags_.sources());
+      Compiler probe(scope_, quiet, scratch);
+      probe.numeric(value, ci);
+    }
+    if (!compatible(ci, vi, width)) return fail();
+    if (width.number < 0) {
+      diags_.error("E034", width.range, fmt::format("inverted hysteresis: negative deadband {} {}", width.written, width.text))
+          .help("the deadband is how far the value must come back before the condition turns false; it is >= 0");
+      return fail();
+    }
+    CondNode n;
+    n.op = CondOp::Band;
+    n.a = a;
+    n.k = width.number;
+    n.cmp = out_.nodes[static_cast<size_t>(a)].op;
+    return emit(n);
+  }
+
+  // Region of a comparison of one signal with a constant: [lo, hi] (openness ignored).
+  bool region(int node, int& slot, double& lo, double& hi) const {
+    const CondNode& n = out_.nodes[static_cast<size_t>(node)];
+    auto is_sig = [&](int i) { return i >= 0 && out_.nodes[static_cast<size_t>(i)].op == CondOp::Signal; };
+    auto is_const = [&](int i) { return i >= 0 && out_.nodes[static_cast<size_t>(i)].op == CondOp::Const; };
+    if (n.op == CondOp::In && is_sig(n.a)) {
+      slot = out_.nodes[static_cast<size_t>(n.a)].slot;
+      lo = n.k;
+      hi = n.k2;
+      return true;
+    }
+    if (n.op >= CondOp::Lt && n.op <= CondOp::Ge && is_sig(n.a) && is_const(n.b)) {
+      slot = out_.nodes[static_cast<size_t>(n.a)].slot;
+      double c = out_.nodes[static_cast<size_t>(n.b)].k;
+      if (n.op == CondOp::Lt || n.op == CondOp::Le) { lo = -kInf; hi = c; }
+      else { lo = c; hi = kInf; }
+      // Strict bounds meeting at one point do not overlap; make them half a ulp narrower.
+      if (n.op == CondOp::Lt) hi = std::nextafter(c, -kInf);
+      if (n.op == CondOp::Gt) lo = std::nextafter(c, kInf);
+      return true;
+    }
+    return false;
+  }
+
+  int latch(const Expr& x) {
+    int a = boolean(x.args[0]);
+    int b = boolean(x.args[1]);
+    if (a < 0 || b < 0) return -1;
+    int sa = -1, sb = -1;
+    double alo, ahi, blo, bhi;
+    if (region(a, sa, alo, ahi) && region(b, sb, blo, bhi) && sa == sb) {
+      double lo = std::max(alo, blo), hi = std::min(ahi, bhi);
+      if (lo <= hi) {
+        std::string overlap = std::isinf(lo) || std::isinf(hi)
+                                  ? (std::isinf(hi) ? fmt::format("from {:g} (SI) up", lo) : fmt::format("up to {:g} (SI)", hi))
+                                  : fmt::format("{:g}..{:g} (SI)", lo, hi);
+        diags_.error("E034", x.range, fmt::format("inverted hysteresis: the enter and leave bounds of '{}' overlap {}",
+                                                  out_.signals[static_cast<size_t>(sa)], overlap))
+            .note("where both hold, the condition would switch on and off every step")
+            .help("the leave bound must lie outside the enter region, e.g. `enter x >= 2200 rpm leave x <= 2000 rpm`");
+        return fail();
+      }
+    }
+    CondNode n;
+    n.op = CondOp::Latch;
+    n.a = a;
+    n.b = b;
+    return emit(n);
+  }
+
+  int boolean(const Expr& x) {
+    switch (x.kind) {
+      case ExprKind::Compare: return compare(x);
+      case ExprKind::In: return in_range(x);
+      case ExprKind::Deadband: return deadband(x);
+      case ExprKind::Latch: return latch(x);
+      case ExprKind::Bool: {
+        CondNode n;
+        n.op = CondOp::Const;
+        n.k = x.number;
+        return emit(n);
+      }
+      case ExprKind::Not: {
+        int a = boolean(x.args[0]);
+        if (a < 0) return -1;
+        CondNode n;
+        n.op = CondOp::Not;
+        n.a = a;
+        return emit(n);
+      }
+      case ExprKind::And:
+      case ExprKind::Or: {
+        int a = boolean(x.args[0]);
+        int b = boolean(x.args[1]);
+        if (a < 0 || b < 0) return -1;
+        CondNode n;
+        n.op = x.kind == ExprKind::And ? CondOp::And : CondOp::Or;
+        n.a = a;
+        n.b = b;
+        return emit(n);
+      }
+      case ExprKind::For: {
+        int a = boolean(x.args[0]);
+        const Expr& d = x.args[1];
+        if (a < 0) return -1;
+        if (d.kind != ExprKind::Number || d.dim != dims::time || !d.has_unit) {
+          diags_.error("E011", d.range,
+                       fmt::format("dimension mismatch: a hold time is a time (s), got {}",
+                                   d.kind == ExprKind::Number ? (d.has_unit ? dim_text(d.dim) : "a number without unit")
+                                                              : std::string("a ") + expr_kind_name(d.kind)))
+              .help("write e.g. `for 1 s`");
+          return fail();
+        }
+        if (d.number < 0) {
+          diags_.error("E025", d.range, "a hold time cannot be negative");
+          return fail();
+        }
+        CondNode n;
+        n.op = CondOp::Hold;
+        n.a = a;
+        n.k = d.number;
+        return emit(n);
+      }
+      case ExprKind::Name: {
+        if (const Expr* body = named(x.text)) {
+          for (const auto& s : stack_)
+            if (s == x.text) {
+              diags_.error("E028", x.range, fmt::format("condition '{}' refers to itself", x.text))
+                  .note(fmt::format("through: {} -> {}", fmt::join(stack_, " -> "), x.text));
+              return fail();
+            }
+          stack_.push_back(x.text);
+          int r = boolean(*body);
+          stack_.pop_back();
+          return r;
+        }
+        if (scope_.signal && scope_.signal(x.text).known) {
+          diags_.error("E031", x.range, fmt::format("'{}' is a signal, not a condition", x.text))
+              .help(fmt::format("compare it, e.g. `{} > 0`", x.text));
+          return fail();
+        }
+        Diagnostic& d = diags_.error("E022", x.range, fmt::format("unknown condition '{}'", x.text));
+        std::vector<std::string_view> names;
+        for (const auto& [n, e] : scope_.named) names.push_back(n);
+        auto near = nearest(x.text, names);
+        if (!near.empty()) d.help(fmt::format("did you mean '{}'?", near));
+        else d.note("name a condition with `condition <name> = <condition>` before using it");
+        return fail();
+      }
+      default:
+        diags_.error("E031", x.range, fmt::format("expected a condition, got a {}", expr_kind_name(x.kind)))
+            .help("a condition compares a signal: `engine.speed > 2200 rpm`, `bucket.height in 0.1..0.3 m`");
+        return fail();
+    }
+  }
+
+  const ConditionScope& scope_;
+  Diagnostics& diags_;
+  ConditionProgram& out_;
+  std::vector<std::string> stack_;
+  bool ok_ = true;
+  bool unknown_dim_ = false;
+};
+
+std::string source_text(const Diagnostics& diags, const Expr& x) {
+  if (!x.range.valid() || x.range.file >= diags.sources().size()) return {};
+  const std::string& text = diags.sources().file(x.range.file).text;
+  if (x.range.end > text.size() || x.range.begin > x.range.end) return {};
+  return text.substr(x.range.begin, x.range.end - x.range.begin);
+}
+
+}  // namespace
+
+bool compile_condition(const Expr& x, const ConditionScope& scope, Diagnostics& diags, ConditionProgram& out) {
+  out = ConditionProgram{};
+  out.text = source_text(diags, x);
+  Compiler c(scope, diags, out);
+  bool ok = c.run(x);
+  if (!ok) out.nodes.clear();
+  return ok;
+}
+
+// ---------------------------------------------------------------- evaluation
+ConditionEvaluator::ConditionEvaluator(const ConditionProgram& program)
+    : nodes_(program.nodes),
+      signals_(program.signals),
+      values_(program.nodes.size(), 0.0),
+      latched_(program.nodes.size(), 0),
+      start_(program.nodes.size(), -1.0) {
+  slot_map_.resize(signals_.size());
+  for (size_t i = 0; i < slot_map_.size(); ++i) slot_map_[i] = static_cast<int>(i);
+}
+
+bool ConditionEvaluator::bind(const std::function<int(std::string_view)>& slot_of) {
+  bool ok = true;
+  for (size_t i = 0; i < signals_.size(); ++i) {
+    slot_map_[i] = slot_of(signals_[i]);
+    ok = ok && slot_map_[i] >= 0;
+  }
+  return ok;
+}
+
+void ConditionEvaluator::reset() {
+  std::fill(values_.begin(), values_.end(), 0.0);
+  std::fill(latched_.begin(), latched_.end(), 0);
+  std::fill(start_.begin(), start_.end(), -1.0);
+  started_ = false;
+  value_ = false;
+  since_ = 0.0;
+}
+
+bool ConditionEvaluator::update(const double* values, double t) {
+  const size_t n = nodes_.size();
+  if (n == 0) return false;
+  double* v = values_.data();
+  for (size_t i = 0; i < n; ++i) {
+    const CondNode& node = nodes_[i];
+    const double a = node.a >= 0 ? v[node.a] : 0.0;
+    const double b = node.b >= 0 ? v[node.b] : 0.0;
+    double r = 0.0;
+    switch (node.op) {
+      case CondOp::Signal: {
+        const int s = slot_map_[static_cast<size_t>(node.slot)];
+        r = s >= 0 ? values[s] : 0.0;
+        break;
+      }
+      case CondOp::Const: r = node.k; break;
+      case CondOp::Abs: r = std::fabs(a); break;
+      case CondOp::Neg: r = -a; break;
+      case CondOp::Lt: r = a < b; break;
+      case CondOp::Le: r = a <= b; break;
+      case CondOp::Gt: r = a > b; break;
+      case CondOp::Ge: r = a >= b; break;
+      case CondOp::Eq: r = a == b; break;
+      case CondOp::Ne: r = a != b; break;
+      case CondOp::In: r = a >= node.k && a <= node.k2; break;
+      case CondOp::Band: {
+        // Enter by the wrapped test; once in, stay while the test relaxed by the deadband holds.
+        const CondNode& inner = nodes_[static_cast<size_t>(node.a)];
+        const double x = v[inner.a];
+        bool in = latched_[i] != 0;
+        if (!in) {
+          in = a != 0.0;
+        } else {
+          switch (node.cmp) {
+            case CondOp::Gt: in = x > v[inner.b] - node.k; break;
+            case CondOp::Ge: in = x >= v[inner.b] - node.k; break;
+            case CondOp::Lt: in = x < v[inner.b] + node.k; break;
+            case CondOp::Le: in = x <= v[inner.b] + node.k; break;
+            case CondOp::In: in = x >= inner.k - node.k && x <= inner.k2 + node.k; break;
+            default: in = a != 0.0; break;
+          }
+        }
+        latched_[i] = in ? 1 : 0;
+        r = in;
+        break;
+      }
+      case CondOp::Latch: {
+        bool on = latched_[i] != 0;
+        on = on ? !(b != 0.0) : (a != 0.0);
+        latched_[i] = on ? 1 : 0;
+        r = on;
+        break;
+      }
+      case CondOp::Not: r = !(a != 0.0); break;
+      case CondOp::And: r = (a != 0.0) && (b != 0.0); break;
+      case CondOp::Or: r = (a != 0.0) || (b != 0.0); break;
+      case CondOp::Hold: {
+        if (a != 0.0) {
+          if (start_[i] < 0.0) start_[i] = t;
+          r = t - start_[i] >= node.k - 1e-9;
+        } else {
+          start_[i] = -1.0;
+          r = 0.0;
+        }
+        break;
+      }
+    }
+    v[i] = r;
+  }
+  bool result = v[n - 1] != 0.0;
+  if (!started_ || result != value_) {
+    since_ = t;
+    started_ = true;
+  }
+  value_ = result;
+  return result;
+}
+
+// ---------------------------------------------------------------- interval analysis
+Tri analyze_condition(const ConditionProgram& p, const std::function<SignalInfo(std::string_view)>& signal) {
+  const size_t n = p.nodes.size();
+  if (n == 0) return Tri::Sometimes;
+  std::vector<double> lo(n, 0.0), hi(n, 0.0);
+  std::vector<Tri> tri(n, Tri::Sometimes);
+  auto from_bool = [](bool always, bool never) { return always ? Tri::Always : never ? Tri::Never : Tri::Sometimes; };
+  for (size_t i = 0; i < n; ++i) {
+    const CondNode& c = p.nodes[i];
+    const size_t a = static_cast<size_t>(std::max(c.a, 0)), b = static_cast<size_t>(std::max(c.b, 0));
+    switch (c.op) {
+      case CondOp::Signal: {
+        SignalInfo s = signal ? signal(p.signals[static_cast<size_t>(c.slot)]) : SignalInfo{};
+        lo[i] = s.known ? s.lo : -kInf;
+        hi[i] = s.known ? s.hi : kInf;
+        break;
+      }
+      case CondOp::Const:
+        lo[i] = hi[i] = c.k;
+        tri[i] = from_bool(c.k != 0.0, c.k == 0.0);
+        break;
+      case CondOp::Abs:
+        if (lo[a] >= 0) { lo[i] = lo[a]; hi[i] = hi[a]; }
+        else if (hi[a] <= 0) { lo[i] = -hi[a]; hi[i] = -lo[a]; }
+        else { lo[i] = 0; hi[i] = std::max(-lo[a], hi[a]); }
+        break;
+      case CondOp::Neg: lo[i] = -hi[a]; hi[i] = -lo[a]; break;
+      case CondOp::Gt: tri[i] = from_bool(lo[a] > hi[b], hi[a] <= lo[b]); break;
+      case CondOp::Ge: tri[i] = from_bool(lo[a] >= hi[b], hi[a] < lo[b]); break;
+      case CondOp::Lt: tri[i] = from_bool(hi[a] < lo[b], lo[a] >= hi[b]); break;
+      case CondOp::Le: tri[i] = from_bool(hi[a] <= lo[b], lo[a] > hi[b]); break;
+      case CondOp::Eq: tri[i] = from_bool(lo[a] == hi[a] && lo[b] == hi[b] && lo[a] == lo[b], hi[a] < lo[b] || lo[a] > hi[b]); break;
+      case CondOp::Ne: tri[i] = from_bool(hi[a] < lo[b] || lo[a] > hi[b], lo[a] == hi[a] && lo[b] == hi[b] && lo[a] == lo[b]); break;
+      case CondOp::In: tri[i] = from_bool(lo[a] >= c.k && hi[a] <= c.k2, hi[a] < c.k || lo[a] > c.k2); break;
+      case CondOp::Band: tri[i] = tri[a]; break;
+      case CondOp::Latch: tri[i] = tri[a] == Tri::Never ? Tri::Never : tri[a] == Tri::Always && tri[b] == Tri::Never ? Tri::Always : Tri::Sometimes; break;
+      case CondOp::Not: tri[i] = tri[a] == Tri::Always ? Tri::Never : tri[a] == Tri::Never ? Tri::Always : Tri::Sometimes; break;
+      case CondOp::And:
+        tri[i] = (tri[a] == Tri::Never || tri[b] == Tri::Never) ? Tri::Never
+                 : (tri[a] == Tri::Always && tri[b] == Tri::Always) ? Tri::Always : Tri::Sometimes;
+        break;
+      case CondOp::Or:
+        tri[i] = (tri[a] == Tri::Always || tri[b] == Tri::Always) ? Tri::Always
+                 : (tri[a] == Tri::Never && tri[b] == Tri::Never) ? Tri::Never : Tri::Sometimes;
+        break;
+      case CondOp::Hold: tri[i] = tri[a]; break;
+    }
+  }
+  return tri[n - 1];
+}
+
+}  // namespace hudsim::dsl

@@ -1,0 +1,235 @@
+// The scenario kind: goal, limits, named conditions, breakdowns and tasks.
+//
+//   scenario "Move 1.5 t of sand" {
+//     goal = sand.moved >= 1500 kg      time_limit = 10 min      fuel.start = 25 %
+//     condition at_marks = bucket.height in 0.1..0.3 m deadband 0.02 m
+//     breakdown rollover when abs(cabin.roll) >= 20 deg { message = "ROLLOVER" }
+//     task lower "Lower the bucket to the marks" {
+//       show tach, lift, tilt
+//       when at_marks { highlight lift green }
+//       done when at_marks and bucket.tilt in -5..5 deg for 1 s
+//     }
+//   }
+// Gauges are named from the HUD the scenario imports; signals from the machine's sensors.
+#include <fmt/format.h>
+
+#include "dsl/dsl.h"
+
+namespace hudsim::dsl {
+namespace {
+
+Key with_labels(Key k, std::vector<Label> labels) {
+  k.labels = std::move(labels);
+  return k;
+}
+
+const Section rule_section{
+    "when",
+    "While the condition holds: show, hide or highlight gauges and show a message.",
+    {
+        entry("show", {label("gauges", list_of(name()), "gauge names of the HUD")}, "gauges to show").many(),
+        entry("hide", {label("gauges", list_of(name()), "gauge names of the HUD")}, "gauges to hide").many(),
+        entry("highlight",
+              {label("gauge", name(), "a gauge of the HUD"), optional_label("color", colour(), "highlight colour")},
+              "highlight a gauge (default green)")
+            .many(),
+        entry("blink", {label("gauge", name(), "a gauge of the HUD")}, "make a gauge blink").many(),
+        prop("message", text(), "a short message shown while the condition holds"),
+    }};
+
+const Section task_section{
+    "task",
+    "One step of the scenario; tasks run in order.",
+    {
+        entry("show", {label("gauges", list_of(name()), "gauge names of the HUD")}, "gauges shown during the task").many(),
+        entry("hide", {label("gauges", list_of(name()), "gauge names of the HUD")}, "gauges hidden during the task").many(),
+        entry("highlight",
+              {label("gauge", name(), "a gauge of the HUD"), optional_label("color", colour(), "highlight colour")},
+              "highlight a gauge for the whole task")
+            .many(),
+        block("when", {}, rule_section, "a rule: `when <condition> { ... }`").with_when().many(),
+        entry("done", {}, "the task is finished when this holds: `done when <condition>`").with_when(),
+        prop("advances", boolean(), "finishing this task moves the scenario toward its goal").defaults("off"),
+        prop("time_limit", number(dims::time).at_least(0.0), "time allowed for this task (0: none)").defaults("0 s"),
+    }};
+
+const Section breakdown_section{
+    "breakdown",
+    "A failure that ends the run: `breakdown <name> when <condition> { message = ... }`.",
+    {
+        prop("message", text(), "banner text (hudlint warns when missing)"),
+        prop("detail", text(), "a second, smaller line"),
+        prop("image", path(), "an icon (PNG) shown with the banner"),
+        prop("ends_run", boolean(), "the breakdown ends the run").defaults("on"),
+    }};
+
+SourcePos pos_of(const Block& b) {
+  SourcePos p;
+  if (!b.range().valid()) return p;
+  const SourceFile& f = b.session().sources.file(b.range().file);
+  p.file = f.path;
+  f.line_col(b.range().begin, p.line, p.column);
+  return p;
+}
+
+class ScenarioLowering {
+ public:
+  ScenarioLowering(Block& root, ScenarioDesc& s) : root_(root), s_(s), session_(root.session()) {}
+
+  void run() {
+    s_.name = root_.label_text(0);
+    s_.source_file = session_.sources.file(root_.file()).path;
+    int index = session_.loaded_of_source(root_.file());
+    if (index >= 0) {
+      if (int m = session_.import_of(index, Kind::Machine); m >= 0) s_.machine_file = session_.loaded(m).canonical;
+      if (int w = session_.import_of(index, Kind::World); w >= 0) s_.world_file = session_.loaded(w).canonical;
+      if (int h = session_.import_of(index, Kind::Hud); h >= 0) s_.hud_file = session_.loaded(h).canonical;
+    }
+    scope_ = session_.condition_scope();
+    // Named conditions first: later conditions may use them by name.
+    for (Block c : root_.all("condition")) {
+      std::string name = c.label_text(0);
+      for (const auto& [n, x] : scope_.named)
+        if (n == name) c.error(c.label(0)->range, fmt::format("condition '{}' defined twice", name), "E027");
+      if (const Expr* x = c.value()) scope_.named.emplace_back(name, x);
+    }
+    for (Block c : root_.all("condition")) {
+      NamedConditionDesc d;
+      d.name = c.label_text(0);
+      if (const Expr* x = c.value()) compile(*x, d.condition);
+      s_.conditions.push_back(std::move(d));
+    }
+    if (const Expr* goal = root_.expr("goal")) compile(*goal, s_.goal);
+    s_.time_limit = root_.number("time_limit");
+    s_.fuel_start = root_.number("fuel.start");
+    for (Block b : root_.all("breakdown")) {
+      BreakdownDesc d;
+      d.name = b.label_text(0);
+      if (const Expr* w = b.when()) compile(*w, d.when);
+      d.message = b.text("message");
+      d.detail = b.text("detail");
+      d.image = b.path("image");
+      d.ends_run = b.boolean("ends_run");
+      d.pos = pos_of(b);
+      unique(s_.breakdowns, d.name, b, "breakdown");
+      s_.breakdowns.push_back(std::move(d));
+    }
+    for (Block t : root_.all("task")) s_.tasks.push_back(task(t));
+    if (root_.has("repeat_from")) {
+      std::string from = root_.text("repeat_from");
+      for (size_t i = 0; i < s_.tasks.size(); ++i)
+        if (s_.tasks[i].name == from) s_.repeat_from = static_cast<int>(i);
+      if (s_.repeat_from < 0) {
+        std::vector<std::string_view> names;
+        for (const auto& t : s_.tasks) names.push_back(t.name);
+        Diagnostic& d = root_.error(root_.expr("repeat_from")->range, fmt::format("no task named '{}'", from), "E022");
+        auto near = nearest(from, names);
+        if (!near.empty()) d.help(fmt::format("did you mean '{}'?", near));
+      }
+    }
+  }
+
+ private:
+  template <class T>
+  void unique(const std::vector<T>& list, const std::string& name, const Block& b, const char* what) {
+    for (const auto& x : list)
+      if (x.name == name) b.error(b.label(0)->range, fmt::format("{} '{}' defined twice", what, name), "E027");
+  }
+
+  void compile(const Expr& x, ConditionProgram& out) { compile_condition(x, scope_, session_.diags, out); }
+
+  // Checks a gauge name against the HUD the scenario imports.
+  void gauge(const Expr* x) {
+    if (!x || !session_.hud) return;
+    if (session_.hud->find(x->text)) return;
+    std::vector<std::string_view> names;
+    for (const auto& g : session_.hud->gauges) names.push_back(g.name);
+    Diagnostic& d = session_.diags.error("E032", x->range, fmt::format("the HUD has no gauge '{}'", x->text));
+    auto near = nearest(x->text, names);
+    if (!near.empty()) d.help(fmt::format("did you mean '{}'?", near));
+    std::string list;
+    for (auto n : names) list += (list.empty() ? "" : ", ") + std::string(n);
+    d.note(fmt::format("gauges of {}: {}", session_.hud->source_file.empty() ? "the HUD" : session_.hud->source_file, list));
+  }
+
+  void gauges(const std::vector<Block>& entries, std::vector<std::string>& out) {
+    for (const Block& e : entries)
+      for (size_t i = 0; i < e.label_count(); ++i) {
+        gauge(e.label(i));
+        out.push_back(e.label_text(i));
+      }
+  }
+
+  void highlights(const Block& owner, std::vector<HighlightDesc>& out) {
+    for (Block h : owner.all("highlight")) {
+      HighlightDesc d;
+      d.gauge = h.label_text(0);
+      gauge(h.label(0));
+      if (const Expr* c = h.label(1)) d.rgb = colour_value(*c);
+      out.push_back(d);
+    }
+  }
+
+  TaskDesc task(Block& t) {
+    TaskDesc d;
+    d.name = t.label_text(0);
+    d.title = t.label_count() > 1 ? t.label_text(1) : d.name;
+    d.pos = pos_of(t);
+    unique(s_.tasks, d.name, t, "task");
+    gauges(t.all("show"), d.show);
+    gauges(t.all("hide"), d.hide);
+    highlights(t, d.highlight);
+    for (Block r : t.all("when")) {
+      RuleDesc rule;
+      if (const Expr* w = r.when()) compile(*w, rule.when);
+      gauges(r.all("show"), rule.show);
+      gauges(r.all("hide"), rule.hide);
+      highlights(r, rule.highlight);
+      for (Block b : r.all("blink")) {
+        HighlightDesc h;
+        h.gauge = b.label_text(0);
+        h.blink = true;
+        gauge(b.label(0));
+        rule.highlight.push_back(h);
+      }
+      rule.message = r.text("message");
+      rule.pos = pos_of(r);
+      d.rules.push_back(std::move(rule));
+    }
+    Block done = t.child("done");
+    if (const Expr* w = done.when()) compile(*w, d.done);
+    d.advances_goal = t.boolean("advances");
+    d.time_limit = t.number("time_limit");
+    return d;
+  }
+
+  Block& root_;
+  ScenarioDesc& s_;
+  Session& session_;
+  ConditionScope scope_;
+};
+
+void lower_scenario(Block& root, ScenarioDesc& s) { ScenarioLowering(root, s).run(); }
+
+const bool registered = register_schema<ScenarioDesc>(
+    "scenario", "The scenario: goal, limits, conditions, breakdowns, tasks.",
+    {
+        prop("goal", condition(), "the scenario is won when this holds").required(),
+        prop("time_limit", number(dims::time).at_least(0.0), "time allowed (0: none)").defaults("0 s"),
+        prop("fuel.start", number().between(0.0, 1.0), "fuel in the tank at the start (%)").defaults("100 %"),
+        prop("repeat_from", name(), "after the last task, start again at this task until the goal holds"),
+        with_labels(prop("condition", condition(), "a named condition, usable by name in later conditions"),
+                    {label("name", name(), "the condition's name")})
+            .many(),
+        block("breakdown", {label("name", name(), "the breakdown's name")}, breakdown_section,
+              "a failure: `breakdown <name> when <condition> { ... }`")
+            .with_when()
+            .many(),
+        block("task", {label("name", name(), "the task's name"), optional_label("title", text(), "instruction shown")},
+              task_section, "a task; tasks run in order")
+            .many(),
+    },
+    &lower_scenario);
+
+}  // namespace
+}  // namespace hudsim::dsl
