@@ -18,10 +18,20 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 struct NumInfo {
   Dim dim;
   bool dimensional = false;  // has a unit or is a signal (a bare number is not)
-  std::string what;          // for messages: "'engine.speed' (angular velocity, rpm)"
+  std::string what;          // for messages: "'engine.speed'", "100 km/h", "abs('cabin.roll')"
+  std::string unit;          // display unit of a signal ("rpm")
 };
 
 std::string dim_text(const Dim& d) { return d.dimensionless() ? "dimensionless" : d.name(); }
+std::string a_dim(const Dim& d) {
+  if (d.dimensionless()) return "dimensionless";
+  std::string n = d.name();
+  bool vowel = std::string_view("aeiou").find(n[0]) != std::string_view::npos;
+  return fmt::format("{} {}", vowel ? "an" : "a", n);
+}
+std::string number_text(const Expr& x) {
+  return x.has_unit ? fmt::format("{} {}", x.written, x.text) : fmt::format("{}", x.written);
+}
 
 class Compiler {
  public:
@@ -64,7 +74,7 @@ class Compiler {
         n.k = x.number;
         info.dim = x.dim;
         info.dimensional = x.has_unit;
-        info.what = x.has_unit ? fmt::format("{} {}", x.written, x.text) : fmt::format("{}", x.written);
+        info.what = number_text(x);
         return emit(n);
       }
       case ExprKind::Name: {
@@ -88,8 +98,8 @@ class Compiler {
         n.slot = signal_slot(x.text);
         info.dim = s.dim;
         info.dimensional = s.known;
-        info.what = s.known ? fmt::format("'{}' ({}{})", x.text, dim_text(s.dim), s.unit.empty() ? "" : ", " + s.unit)
-                            : fmt::format("'{}'", x.text);
+        info.what = fmt::format("'{}'", x.text);
+        info.unit = s.unit;
         if (!s.known) info.dim = Dim{};
         unknown_dim_ = unknown_dim_ || !s.known;
         return emit(n);
@@ -129,19 +139,21 @@ class Compiler {
   // Both sides of a comparison must have the same dimension; a bare number takes the other side's.
   bool compatible(const NumInfo& a, const NumInfo& b, const Expr& where_b) {
     if (unknown_dim_) return true;
+    auto unit_of = [](const NumInfo& i) { return i.unit.empty() ? std::string() : fmt::format(" ({})", i.unit); };
     if (a.dimensional && b.dimensional && a.dim != b.dim) {
       diags_.error("E024", where_b.range,
-                   fmt::format("incompatible units: {} is {} but {} is {}", a.what, dim_text(a.dim), b.what,
-                               dim_text(b.dim)));
+                   fmt::format("incompatible units: {} is {}{}, but {} is {}{}", a.what, a_dim(a.dim), unit_of(a),
+                               b.what, a_dim(b.dim), unit_of(b)));
       return false;
     }
     if (a.dimensional != b.dimensional) {
       const NumInfo& d = a.dimensional ? a : b;
+      const NumInfo& bare = a.dimensional ? b : a;
       if (!d.dim.dimensionless()) {
         diags_.error("E024", where_b.range,
-                     fmt::format("incompatible units: {} is {} but {} has no unit", a.dimensional ? a.what : b.what,
-                                 dim_text(d.dim), a.dimensional ? b.what : a.what))
-            .help(fmt::format("write a unit, e.g. `{} {}`", a.dimensional ? b.what : a.what, d.dim.si_unit()));
+                     fmt::format("incompatible units: {} is {}{}, but {} has no unit", d.what, a_dim(d.dim), unit_of(d),
+                                 bare.what))
+            .help(fmt::format("write a unit, e.g. `{} {}`", bare.what, d.unit.empty() ? d.dim.si_unit() : d.unit));
         return false;
       }
     }
@@ -177,11 +189,11 @@ class Compiler {
       diags_.error("E015", r.range, fmt::format("'in' expects a range of numbers a..b, got a {}", expr_kind_name(r.kind)));
       return fail();
     }
-    NumInfo lo, hi;
+    NumInfo lo;
     lo.dim = r.args[0].dim;
     lo.dimensional = r.args[0].has_unit;
-    lo.what = fmt::format("{} {}", r.args[0].written, r.args[0].text);
-    hi = lo;
+    lo.what = r.args[0].has_unit ? fmt::format("{}..{} {}", r.args[0].written, r.args[1].written, r.args[0].text)
+                                 : fmt::format("{}..{}", r.args[0].written, r.args[1].written);
     if (!compatible(li, lo, r)) return fail();
     if (r.args[0].number > r.args[1].number) {
       diags_.error("E035", r.range, fmt::format("inverted range: {} is above {}", r.args[0].written, r.args[1].written))
@@ -218,7 +230,7 @@ class Compiler {
     NumInfo vi;
     vi.dim = width.dim;
     vi.dimensional = width.has_unit;
-    vi.what = fmt::format("the deadband {} {}", width.written, width.text);
+    vi.what = fmt::format("the deadband {}", number_text(width));
     NumInfo ci;
     {
       const Expr& value = inner.args[0];
@@ -229,7 +241,7 @@ class Compiler {
     }
     if (!compatible(ci, vi, width)) return fail();
     if (width.number < 0) {
-      diags_.error("E034", width.range, fmt::format("inverted hysteresis: negative deadband {} {}", width.written, width.text))
+      diags_.error("E034", width.range, fmt::format("inverted hysteresis: negative deadband {}", number_text(width)))
           .help("the deadband is how far the value must come back before the condition turns false; it is >= 0");
       return fail();
     }
@@ -274,9 +286,17 @@ class Compiler {
     if (region(a, sa, alo, ahi) && region(b, sb, blo, bhi) && sa == sb) {
       double lo = std::max(alo, blo), hi = std::min(ahi, bhi);
       if (lo <= hi) {
+        // Shown in the signal's display unit.
+        std::string name = out_.signals[static_cast<size_t>(sa)];
+        std::string unit = scope_.signal ? scope_.signal(name).unit : std::string();
+        auto u = parse_unit(unit);
+        double f = u ? u->factor : 1.0;
+        std::string suffix = u ? " " + unit : std::string();
+        auto show = [&](double v) { return fmt::format("{:.6g}", v / f); };
         std::string overlap = std::isinf(lo) || std::isinf(hi)
-                                  ? (std::isinf(hi) ? fmt::format("from {:g} (SI) up", lo) : fmt::format("up to {:g} (SI)", hi))
-                                  : fmt::format("{:g}..{:g} (SI)", lo, hi);
+                                  ? (std::isinf(hi) ? fmt::format("from {}{} up", show(lo), suffix)
+                                                    : fmt::format("up to {}{}", show(hi), suffix))
+                                  : fmt::format("at {}..{}{}", show(lo), show(hi), suffix);
         diags_.error("E034", x.range, fmt::format("inverted hysteresis: the enter and leave bounds of '{}' overlap {}",
                                                   out_.signals[static_cast<size_t>(sa)], overlap))
             .note("where both hold, the condition would switch on and off every step")

@@ -98,13 +98,25 @@ const std::vector<DiagCode>& diagnostic_codes() {
   return codes;
 }
 
+Diagnostic* Diagnostics::duplicate(const std::string& code, SourceRange where, const std::string& message) {
+  for (const auto& d : list_)
+    if (d.code == code && d.range.file == where.file && d.range.begin == where.begin && d.range.end == where.end &&
+        d.message == message) {
+      discarded_ = Diagnostic{};
+      return &discarded_;
+    }
+  return nullptr;
+}
+
 Diagnostic& Diagnostics::error(std::string code, SourceRange where, std::string message) {
+  if (Diagnostic* d = duplicate(code, where, message)) return *d;
   ++errors_;
   list_.push_back({Severity::Error, std::move(code), std::move(message), where, {}, {}});
   return list_.back();
 }
 
 Diagnostic& Diagnostics::warning(std::string code, SourceRange where, std::string message) {
+  if (Diagnostic* d = duplicate(code, where, message)) return *d;
   ++warnings_;
   list_.push_back({Severity::Warning, std::move(code), std::move(message), where, {}, {}});
   return list_.back();

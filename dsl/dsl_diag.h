@@ -104,7 +104,9 @@ class Diagnostics {
 
  private:
   const SourceManager* sources_;
+  Diagnostic* duplicate(const std::string& code, SourceRange where, const std::string& message);
   std::deque<Diagnostic> list_;
+  Diagnostic discarded_;  // returned for a repeated diagnostic (same code, place and message)
   int errors_ = 0;
   int warnings_ = 0;
 };

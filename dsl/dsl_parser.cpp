@@ -432,12 +432,19 @@ class Parser {
   // ---- entries
   void parse_entry_or_recover(std::vector<Entry>& out, int depth) {
     size_t start = pos_;
+    Entry e;
     try {
-      Entry e;
       parse_entry(e, depth);
       out.push_back(std::move(e));
     } catch (const SyntaxError&) {
       recover(start);
+      if (!e.key.empty()) {
+        Entry broken;
+        broken.key = e.key;
+        broken.key_range = broken.range = e.key_range;
+        broken.broken = true;
+        out.push_back(std::move(broken));
+      }
     }
   }
 

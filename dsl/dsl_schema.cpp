@@ -243,7 +243,8 @@ bool is_condition_kind(ExprKind k) {
 std::string got(const Expr& x) {
   switch (x.kind) {
     case ExprKind::Number:
-      return x.has_unit ? fmt::format("{} ({})", dim_phrase(x.dim), x.text) : "a number without unit";
+      return x.has_unit ? fmt::format("{} {} ({})", x.written, x.text, x.dim.dimensionless() ? "dimensionless" : x.dim.name())
+                        : "a number without unit";
     case ExprKind::Name: return fmt::format("the name '{}'", x.text);
     case ExprKind::Tuple: return fmt::format("a {}-tuple", x.args.size());
     default: return fmt::format("a {}", expr_kind_name(x.kind));
@@ -392,6 +393,7 @@ void check_entries(Session& s, const std::vector<Entry>& entries, const Section&
       d.note(names.empty() ? std::string("this block takes no keys") : "expected one of: " + join(names, ", "));
       continue;
     }
+    if (e.broken) continue;  // its syntax error was reported; it still counts as present
     if (key->card != Card::Many) {
       auto [it, inserted] = first_seen.emplace(key->name, &e);
       if (!inserted) {

@@ -78,6 +78,7 @@ struct Entry {
   bool has_block = false;
   SourceRange block_range;
   std::vector<Entry> children;
+  bool broken = false;         // a syntax error cut the entry short (it counts as present, unchecked)
   mutable bool used = false;  // set when a loader reads the entry (unread entries are errors)
 };
 

@@ -63,11 +63,19 @@ void lower_hud(Block& root, HudLayout& hud) {
       if (!sensor || !x) return;
       const Expr& v = x->kind == ExprKind::Range ? x->args[0] : *x;
       if (v.kind != ExprKind::Number) return;
+      auto a_dim = [](const Dim& dim) {
+        if (dim.dimensionless()) return std::string("dimensionless");
+        std::string n = dim.name();
+        return (std::string_view("aeiou").find(n[0]) != std::string_view::npos ? "an " : "a ") + n;
+      };
+      const SourceFile& f = g.session().sources.file(x->range.file);
+      std::string written = f.text.substr(x->range.begin, x->range.end - x->range.begin);
       if (v.dim != sensor->dim || (!v.has_unit && !sensor->dim.dimensionless()))
         g.error(x->range,
-                fmt::format("incompatible units: '{}' is {} ({}) but this is {}", d.source,
-                            sensor->dim.dimensionless() ? "dimensionless" : sensor->dim.name(), sensor->unit,
-                            v.has_unit ? (v.dim.dimensionless() ? "dimensionless" : v.dim.name()) : "a number without unit"),
+                v.has_unit ? fmt::format("incompatible units: '{}' is {}{}, but {} is {}", d.source, a_dim(sensor->dim),
+                                         sensor->unit.empty() ? "" : " (" + sensor->unit + ")", written, a_dim(v.dim))
+                           : fmt::format("incompatible units: '{}' is {}{}, but {} has no unit", d.source,
+                                         a_dim(sensor->dim), sensor->unit.empty() ? "" : " (" + sensor->unit + ")", written),
                 "E024");
     };
     if (sensor) {

@@ -98,14 +98,11 @@ TEST(Golden, AllCases) {
     for (size_t p = actual.find("warning["); p != std::string::npos; p = actual.find("warning[", p + 1))
       codes_seen.insert(actual.substr(p + 8, 4));
   }
-  EXPECT_GE(cases, 34);  // raised to 40 with the scenario cases
+  EXPECT_GE(cases, 40);
   if (update) return;
   // Every error code the loader can report has at least one golden case (W1xx: hudlint tests).
-  // Codes of the scenario schema and conditions (next commit) are not reachable yet.
-  static const std::set<std::string> pending = {"E016", "E022", "E023", "E024", "E028", "E031",
-                                                "E032", "E033", "E034", "E036"};
   for (const auto& c : diagnostic_codes()) {
-    if (c.code[0] == 'E' && !pending.count(c.code)) {
+    if (c.code[0] == 'E') {
       EXPECT_TRUE(codes_seen.count(c.code)) << "no golden case for " << c.code << " " << c.title;
     }
   }
