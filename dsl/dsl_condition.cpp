@@ -417,6 +417,9 @@ std::string source_text(const Diagnostics& diags, const Expr& x) {
 bool compile_condition(const Expr& x, const ConditionScope& scope, Diagnostics& diags, ConditionProgram& out) {
   out = ConditionProgram{};
   out.text = source_text(diags, x);
+  out.source = x.range.file;
+  out.begin = x.range.begin;
+  out.end = x.range.end;
   Compiler c(scope, diags, out);
   bool ok = c.run(x);
   if (!ok) out.nodes.clear();

@@ -53,6 +53,8 @@ struct ConditionProgram {
   std::vector<CondNode> nodes;
   std::vector<std::string> signals;  // names used, in order of first use (slot = index)
   std::string text;                  // the condition as written (for messages and reports)
+  int32_t source = -1;               // where it was written: source file index and byte range
+  uint32_t begin = 0, end = 0;       //   (Session::sources), for hudlint
   bool empty() const { return nodes.empty(); }
 };
 

@@ -300,7 +300,10 @@ bool lower_tree(Session& session, int index, ContentTree& out) {
 bool load_scenario(Session& session, const std::string& path, ContentTree& out) {
   int index = session.load(path);
   if (index < 0) return false;
-  return lower_tree(session, index, out);
+  bool ok = lower_tree(session, index, out);
+  session.sensors = nullptr;  // they point into `out`
+  session.hud = nullptr;
+  return ok;
 }
 
 int load_any(Session& session, const std::string& path, ContentTree& out) {
@@ -320,6 +323,8 @@ int load_any(Session& session, const std::string& path, ContentTree& out) {
     }
     session.lower(index, out.hud);
   }
+  session.sensors = nullptr;  // they point into `out`
+  session.hud = nullptr;
   return index;
 }
 

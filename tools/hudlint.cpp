@@ -1,0 +1,30 @@
+// hudlint PATH...: checks content files and whole scenario trees (a scenario pulls in its
+// machine, world and HUD). Exit codes: 0 no errors, 1 errors (or more warnings than
+// --max-warnings), 2 could not run (unreadable input, bad usage).
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+
+#include "dsl/dsl_lint.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"hudlint: check hudsim content (machines, worlds, HUD layouts, scenarios)"};
+  std::vector<std::string> paths;
+  hudsim::dsl::LintOptions options;
+  app.add_option("PATH", paths, "files or folders to check")->required();
+  app.add_flag("--strict", options.strict, "treat warnings as errors");
+  app.add_option("--max-warnings", options.max_warnings, "fail (exit 1) when there are more warnings than N");
+  app.add_option("--format", options.format, "output format: text, json or sarif (SARIF 2.1.0)")
+      ->check(CLI::IsMember({"text", "json", "sarif"}));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  std::string report, summary;
+  int code = hudsim::dsl::run_hudlint(paths, options, report, summary);
+  std::fputs(report.c_str(), stdout);
+  std::fprintf(stderr, "%s\n", summary.c_str());
+  return code;
+}
