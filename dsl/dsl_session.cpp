@@ -229,6 +229,21 @@ bool Session::lower_kind(int index, Kind kind, void* desc) {
   return diags.error_count() == before;
 }
 
+SourceRange Session::range_at(const std::string& file, int line, int column) const {
+  for (int i = 0; i < sources.size(); ++i) {
+    const SourceFile& f = sources.file(i);
+    if (f.path != file || line < 1 || static_cast<size_t>(line) > f.line_starts.size() || column < 1) continue;
+    uint32_t begin = f.line_starts[static_cast<size_t>(line) - 1];
+    // Columns count code points.
+    for (int c = 1; c < column && begin < f.text.size() && f.text[begin] != '\n'; ++begin)
+      if ((static_cast<unsigned char>(f.text[begin + 1]) & 0xC0) != 0x80) ++c;
+    uint32_t end = begin;
+    while (end < f.text.size() && f.text[end] != ' ' && f.text[end] != '\n' && f.text[end] != '\t') ++end;
+    return {i, begin, end > begin ? end : begin + 1};
+  }
+  return {};
+}
+
 ConditionScope Session::condition_scope() const {
   ConditionScope scope;
   if (!sensors) return scope;

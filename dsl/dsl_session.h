@@ -72,6 +72,9 @@ class Session {
   // Resolves `relative` against the folder of source file `source`.
   std::string resolve(int source, std::string_view relative) const;
 
+  // The range of the word at file:line:col (1-based), for findings located by line and column.
+  SourceRange range_at(const std::string& file, int line, int column) const;
+
   // Schema machinery used by Block.
   const Expr* default_expr(const Key& key);
   void mark_queried(const Key* key) { queried_.insert(key); }

@@ -10,17 +10,7 @@ namespace {
 
 SourceRange where(const ConditionProgram& p) { return {p.source, p.begin, p.end}; }
 
-SourceRange at(const Session& s, const SourcePos& pos) {
-  for (int i = 0; i < s.sources.size(); ++i) {
-    const SourceFile& f = s.sources.file(i);
-    if (f.path != pos.file || pos.line < 1 || static_cast<size_t>(pos.line) > f.line_starts.size()) continue;
-    uint32_t begin = f.line_starts[static_cast<size_t>(pos.line) - 1] + static_cast<uint32_t>(pos.column - 1);
-    uint32_t end = begin;
-    while (end < f.text.size() && f.text[end] != ' ' && f.text[end] != '\n') ++end;
-    return {i, begin, end};
-  }
-  return {};
-}
+SourceRange at(const Session& s, const SourcePos& pos) { return s.range_at(pos.file, pos.line, pos.column); }
 
 // Reports W101/W102 for a condition; returns its analysis.
 Tri check_condition(LintContext& c, const ConditionProgram& p, std::string_view role) {
