@@ -159,3 +159,51 @@ TEST(Lint, Imports) {
   EXPECT_EQ(tree.scenario.machine_file, "a/m.machine");
   EXPECT_EQ(tree.scenario.hud_file, "b/h.hud");
 }
+
+TEST(Lint, LayoutChecksFullText) {
+  fs::path dir = scratch("layout");
+  write(dir / "hud" / "bad.hud", R"(hudsim 1 hud
+import "../machines/tractor.machine"
+hud "Bad" {
+  gauge tach analog { source = engine.speed  range = 0..2500 rpm  ticks = 300 rpm  at = (0.5, 0.5)  size = 0.5
+                      red = 2200..2600 rpm  red = 2100..2300 rpm  mark 2600 rpm }
+  gauge fuel analog { source = fuel.level  range = 0..100 %  at = (0.55, 0.5)  size = 0.4 }
+  gauge edge digital { source = gear  at = (0.99, 0.5)  size = 0.1 }
+}
+)");
+  std::string f = (dir / "hud" / "bad.hud").lexically_normal().string();
+  std::string report;
+  EXPECT_EQ(lint({f}, {}, &report), 0);
+  const std::string line4 =
+      " 4 |   gauge tach analog { source = engine.speed  range = 0..2500 rpm  ticks = 300 rpm  at = (0.5, 0.5)  size = 0.5\n"
+      "   |   ^^^^^\n";
+  std::string expected =
+      f + ":4:3: warning[W110]: a band of gauge 'tach' (2200 rpm..2600 rpm) lies outside its range 0 rpm..2500 rpm\n" + line4 +
+      f + ":4:3: warning[W110]: bands 2200 rpm..2600 rpm and 2100 rpm..2300 rpm of gauge 'tach' overlap\n" + line4 +
+      f + ":4:3: warning[W111]: ticks of 300 rpm do not divide the range 0 rpm..2500 rpm of gauge 'tach'\n" + line4 +
+      "note: the range holds 8.33 tick steps\n" +
+      f + ":4:3: warning[W112]: mark 2600 rpm of gauge 'tach' lies outside its range 0 rpm..2500 rpm\n" + line4 +
+      f + ":6:3: warning[W108]: gauges 'fuel' and 'tach' overlap\n"
+      " 6 |   gauge fuel analog { source = fuel.level  range = 0..100 %  at = (0.55, 0.5)  size = 0.4 }\n"
+      "   |   ^^^^^\n" +
+      f + ":4:3: note: by 90 % of the smaller one\n" + line4 +
+      f + ":7:3: warning[W107]: gauge 'edge' reaches outside the HUD area\n"
+      " 7 |   gauge edge digital { source = gear  at = (0.99, 0.5)  size = 0.1 }\n"
+      "   |   ^^^^^\n"
+      "note: its box spans x 0.962..1.018, y 0.450..0.550 of the area (0..1)\n";
+  EXPECT_EQ(report, expected);
+
+  write(dir / "hud" / "cluttered.hud", R"(hudsim 1 hud
+hud "Cluttered" {
+  gauge a digital { source = x  at = (0.2, 0.3)  size = 0.5 }
+  gauge b digital { source = x  at = (0.5, 0.3)  size = 0.5 }
+  gauge c digital { source = x  at = (0.8, 0.3)  size = 0.5 }
+}
+)");
+  std::string c = (dir / "hud" / "cluttered.hud").lexically_normal().string();
+  EXPECT_EQ(lint({c}, {}, &report), 0);
+  EXPECT_EQ(report, c + ":1:1: warning[W109]: the gauges cover 42 % of the HUD area (limit 30 %)\n"
+                        " 1 | hudsim 1 hud\n"
+                        "   | ^^^^^^\n"
+                        "help: move gauges out of the trainee's line of sight or make them smaller\n");
+}
