@@ -86,7 +86,7 @@ struct HudPalette {
   double halo_width = 0.0045;          // extra width of the halo on each side (area heights)
   double stroke_width = 0.0040;        // standard stroke (area heights)
   double fine_stroke_width = 0.0025;   // minor ticks
-  double face_alpha = 0.28;            // opacity of the dark disc behind dials (0 = none)
+  double face_alpha = 0.34;            // opacity of the dark disc behind dials (0 = none)
   const HudColor& of(HudColorRole role) const {
     switch (role) {
       case HudColorRole::recommended: return recommended;

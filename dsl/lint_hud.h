@@ -1,0 +1,65 @@
+// Layout, gauge and legibility checks of a HUD layout (used by hudlint and the hud schema loader),
+// plus the geometry they share with hud/: the box each gauge occupies.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dsl/desc_hud.h"
+
+namespace hudsim::dsl {
+
+// A box in area-height units: x in [0, aspect], y in [0, 1] (top-down).
+struct HudBox {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  double width() const { return x1 - x0; }
+  double height() const { return y1 - y0; }
+  double area() const { return width() > 0 && height() > 0 ? width() * height() : 0.0; }
+};
+HudBox intersect(const HudBox& a, const HudBox& b);
+
+// Approximate advance width of a DejaVu Sans string, in ems (digits 0.636, average letters ~0.6).
+double text_width_em(const std::string& utf8);
+// Cap height of DejaVu Sans as a fraction of the em (1493 / 2048).
+inline constexpr double kCapHeightPerEm = 0.729;
+
+// The box a gauge occupies (scale, labels, captions, digital value) at the given area aspect (w/h).
+HudBox gauge_box(const GaugeDesc& g, double aspect);
+
+// WCAG 2 relative luminance of an sRGB colour and the contrast ratio of two colours (1..21).
+double relative_luminance(HudColor c);
+double contrast_ratio(HudColor a, HudColor b);
+// `fg` over `bg` with opacity `alpha` (straight alpha, sRGB space, as the compositor does).
+HudColor blend(HudColor fg, HudColor bg, double alpha);
+
+// One finding of the HUD checks. Codes:
+//  HUD001 gauge outside the HUD area       HUD002 gauges overlap
+//  HUD003 clutter (coverage or count)      HUD004 range empty or inverted
+//  HUD005 band outside the range           HUD006 ticks do not divide the range
+//  HUD007 mark outside the range           HUD008 characters smaller than 16 arcmin
+//  HUD009 contrast below 4.5:1             HUD010 more than 4 colours
+//  HUD011 blink rate outside 0.8..5 Hz or more than 3 flashes/s
+//  HUD012 red without a second cue         HUD013 duplicate gauge name
+//  HUD014 bad format string                HUD015 missing source signal
+struct HudFinding {
+  bool error = true;  // false: warning
+  std::string code;
+  std::string gauge;  // empty for layout-wide findings
+  std::string message;
+  std::string file;
+  int line = 0, column = 0;
+};
+
+struct HudLintLimits {
+  double min_char_arcmin = 16.0;
+  double min_contrast = 4.5;
+  int max_colors = 4;
+  double blink_min_hz = 0.8, blink_max_hz = 5.0, max_flashes_per_s = 3.0;
+  double max_coverage = 0.30;   // fraction of the HUD area covered by gauge boxes
+  int max_visible_gauges = 12;  // gauges visible at once (initially)
+  double max_overlap = 0.02;    // overlap area allowed, as a fraction of the smaller box
+};
+
+std::vector<HudFinding> lint_hud(const HudLayout& layout, const HudLintLimits& limits = {});
+
+}  // namespace hudsim::dsl

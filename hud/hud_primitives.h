@@ -1,0 +1,123 @@
+// What to draw: (layout, signal values, time) -> draw primitives, without pixels.
+//
+// Coordinates are area-height units: x in [0, aspect], y in [0, 1] top-down, so a draw list holds for
+// any resolution of the same aspect; the rasterizer multiplies by the pixel height of the HUD area.
+// Angles follow the layout: rad, clockwise from 12 o'clock.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "dsl/desc_hud.h"
+
+namespace hudsim::hud {
+
+struct Vec2 {
+  double x = 0, y = 0;
+};
+
+enum class PrimKind { line, polyline, polygon, circle, arc, text, image };
+enum class HAnchor { left, center, right };
+enum class VAnchor { baseline, middle, top };
+
+// Drawing passes: every backdrop first, then every halo, then every fill, so halos never cut
+// through strokes drawn earlier.
+struct Style {
+  dsl::HudColor color;
+  double alpha = 1.0;   // 0..1
+  double width = 0.0;   // stroke width (lines, polylines, arcs, unfilled circles)
+  bool halo = true;     // dark outline behind (palette.halo, halo_width each side)
+  bool backdrop = false;  // drawn in the first pass (dial faces, banner plates), never haloed
+};
+
+struct Primitive {
+  PrimKind kind = PrimKind::line;
+  Style style;
+  std::vector<Vec2> points;  // line (2), polyline, polygon
+  bool closed = false;       // polyline
+  bool filled = false;       // circle
+  Vec2 center;               // circle, arc, text anchor point, image centre
+  double radius = 0;         // circle, arc
+  double a0 = 0, a1 = 0;     // arc from a0 to a1 (rad, clockwise from up)
+  std::string text;          // text (UTF-8) or image path
+  double em = 0;             // text: em height; image: height
+  HAnchor h = HAnchor::center;
+  VAnchor v = VAnchor::baseline;
+  int gauge = -1;            // index of the gauge that produced it
+};
+
+struct DrawList {
+  double aspect = 16.0 / 9.0;
+  std::vector<Primitive> prims;
+  void clear() { prims.clear(); }
+};
+
+// A layout compiled for drawing: the signals it reads, one slot per distinct name, in order of
+// first use; per gauge the slot of its source (and of its shown_when signal), -1 when none.
+class HudModel {
+ public:
+  explicit HudModel(dsl::HudLayout layout);
+  const dsl::HudLayout& layout() const { return layout_; }
+  const std::vector<std::string>& signals() const { return signals_; }
+  int slot(std::string_view signal) const;  // -1 if the layout does not read it
+  int source_slot(std::size_t gauge) const { return source_slot_[gauge]; }
+  int condition_slot(std::size_t gauge) const { return condition_slot_[gauge]; }
+  std::size_t gauge_count() const { return layout_.gauges.size(); }
+  // A gauge whose static parts may be cached (no shown_when, no whole-gauge blinking).
+  bool cacheable(std::size_t gauge) const { return cacheable_[gauge]; }
+
+ private:
+  dsl::HudLayout layout_;
+  std::vector<std::string> signals_;
+  std::vector<int> source_slot_, condition_slot_;
+  std::vector<bool> cacheable_;
+};
+
+enum class Highlight : std::uint8_t { none, recommended, warning, danger, primary };
+
+// Everything a frame depends on besides the layout.
+struct FrameInput {
+  std::span<const double> values;      // one per HudModel::signals(), SI
+  double time = 0.0;                   // s, drives blinking
+  std::span<const std::uint8_t> visible;   // one per gauge (0/1) from the scenario; empty: layout's
+  std::span<const Highlight> highlight;    // one per gauge; empty: none
+  std::span<const double> displayed;   // one per gauge: damped value shown (NeedleFilter); empty: raw
+};
+
+// Is gauge i shown in this frame (scenario visibility AND its shown_when condition)?
+bool gauge_shown(const HudModel& model, std::size_t gauge, const FrameInput& in);
+// The value gauge i shows (damped if `displayed` is given).
+double gauge_value(const HudModel& model, std::size_t gauge, const FrameInput& in);
+// Is gauge i's value inside one of its critical bands?
+bool gauge_critical(const HudModel& model, std::size_t gauge, const FrameInput& in);
+
+// Static parts (faces, scales, ticks, labels, bands, marks) of the visible cacheable gauges.
+void build_static(const HudModel& model, double aspect, std::span<const std::uint8_t> visible, DrawList& out);
+// Everything that moves: needles, pointers, values, critical cues, highlights, signs, banners,
+// and the static parts of non-cacheable gauges.
+void build_dynamic(const HudModel& model, double aspect, const FrameInput& in, DrawList& out);
+// build_static followed by build_dynamic: the whole frame.
+void build_frame(const HudModel& model, double aspect, const FrameInput& in, DrawList& out);
+
+// First-order needle damping, the only state of the HUD: kept outside the pure render function.
+// displayed += (1 - exp(-dt / tau)) * (value - displayed), per gauge with damping > 0.
+class NeedleFilter {
+ public:
+  explicit NeedleFilter(const HudModel& model);
+  // Sets every displayed value to the current signal value (first frame, after a jump).
+  void reset(std::span<const double> values);
+  void update(std::span<const double> values, double dt);
+  std::span<const double> displayed() const { return displayed_; }
+
+ private:
+  const HudModel* model_;
+  std::vector<double> displayed_;
+  bool primed_ = false;
+};
+
+// fmt-style formatting of one number that never throws ("?" on a bad format) and never prints "-0".
+std::string format_value(const std::string& format, double value);
+
+}  // namespace hudsim::hud
