@@ -1,0 +1,324 @@
+// Draw-list tests: what the HUD draws for given values and time, checked without pixels.
+#include "hud/hud_primitives.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "hud_test_layouts.h"
+
+namespace hudsim::hud::testing {
+namespace {
+
+dsl::HudLayout one(dsl::GaugeDesc g) {
+  dsl::HudLayout L;
+  g.at = {0.5, 0.5};
+  g.size = 0.8;
+  L.gauges.push_back(std::move(g));
+  return L;
+}
+
+DrawList frame(const HudModel& m, const std::map<std::string, double>& values, double time = 0.0,
+               std::span<const Highlight> hl = {}) {
+  std::vector<double> v = values_for(m, values);
+  FrameInput in;
+  in.values = v;
+  in.time = time;
+  in.highlight = hl;
+  DrawList out;
+  build_frame(m, 1.0, in, out);
+  return out;
+}
+
+std::vector<const Primitive*> of_kind(const DrawList& l, PrimKind k) {
+  std::vector<const Primitive*> out;
+  for (const auto& p : l.prims)
+    if (p.kind == k) out.push_back(&p);
+  return out;
+}
+std::vector<std::string> texts(const DrawList& l) {
+  std::vector<std::string> out;
+  for (const auto* p : of_kind(l, PrimKind::text)) out.push_back(p->text);
+  return out;
+}
+bool has_text(const DrawList& l, const std::string& s) {
+  auto t = texts(l);
+  return std::find(t.begin(), t.end(), s) != t.end();
+}
+// The needle: the six-point polygon; its tip is the middle of points 2 and 3.
+Vec2 needle_tip(const DrawList& l) {
+  for (const auto* p : of_kind(l, PrimKind::polygon))
+    if (p->points.size() == 6) return {(p->points[2].x + p->points[3].x) / 2, (p->points[2].y + p->points[3].y) / 2};
+  return {};
+}
+bool same(dsl::HudColor a, dsl::HudColor b) { return a == b; }
+
+TEST(HudModel, BindsEachSignalOnceInOrderOfFirstUse) {
+  HudModel m(default_layout());
+  ASSERT_GE(m.signals().size(), 9u);
+  EXPECT_EQ(m.signals()[0], "engine.speed");
+  EXPECT_EQ(m.signals()[1], "vehicle.speed");
+  std::vector<std::string> sorted = m.signals();
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end()) << "a signal is bound twice";
+  EXPECT_EQ(m.slot("bucket.mass"), m.source_slot(static_cast<std::size_t>(m.layout().index_of("load"))));
+  EXPECT_EQ(m.slot("no.such"), -1);
+  // The rollover banner reads cabin.roll through its condition and shares the inclinometer's slot.
+  EXPECT_EQ(m.condition_slot(static_cast<std::size_t>(m.layout().index_of("rollover"))), m.slot("cabin.roll"));
+}
+
+TEST(DialPrimitives, TicksAndLabelsFollowTheRange) {
+  HudModel m(one(tachometer({}, 0)));
+  DrawList l = frame(m, {{"engine.speed", 0.0}});
+  // 0..2500 rpm: majors every 500 (6), minors every 100 that are not majors (20).
+  const double r = 0.4;
+  int major = 0, minor = 0;
+  for (const auto* p : of_kind(l, PrimKind::line)) {
+    double len = std::hypot(p->points[1].x - p->points[0].x, p->points[1].y - p->points[0].y);
+    if (std::abs(len - 0.14 * r) < 1e-9) ++major;
+    if (std::abs(len - 0.07 * r) < 1e-9) ++minor;
+  }
+  EXPECT_EQ(major, 6);
+  EXPECT_EQ(minor, 20);
+  for (const char* s : {"0", "5", "10", "15", "20", "25", "RPM x100"}) EXPECT_TRUE(has_text(l, s)) << s;
+  EXPECT_TRUE(has_text(l, "0")) << "digital value at 0 rpm";
+}
+
+TEST(DialPrimitives, NeedleAngleIsLinearInTheValue) {
+  HudModel m(one(tachometer({}, 0)));
+  const Vec2 c{0.5, 0.5};
+  const double len = 0.84 * 0.4;
+  // Mid-range (1250 rpm) is straight up; the low end is at -135 deg, the high end at +135 deg.
+  for (auto [rpm, deg] : {std::pair{1250.0, 0.0}, {0.0, -135.0}, {2500.0, 135.0}, {625.0, -67.5}}) {
+    Vec2 tip = needle_tip(frame(m, {{"engine.speed", rpm * kRpm}}));
+    double a = deg * kDeg;
+    EXPECT_NEAR(tip.x, c.x + len * std::sin(a), 1e-9) << rpm;
+    EXPECT_NEAR(tip.y, c.y - len * std::cos(a), 1e-9) << rpm;
+  }
+  // Out of range values pin at the ends.
+  Vec2 over = needle_tip(frame(m, {{"engine.speed", 9000 * kRpm}}));
+  EXPECT_NEAR(over.x, c.x + len * std::sin(135 * kDeg), 1e-9);
+}
+
+TEST(DialPrimitives, DigitalValueInDisplayUnits) {
+  HudModel m(one(tachometer({}, 0)));
+  EXPECT_TRUE(has_text(frame(m, {{"engine.speed", 1450 * kRpm}}), "1450"));
+  HudModel s(one(speedometer({}, 0)));
+  EXPECT_TRUE(has_text(frame(s, {{"vehicle.speed", 12.4 * kKmh}}), "12"));
+}
+
+// A value in a critical band turns red AND shows a second cue (the outline ring, blinking at 2 Hz).
+TEST(CriticalState, RedWithABlinkingOutline) {
+  HudModel m(one(tachometer({}, 0)));
+  const auto& pal = m.layout().palette;
+  auto rings = [&](const DrawList& l) {
+    int n = 0;
+    for (const auto* p : of_kind(l, PrimKind::circle))
+      if (!p->filled && std::abs(p->radius - 1.04 * 0.4) < 1e-9 && same(p->style.color, pal.danger)) ++n;
+    return n;
+  };
+  DrawList normal = frame(m, {{"engine.speed", 1500 * kRpm}}, 0.1);
+  DrawList on = frame(m, {{"engine.speed", 2300 * kRpm}}, 0.1);    // phase 0.2: cue on
+  DrawList off = frame(m, {{"engine.speed", 2300 * kRpm}}, 0.35);  // phase 0.7: cue off
+  EXPECT_EQ(rings(normal), 0);
+  EXPECT_EQ(rings(on), 1);
+  EXPECT_EQ(rings(off), 0);
+  // The needle is red in both blink phases (the value never disappears).
+  for (const DrawList* l : {&on, &off}) {
+    bool red_needle = false;
+    for (const auto* p : of_kind(*l, PrimKind::polygon))
+      if (p->points.size() == 6 && same(p->style.color, pal.danger)) red_needle = true;
+    EXPECT_TRUE(red_needle);
+  }
+  for (const auto* p : of_kind(normal, PrimKind::polygon))
+    if (p->points.size() == 6) EXPECT_TRUE(same(p->style.color, pal.primary));
+}
+
+TEST(CriticalState, BlinkOnlyCueAlternatesTheColour) {
+  auto g = weight_digital({}, 0);
+  std::get<dsl::DigitalDesc>(g.body).critical = {{{600, 1e9}, dsl::CriticalCue::blink, {1.0, 0.5}}};
+  HudModel m(one(g));
+  const auto& pal = m.layout().palette;
+  auto value_color = [&](double t) {
+    for (const auto& p : frame(m, {{"bucket.mass", 650}}, t).prims)
+      if (p.kind == PrimKind::text && p.text == "650") return p.style.color;
+    return dsl::HudColor{0, 0, 0};
+  };
+  EXPECT_TRUE(same(value_color(0.2), pal.danger));
+  EXPECT_TRUE(same(value_color(0.7), pal.primary));
+  EXPECT_TRUE(same(value_color(1.2), pal.danger));
+}
+
+TEST(CriticalState, InclinometerUsesTheMagnitude) {
+  HudModel m(one(roll_inclinometer({}, 0)));
+  std::vector<double> v = values_for(m, {{"cabin.roll", -17 * kDeg}});
+  FrameInput in;
+  in.values = v;
+  EXPECT_TRUE(gauge_critical(m, 0, in));
+  v[0] = 10 * kDeg;
+  EXPECT_FALSE(gauge_critical(m, 0, in));
+  EXPECT_TRUE(has_text(frame(m, {{"cabin.roll", -17 * kDeg}}), "-17\u00b0"));
+}
+
+TEST(RecommendedMarks, AreGreenWedgesAtTheirValue) {
+  HudModel m(one(tilt_arc({}, 0)));
+  const auto& pal = m.layout().palette;
+  int wedges = 0;
+  for (const auto& p : frame(m, {{"bucket.tilt", 0.3}}).prims)
+    if (p.kind == PrimKind::polygon && same(p.style.color, pal.recommended)) {
+      ++wedges;
+      // The 0 deg mark of a -60..+60 deg arc points straight up: tip and base share x.
+      EXPECT_NEAR(p.points[0].x, 0.5, 1e-9);
+      EXPECT_LT(p.points[0].y, 0.5);
+    }
+  EXPECT_EQ(wedges, 1);
+}
+
+TEST(Highlight, DrawsARingInTheRequestedColour) {
+  HudModel m(one(height_bar({}, 0)));
+  const auto& pal = m.layout().palette;
+  std::vector<Highlight> hl{Highlight::recommended};
+  auto count = [&](const DrawList& l) {
+    int n = 0;
+    for (const auto* p : of_kind(l, PrimKind::polyline))
+      if (p->closed && same(p->style.color, pal.recommended)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count(frame(m, {{"bucket.height", 0.2}}, 0.0, hl)), 1);
+  EXPECT_EQ(count(frame(m, {{"bucket.height", 0.2}})), 0);
+}
+
+TEST(Visibility, MaskConditionsAndBrakeThreshold) {
+  HudModel m(default_layout());
+  const std::size_t fuel_banner = static_cast<std::size_t>(m.layout().index_of("out_of_fuel"));
+  const std::size_t roll_banner = static_cast<std::size_t>(m.layout().index_of("rollover"));
+  const std::size_t brake = static_cast<std::size_t>(m.layout().index_of("brake"));
+  const std::size_t tach = static_cast<std::size_t>(m.layout().index_of("tach"));
+  auto shown = [&](std::map<std::string, double> v, std::size_t g, double t = 0.1,
+                   std::span<const std::uint8_t> vis = {}) {
+    std::vector<double> vals = values_for(m, v);
+    FrameInput in;
+    in.values = vals;
+    in.time = t;
+    in.visible = vis;
+    return gauge_shown(m, g, in);
+  };
+  EXPECT_FALSE(shown({{"fuel.level", 0.5}}, fuel_banner));
+  EXPECT_TRUE(shown({{"fuel.level", 0.005}}, fuel_banner));
+  EXPECT_FALSE(shown({{"fuel.level", 0.005}}, fuel_banner, 0.85)) << "danger banner blinks at 1 Hz, 70% on";
+  EXPECT_TRUE(shown({{"cabin.roll", -21 * kDeg}, {"fuel.level", 0.5}}, roll_banner)) << "|roll| >= 20 deg";
+  EXPECT_FALSE(shown({{"cabin.roll", 19 * kDeg}, {"fuel.level", 0.5}}, roll_banner));
+  EXPECT_FALSE(shown({{"brake.pedal", 0.0}}, brake));
+  EXPECT_TRUE(shown({{"brake.pedal", 0.6}}, brake));
+  std::vector<std::uint8_t> vis(m.gauge_count(), 1);
+  vis[tach] = 0;
+  EXPECT_FALSE(shown({}, tach, 0.0, vis));
+  EXPECT_TRUE(shown({}, tach, 0.0));
+  // Hidden gauges draw nothing at all.
+  std::vector<double> vals = values_for(m, {});
+  FrameInput in;
+  in.values = vals;
+  in.visible = vis;
+  DrawList l;
+  build_frame(m, 16.0 / 9.0, in, l);
+  for (const auto& p : l.prims) EXPECT_NE(p.gauge, static_cast<int>(tach));
+}
+
+// The static list never depends on the values; the dynamic list never repeats a static part.
+TEST(StaticDynamicSplit, StaticPartsIgnoreValues) {
+  HudModel m(default_layout());
+  DrawList a, b;
+  build_static(m, 16.0 / 9.0, {}, a);
+  build_static(m, 16.0 / 9.0, {}, b);
+  ASSERT_EQ(a.prims.size(), b.prims.size());
+  EXPECT_GT(a.prims.size(), 100u);
+  std::vector<double> v1 = values_for(m, {{"engine.speed", 100.0}}), v2 = values_for(m, {{"engine.speed", 200.0}});
+  FrameInput i1, i2;
+  i1.values = v1;
+  i2.values = v2;
+  DrawList d1, d2;
+  build_dynamic(m, 16.0 / 9.0, i1, d1);
+  build_dynamic(m, 16.0 / 9.0, i2, d2);
+  EXPECT_EQ(d1.prims.size(), d2.prims.size());
+  EXPECT_LT(d1.prims.size(), a.prims.size()) << "most of the HUD is static";
+}
+
+TEST(GaugeKinds, EveryKindDrawsSomething) {
+  std::vector<dsl::GaugeDesc> gauges{tachometer({}, 0), roll_inclinometer({}, 0), height_bar({}, 0), tilt_arc({}, 0),
+                                     weight_digital({}, 0), gear_sign({}, 0), brake_sign({}, 0),
+                                     banner("b", "ROLLOVER", "", dsl::BannerPriority::info, {}, 0),
+                                     gauge("t", "", {}, 0.1, dsl::TextDesc{"Fill the bucket"}),
+                                     gauge("i", "", {}, 0.1, dsl::ImageDesc{"x.png"})};
+  for (const auto& g : gauges) {
+    HudModel m(one(g));
+    DrawList l = frame(m, {{"brake.pedal", 1.0}, {"gear", 1}});
+    EXPECT_FALSE(l.prims.empty()) << g.name;
+    for (const auto& p : l.prims) EXPECT_EQ(p.gauge, 0);
+  }
+}
+
+TEST(GearSign, ShowsTheEngagedGearAndTheGate) {
+  HudModel m(one(gear_sign({}, 0)));
+  DrawList l = frame(m, {{"gear", -1}});
+  // The big letter is the first text; the gate follows with the engaged gear at full opacity.
+  auto t = of_kind(l, PrimKind::text);
+  ASSERT_EQ(t.size(), 7u);
+  EXPECT_EQ(t[0]->text, "R");
+  EXPECT_DOUBLE_EQ(t[1]->style.alpha, 1.0);  // R in the gate
+  EXPECT_DOUBLE_EQ(t[2]->style.alpha, 0.5);  // N
+}
+
+TEST(NeedleFilter, FirstOrderStepResponse) {
+  HudModel m(one(tachometer({}, 0)));  // damping 0.08 s
+  NeedleFilter f(m);
+  std::vector<double> v{0.0};
+  f.update(v, 0.01);  // the first update primes
+  EXPECT_EQ(f.displayed()[0], 0.0);
+  v[0] = 100.0;
+  for (int i = 0; i < 8; ++i) f.update(v, 0.01);  // one time constant
+  EXPECT_NEAR(f.displayed()[0], 100.0 * (1.0 - std::exp(-1.0)), 1e-9);
+  f.reset(v);
+  EXPECT_EQ(f.displayed()[0], 100.0);
+  // Undamped gauges follow immediately.
+  HudModel u(one(weight_digital({}, 0)));
+  NeedleFilter g(u);
+  g.update(std::vector<double>{3.0}, 0.01);
+  g.update(std::vector<double>{7.0}, 0.01);
+  EXPECT_EQ(g.displayed()[0], 7.0);
+}
+
+TEST(NeedleFilter, DisplayedValuesDriveTheNeedle) {
+  HudModel m(one(tachometer({}, 0)));
+  std::vector<double> raw{2500 * kRpm}, shown{1250 * kRpm};
+  FrameInput in;
+  in.values = raw;
+  in.displayed = shown;
+  EXPECT_DOUBLE_EQ(gauge_value(m, 0, in), 1250 * kRpm);
+}
+
+TEST(FormatValue, NeverThrowsNeverNegativeZero) {
+  EXPECT_EQ(format_value("{:.0f}", -0.3), "0");
+  EXPECT_EQ(format_value("{:.1f} m", -0.04), "0.0 m");
+  EXPECT_EQ(format_value("{:.0f}", -12.6), "-13");
+  EXPECT_EQ(format_value("{:.2f", 1.0), "?");
+  EXPECT_EQ(format_value("{:.0f}", std::nan("")), "--");
+}
+
+TEST(Determinism, SameInputSameDrawList) {
+  HudModel m(default_layout());
+  auto a = frame(m, {{"engine.speed", 123.0}, {"fuel.level", 0.05}}, 1.23);
+  auto b = frame(m, {{"engine.speed", 123.0}, {"fuel.level", 0.05}}, 1.23);
+  ASSERT_EQ(a.prims.size(), b.prims.size());
+  for (std::size_t i = 0; i < a.prims.size(); ++i) {
+    ASSERT_EQ(a.prims[i].points.size(), b.prims[i].points.size());
+    for (std::size_t k = 0; k < a.prims[i].points.size(); ++k) {
+      EXPECT_EQ(a.prims[i].points[k].x, b.prims[i].points[k].x);
+      EXPECT_EQ(a.prims[i].points[k].y, b.prims[i].points[k].y);
+    }
+    EXPECT_EQ(a.prims[i].text, b.prims[i].text);
+  }
+}
+
+}  // namespace
+}  // namespace hudsim::hud::testing
