@@ -83,9 +83,9 @@ struct HudPalette {
   HudColor danger{255, 59, 48};        // red: critical bands and values, danger banners
   HudColor halo{0, 0, 0};              // dark outline behind every stroke and glyph
   double halo_alpha = 0.88;            // opacity of the halo
-  double halo_width = 0.0045;          // extra width of the halo on each side (area heights)
-  double stroke_width = 0.0040;        // standard stroke (area heights)
-  double fine_stroke_width = 0.0025;   // minor ticks
+  double halo_width = 0.0028;          // extra width of the halo on each side (area heights)
+  double stroke_width = 0.0034;        // standard stroke (area heights)
+  double fine_stroke_width = 0.0022;   // minor ticks
   double face_alpha = 0.34;            // opacity of the dark disc behind dials (0 = none)
   const HudColor& of(HudColorRole role) const {
     switch (role) {

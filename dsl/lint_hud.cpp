@@ -139,7 +139,7 @@ double smallest_text_em(const GaugeDesc& g) {
     case GaugeKind::analog_dial: {
       const auto& d = std::get<AnalogDialDesc>(g.body);
       double em = 0.19 * r;
-      if (!d.caption.empty()) em = std::min(em, 0.13 * r);
+      if (!d.caption.empty()) em = std::min(em, 0.14 * r);
       if (d.digital && !g.unit.name.empty()) em = std::min(em, 0.12 * r);
       return em;
     }
@@ -165,9 +165,10 @@ struct Linter {
   const HudLintLimits& lim;
   std::vector<HudFinding> out;
 
-  void add(bool error, const char* code, const GaugeDesc* g, std::string msg) {
+  // Severity follows the code: E... errors, W... warnings (hudlint --strict promotes them).
+  void add(bool /*error*/, const char* code, const GaugeDesc* g, std::string msg) {
     HudFinding f;
-    f.error = error;
+    f.error = code[0] == 'E';
     f.code = code;
     f.message = std::move(msg);
     if (g) {
@@ -186,25 +187,25 @@ struct Linter {
 
   void range(const GaugeDesc& g, const ValueBand& r) {
     if (!(r.hi > r.lo))
-      add(true, "HUD004", &g,
+      add(true, "E035", &g,
           fmt::format("gauge '{}': range {}..{} is {}", g.name, shown(g, r.lo), shown(g, r.hi),
                       r.hi == r.lo ? "empty" : "inverted (low end above high end)"));
   }
   void band(const GaugeDesc& g, const ValueBand& r, const ValueBand& b, const char* what) {
     if (b.lo > b.hi) {
-      add(true, "HUD004", &g, fmt::format("gauge '{}': {} band {}..{} is inverted", g.name, what, shown(g, b.lo), shown(g, b.hi)));
+      add(true, "E035", &g, fmt::format("gauge '{}': {} band {}..{} is inverted", g.name, what, shown(g, b.lo), shown(g, b.hi)));
       return;
     }
     const double eps = 1e-9 * std::max(1.0, std::abs(r.hi - r.lo));
     if (b.lo < r.lo - eps || b.hi > r.hi + eps)
-      add(true, "HUD005", &g,
+      add(true, "W110", &g,
           fmt::format("gauge '{}': {} band {}..{} lies outside the range {}..{}", g.name, what, shown(g, b.lo),
                       shown(g, b.hi), shown(g, r.lo), shown(g, r.hi)));
   }
   void mark(const GaugeDesc& g, const ValueBand& r, double v, const char* what) {
     const double eps = 1e-9 * std::max(1.0, std::abs(r.hi - r.lo));
     if (v < r.lo - eps || v > r.hi + eps)
-      add(true, "HUD007", &g,
+      add(true, "W112", &g,
           fmt::format("gauge '{}': {} at {} lies outside the range {}..{}", g.name, what, shown(g, v), shown(g, r.lo),
                       shown(g, r.hi)));
   }
@@ -214,37 +215,37 @@ struct Linter {
       return std::abs(q - std::round(q)) < 1e-6 * std::max(1.0, q);
     };
     if (major < 0 || minor < 0) {
-      add(true, "HUD006", &g, fmt::format("gauge '{}': tick steps must be positive", g.name));
+      add(true, "W111", &g, fmt::format("gauge '{}': tick steps must be positive", g.name));
       return;
     }
     if (!(r.hi > r.lo)) return;
     if (major > 0 && (r.hi - r.lo) / major > 200)
-      add(true, "HUD006", &g, fmt::format("gauge '{}': {:.0f} major ticks are too many to read", g.name, (r.hi - r.lo) / major));
+      add(true, "W111", &g, fmt::format("gauge '{}': {:.0f} major ticks are too many to read", g.name, (r.hi - r.lo) / major));
     else if (major > 0 && !divides(r.hi - r.lo, major))
-      add(false, "HUD006", &g,
+      add(false, "W111", &g,
           fmt::format("gauge '{}': major tick step {} does not divide the range {}..{}", g.name, shown(g, major),
                       shown(g, r.lo), shown(g, r.hi)));
     if (major > 0 && minor > 0 && !divides(major, minor))
-      add(false, "HUD006", &g,
+      add(false, "W111", &g,
           fmt::format("gauge '{}': minor tick step {} does not divide the major step {}", g.name, shown(g, minor),
                       shown(g, major)));
   }
   void blink(const GaugeDesc& g, const Blink& b, const char* what) {
     if (!b.enabled()) return;
     if (b.frequency_hz < lim.blink_min_hz || b.frequency_hz > lim.blink_max_hz)
-      add(true, "HUD011", &g,
+      add(true, "W116", &g,
           fmt::format("gauge '{}': {} blinks at {:g} Hz, outside {:g}..{:g} Hz", g.name, what, b.frequency_hz,
                       lim.blink_min_hz, lim.blink_max_hz));
     else if (b.frequency_hz > lim.max_flashes_per_s)
-      add(true, "HUD011", &g,
+      add(true, "W116", &g,
           fmt::format("gauge '{}': {} flashes {:g} times per second; at most {:g} (photosensitivity)", g.name, what,
                       b.frequency_hz, lim.max_flashes_per_s));
     if (!(b.duty > 0.0 && b.duty < 1.0))
-      add(true, "HUD011", &g, fmt::format("gauge '{}': {} blink duty {:g} must lie strictly between 0 and 1", g.name, what, b.duty));
+      add(true, "W116", &g, fmt::format("gauge '{}': {} blink duty {:g} must lie strictly between 0 and 1", g.name, what, b.duty));
   }
   void critical(const GaugeDesc& g, const CriticalBand& cb) {
     if (cb.cue == CriticalCue::none)
-      add(true, "HUD012", &g,
+      add(true, "W117", &g,
           fmt::format("gauge '{}': a critical band is shown in red only; add a second cue (blink or outline)", g.name));
     if (cb.cue == CriticalCue::blink || cb.cue == CriticalCue::blink_and_outline) blink(g, cb.blink, "its critical cue");
   }
@@ -252,7 +253,7 @@ struct Linter {
     try {
       (void)fmt::format(fmt::runtime(f), 1.0);
     } catch (const fmt::format_error& e) {
-      add(true, "HUD014", &g, fmt::format("gauge '{}': bad number format \"{}\": {}", g.name, f, e.what()));
+      add(true, "E029", &g, fmt::format("gauge '{}': bad number format \"{}\": {}", g.name, f, e.what()));
     }
   }
 
@@ -271,17 +272,17 @@ struct Linter {
             format(g, d.label_format);
             if (d.digital) format(g, d.digital_format);
             if (!(std::abs(d.sweep) > 0) || std::abs(d.sweep) > 2 * kPi)
-              add(true, "HUD004", &g, fmt::format("gauge '{}': dial sweep must lie in (0, 360] deg", g.name));
+              add(true, "E035", &g, fmt::format("gauge '{}': dial sweep must lie in (0, 360] deg", g.name));
           } else if constexpr (std::is_same_v<T, InclinometerDesc>) {
             if (!(d.range > 0) || d.range > kPi / 2)
-              add(true, "HUD004", &g, fmt::format("gauge '{}': inclinometer range must lie in (0, 90] deg", g.name));
+              add(true, "E035", &g, fmt::format("gauge '{}': inclinometer range must lie in (0, 90] deg", g.name));
             else if (!(d.limit > 0) || d.limit > d.range)
-              add(true, "HUD007", &g,
+              add(true, "W112", &g,
                   fmt::format("gauge '{}': roll limit {} lies outside the scale (0, {}]", g.name, shown(g, d.limit),
                               shown(g, d.range)));
             ticks(g, {-d.range, d.range}, d.major_step, d.minor_step);
             if (d.critical.band.lo < 0 || d.critical.band.lo > d.range)
-              add(true, "HUD005", &g,
+              add(true, "W110", &g,
                   fmt::format("gauge '{}': critical roll {} lies outside the scale", g.name, shown(g, d.critical.band.lo)));
             critical(g, d.critical);
             if (d.digital) format(g, d.digital_format);
@@ -306,7 +307,7 @@ struct Linter {
             format(g, d.format);
           } else if constexpr (std::is_same_v<T, BannerDesc>) {
             if (d.priority == BannerPriority::danger && !g.blink.enabled() && d.image.empty())
-              add(true, "HUD012", &g,
+              add(true, "W117", &g,
                   fmt::format("gauge '{}': a danger banner is shown in red only; make it blink or give it an image",
                               g.name));
           }
@@ -315,10 +316,10 @@ struct Linter {
     blink(g, g.blink, "the gauge");
     bool needs_source = g.kind() != GaugeKind::image && g.kind() != GaugeKind::text && g.kind() != GaugeKind::banner;
     if (needs_source && g.source.empty())
-      add(true, "HUD015", &g, fmt::format("gauge '{}' has no source signal", g.name));
+      add(true, "E013", &g, fmt::format("gauge '{}' has no source signal", g.name));
     if (g.color && *g.color == L.palette.danger && g.kind() == GaugeKind::digital)
-      add(false, "HUD012", &g, fmt::format("gauge '{}' is always red: red is reserved for critical values", g.name));
-    if (!(g.size > 0)) add(true, "HUD001", &g, fmt::format("gauge '{}': size must be positive", g.name));
+      add(false, "W117", &g, fmt::format("gauge '{}' is always red: red is reserved for critical values", g.name));
+    if (!(g.size > 0)) add(true, "W107", &g, fmt::format("gauge '{}': size must be positive", g.name));
   }
 
   void legibility() {
@@ -328,7 +329,7 @@ struct Linter {
       double cap_m = em * kCapHeightPerEm * v.area_height;
       double arcmin = 2.0 * std::atan(cap_m / (2.0 * v.eye_distance)) * (180.0 / kPi) * 60.0;
       if (arcmin < lim.min_char_arcmin)
-        add(true, "HUD008", &g,
+        add(true, "W113", &g,
             fmt::format("gauge '{}': its smallest characters subtend {:.1f} arcmin at {:g} m; at least {:g} arcmin "
                         "(size >= {:.3f})",
                         g.name, arcmin, v.eye_distance, lim.min_char_arcmin, g.size * lim.min_char_arcmin / arcmin));
@@ -343,14 +344,14 @@ struct Linter {
     std::set<std::tuple<int, int, int>> distinct;
     for (const auto& [c, what] : colors) distinct.insert({c.r, c.g, c.b});
     if (static_cast<int>(distinct.size()) > lim.max_colors)
-      add(true, "HUD010", nullptr,
+      add(true, "W115", nullptr,
           fmt::format("the layout uses {} colours; at most {} (the palette's roles)", distinct.size(), lim.max_colors));
     for (const auto& [c, what] : colors) {
       for (const auto& bg : v.worst_backgrounds) {
         HudColor behind = L.palette.halo_alpha > 0 ? blend(L.palette.halo, bg, L.palette.halo_alpha) : bg;
         double k = contrast_ratio(c, behind);
         if (k < lim.min_contrast)
-          add(true, "HUD009", nullptr,
+          add(true, "W114", nullptr,
               fmt::format("{} #{:02x}{:02x}{:02x} has contrast {:.2f}:1 over background #{:02x}{:02x}{:02x} "
                           "(with its halo); at least {:g}:1",
                           what, c.r, c.g, c.b, k, bg.r, bg.g, bg.b, lim.min_contrast));
@@ -366,7 +367,7 @@ struct Linter {
       HudBox b = gauge_box(g, aspect);
       boxes.push_back(b);
       if (b.x0 < -eps || b.y0 < -eps || b.x1 > aspect + eps || b.y1 > 1 + eps)
-        add(true, "HUD001", &g,
+        add(true, "W107", &g,
             fmt::format("gauge '{}' extends outside the HUD area: it spans x {:.3f}..{:.3f}, y {:.3f}..{:.3f} "
                         "(area fractions)",
                         g.name, b.x0 / aspect, b.x1 / aspect, b.y0, b.y1));
@@ -379,7 +380,7 @@ struct Linter {
         double overlap = intersect(boxes[i], boxes[j]).area();
         double smaller = std::min(boxes[i].area(), boxes[j].area());
         if (smaller > 0 && overlap > lim.max_overlap * smaller)
-          add(true, "HUD002", &b,
+          add(true, "W108", &b,
               fmt::format("gauges '{}' and '{}' overlap ({:.0f}% of the smaller)", a.name, b.name,
                           100.0 * overlap / smaller));
       }
@@ -392,11 +393,11 @@ struct Linter {
     }
     covered /= aspect;
     if (covered > lim.max_coverage)
-      add(false, "HUD003", nullptr,
+      add(false, "W109", nullptr,
           fmt::format("gauges cover {:.0f}% of the HUD area; keep it under {:.0f}% so the work stays visible",
                       100 * covered, 100 * lim.max_coverage));
     if (count > lim.max_visible_gauges)
-      add(false, "HUD003", nullptr,
+      add(false, "W109", nullptr,
           fmt::format("{} gauges are visible at once; at most {} (clutter)", count, lim.max_visible_gauges));
   }
 };
@@ -408,7 +409,7 @@ std::vector<HudFinding> lint_hud(const HudLayout& layout, const HudLintLimits& l
   std::set<std::string> names;
   for (const auto& g : layout.gauges) {
     if (!names.insert(g.name).second)
-      l.add(true, "HUD013", &g, fmt::format("gauge name '{}' is used twice", g.name));
+      l.add(true, "E027", &g, fmt::format("gauge name '{}' is used twice", g.name));
     l.gauge(g);
   }
   l.legibility();

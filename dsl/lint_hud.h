@@ -32,17 +32,17 @@ double contrast_ratio(HudColor a, HudColor b);
 // `fg` over `bg` with opacity `alpha` (straight alpha, sRGB space, as the compositor does).
 HudColor blend(HudColor fg, HudColor bg, double alpha);
 
-// One finding of the HUD checks. Codes:
-//  HUD001 gauge outside the HUD area       HUD002 gauges overlap
-//  HUD003 clutter (coverage or count)      HUD004 range empty or inverted
-//  HUD005 band outside the range           HUD006 ticks do not divide the range
-//  HUD007 mark outside the range           HUD008 characters smaller than 16 arcmin
-//  HUD009 contrast below 4.5:1             HUD010 more than 4 colours
-//  HUD011 blink rate outside 0.8..5 Hz or more than 3 flashes/s
-//  HUD012 red without a second cue         HUD013 duplicate gauge name
-//  HUD014 bad format string                HUD015 missing source signal
+// One finding of the HUD checks. Codes (shared with dsl/dsl_diag.cpp's table):
+//  W107 gauge outside the HUD area       W108 gauges overlap
+//  W109 clutter (coverage or count)      E035 range empty or inverted
+//  W110 band outside the range           W111 ticks do not divide the range
+//  W112 mark outside the range           W113 characters smaller than 16 arcmin
+//  W114 contrast below 4.5:1             W115 more than 4 colours
+//  W116 blink rate outside 0.8..5 Hz or more than 3 flashes/s
+//  W117 red without a second cue         E027 duplicate gauge name
+//  E029 bad format string                E013 missing source signal
 struct HudFinding {
-  bool error = true;  // false: warning
+  bool error = true;  // the code's letter: E error, W warning
   std::string code;
   std::string gauge;  // empty for layout-wide findings
   std::string message;

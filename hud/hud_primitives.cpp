@@ -276,7 +276,7 @@ void dial_static(Builder& b, const dsl::GaugeDesc& g, const dsl::AnalogDialDesc&
   circular_scale_static(b, g, o, sc, sp);
   const HudColor prim = g.color.value_or(b.pal.primary);
   double cap_y = d.digital ? -0.34 : 0.52;
-  b.text(d.caption, {o.c.x, o.c.y + cap_y * o.r}, 0.13 * o.r, prim, HAnchor::center, VAnchor::middle, 0.85);
+  b.text(d.caption, {o.c.x, o.c.y + cap_y * o.r}, 0.14 * o.r, prim, HAnchor::center, VAnchor::middle, 0.85);
   if (d.digital && !g.unit.name.empty() && d.caption.find(g.unit.name) == std::string::npos)
     b.text(g.unit.name, {o.c.x, o.c.y + 0.86 * o.r}, 0.12 * o.r, prim, HAnchor::center, VAnchor::middle, 0.85);
 }
@@ -300,7 +300,9 @@ void incl_static(Builder& b, const dsl::GaugeDesc& g, const dsl::InclinometerDes
   for (double v : tick_values(-d.range, d.range, d.major_step)) {
     b.line(at_radius(o.c, rs, v), at_radius(o.c, rs - 0.14 * r, v), prim, b.stroke());
   }
-  // Rollover limits: long, heavy red marks with their value.
+  // Rollover limits: long, heavy red marks with their value, and the zone beyond them.
+  b.arc(o.c, rs + 0.035 * r, d.limit, d.range, b.pal.danger, 0.045 * r);
+  b.arc(o.c, rs + 0.035 * r, -d.range, -d.limit, b.pal.danger, 0.045 * r);
   for (double s : {-1.0, 1.0}) {
     double a = s * d.limit;
     b.line(at_radius(o.c, rs + 0.07 * r, a), at_radius(o.c, rs - 0.20 * r, a), b.pal.danger, 2.0 * b.stroke());
@@ -476,7 +478,7 @@ void gear_dynamic(Builder& b, const dsl::GaugeDesc& g, const dsl::GearSignDesc& 
   for (std::size_t i = 0; i < d.gears.size(); ++i, x += pitch) {
     bool on = static_cast<int>(i) == idx;
     b.text(d.gears[i].label, {x, c.y + 0.40 * s}, em, prim, HAnchor::center, VAnchor::middle, on ? 1.0 : 0.5);
-    if (on) b.line({x - 0.06 * s, c.y + 0.53 * s}, {x + 0.06 * s, c.y + 0.53 * s}, prim, b.stroke());
+    if (on) b.line({x - 0.05 * s, c.y + 0.52 * s}, {x + 0.05 * s, c.y + 0.52 * s}, prim, b.fine());
   }
 }
 
@@ -485,10 +487,10 @@ void brake_dynamic(Builder& b, const dsl::GaugeDesc& g, const dsl::BrakeSignDesc
   const HudColor col = g.color.value_or(b.pal.warning);
   const double s = g.size;
   b.backdrop_circle(c, 0.48 * s, b.pal.face_alpha);
-  b.circle(c, 0.29 * s, col, 1.4 * b.stroke(), false);
-  b.arc(c, 0.41 * s, -2.35, -0.79, col, 1.4 * b.stroke());  // left bracket
-  b.arc(c, 0.41 * s, 0.79, 2.35, col, 1.4 * b.stroke());    // right bracket
-  b.text(d.letter, c, 0.34 * s, col);
+  b.circle(c, 0.27 * s, col, b.stroke(), false);
+  b.arc(c, 0.40 * s, -2.45, -0.69, col, b.stroke());  // left bracket
+  b.arc(c, 0.40 * s, 0.69, 2.45, col, b.stroke());    // right bracket
+  b.text(d.letter, c, 0.30 * s, col);
 }
 
 // Banner -------------------------------------------------------------------------------------------

@@ -1,4 +1,4 @@
-// HUD frame cost at 1280x720 with the full default layout (budget: <= 2 ms per frame, one core).
+// HUD frame cost at 1280x720 with the full default layout (content/hud/default.hud) (budget: <= 2 ms per frame, one core).
 //   BM_HudDrawList     layout + values -> primitives only
 //   BM_HudFrameCold    primitives -> pixels with the static cache off (every face, tick, label redrawn)
 //   BM_HudFrameCached  the product path: cached static layer + moving parts
@@ -18,7 +18,7 @@ using namespace hudsim::hud::testing;
 const cv::Size kSize{1280, 720};
 
 struct Fixture {
-  HudModel model{default_layout()};
+  HudModel model{load_default_hud()};
   std::vector<double> values = values_for(model, {{"fuel.level", 0.3}, {"gear", 2}, {"bucket.height", 0.8}});
   int k = 0;
   FrameInput next() {

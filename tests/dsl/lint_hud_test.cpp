@@ -40,7 +40,7 @@ TEST(LintHud, DefaultLayoutIsClean) {
 TEST(LintHud, GaugeOutsideTheArea) {
   HudLayout L = single(tachometer({}, 0));
   L.gauges[0].at = {0.02, 0.5};
-  auto f = with_code(lint_hud(L), "HUD001");
+  auto f = with_code(lint_hud(L), "W107");
   ASSERT_EQ(f.size(), 1u) << dump(lint_hud(L));
   EXPECT_EQ(f[0].gauge, "tach");
   EXPECT_NE(f[0].message.find("extends outside the HUD area"), std::string::npos);
@@ -49,12 +49,12 @@ TEST(LintHud, GaugeOutsideTheArea) {
 TEST(LintHud, Overlap) {
   HudLayout L = single(tachometer({}, 0));
   L.gauges.push_back(speedometer({0.55, 0.5}, 0.3));
-  auto f = with_code(lint_hud(L), "HUD002");
+  auto f = with_code(lint_hud(L), "W108");
   ASSERT_EQ(f.size(), 1u);
   EXPECT_NE(f[0].message.find("'tach' and 'speed' overlap"), std::string::npos) << f[0].message;
   // Banners share their slot without complaint.
   HudLayout B = default_layout();
-  EXPECT_TRUE(with_code(lint_hud(B), "HUD002").empty());
+  EXPECT_TRUE(with_code(lint_hud(B), "W108").empty());
 }
 
 TEST(LintHud, Clutter) {
@@ -65,7 +65,7 @@ TEST(LintHud, Clutter) {
       g.name = "t" + std::to_string(i) + std::to_string(j);
       L.gauges.push_back(g);
     }
-  auto f = with_code(lint_hud(L), "HUD003");
+  auto f = with_code(lint_hud(L), "W109");
   ASSERT_EQ(f.size(), 2u) << dump(lint_hud(L));  // coverage and count
   EXPECT_FALSE(f[0].error);
 }
@@ -73,7 +73,7 @@ TEST(LintHud, Clutter) {
 TEST(LintHud, InvertedRange) {
   auto g = tachometer({}, 0);
   std::get<AnalogDialDesc>(g.body).range = {2000, 100};
-  auto f = with_code(lint_hud(single(g)), "HUD004");
+  auto f = with_code(lint_hud(single(g)), "E035");
   ASSERT_GE(f.size(), 1u);
   EXPECT_NE(f[0].message.find("inverted"), std::string::npos) << f[0].message;
 }
@@ -81,7 +81,7 @@ TEST(LintHud, InvertedRange) {
 TEST(LintHud, BandOutsideRange) {
   auto g = tachometer({}, 0);
   std::get<AnalogDialDesc>(g.body).critical[0].band = {2200 * kRpm, 2800 * kRpm};
-  auto f = with_code(lint_hud(single(g)), "HUD005");
+  auto f = with_code(lint_hud(single(g)), "W110");
   ASSERT_EQ(f.size(), 1u);
   EXPECT_EQ(f[0].message, "gauge 'tach': critical band 2200 rpm..2800 rpm lies outside the range 0 rpm..2500 rpm");
 }
@@ -89,11 +89,11 @@ TEST(LintHud, BandOutsideRange) {
 TEST(LintHud, TicksThatDoNotDivide) {
   auto g = tachometer({}, 0);
   std::get<AnalogDialDesc>(g.body).major_step = 300 * kRpm;
-  auto f = with_code(lint_hud(single(g)), "HUD006");
+  auto f = with_code(lint_hud(single(g)), "W111");
   ASSERT_EQ(f.size(), 1u) << dump(f);  // 300 does not divide 2500; 100 still divides 300
   std::get<AnalogDialDesc>(g.body).major_step = 500 * kRpm;
   std::get<AnalogDialDesc>(g.body).minor_step = 150 * kRpm;
-  f = with_code(lint_hud(single(g)), "HUD006");
+  f = with_code(lint_hud(single(g)), "W111");
   ASSERT_EQ(f.size(), 1u);
   EXPECT_NE(f[0].message.find("minor tick step 150 rpm does not divide the major step 500 rpm"), std::string::npos)
       << f[0].message;
@@ -102,7 +102,7 @@ TEST(LintHud, TicksThatDoNotDivide) {
 TEST(LintHud, MarkOutsideRange) {
   auto g = height_bar({}, 0);
   std::get<BarDesc>(g.body).recommended = {{4.0, "high"}};
-  auto f = with_code(lint_hud(single(g)), "HUD007");
+  auto f = with_code(lint_hud(single(g)), "W112");
   ASSERT_EQ(f.size(), 1u);
   EXPECT_NE(f[0].message.find("recommended mark at 4 m lies outside the range -0.5 m..3.5 m"), std::string::npos)
       << f[0].message;
@@ -111,22 +111,22 @@ TEST(LintHud, MarkOutsideRange) {
 TEST(LintHud, CharacterHeight) {
   HudLayout L = single(weight_digital({}, 0));
   L.gauges[0].size = 0.01;  // 0.01 area heights: far below 16 arcmin
-  auto f = with_code(lint_hud(L), "HUD008");
+  auto f = with_code(lint_hud(L), "W113");
   ASSERT_EQ(f.size(), 1u);
   EXPECT_NE(f[0].message.find("arcmin"), std::string::npos);
   // Twice the viewing distance halves the angle: a layout legible at 0.9 m can fail at 3 m.
   HudLayout far = default_layout();
   far.viewing.eye_distance = 3.0;
-  EXPECT_FALSE(with_code(lint_hud(far), "HUD008").empty());
+  EXPECT_FALSE(with_code(lint_hud(far), "W113").empty());
 }
 
 TEST(LintHud, ContrastOverWorstBackground) {
   HudLayout L = single(tachometer({}, 0));
   L.palette.halo_alpha = 0.0;  // no halo: white over bright sky fails
-  auto f = with_code(lint_hud(L), "HUD009");
+  auto f = with_code(lint_hud(L), "W114");
   EXPECT_FALSE(f.empty());
   L.palette.halo_alpha = 0.88;
-  EXPECT_TRUE(with_code(lint_hud(L), "HUD009").empty()) << dump(lint_hud(L));
+  EXPECT_TRUE(with_code(lint_hud(L), "W114").empty()) << dump(lint_hud(L));
   // The contrast ratio itself: WCAG's white on black is 21:1.
   EXPECT_NEAR(contrast_ratio({255, 255, 255}, {0, 0, 0}), 21.0, 1e-9);
   EXPECT_NEAR(contrast_ratio({119, 119, 119}, {255, 255, 255}), 4.48, 0.01);
@@ -135,7 +135,7 @@ TEST(LintHud, ContrastOverWorstBackground) {
 TEST(LintHud, AtMostFourColours) {
   HudLayout L = single(weight_digital({}, 0));
   L.gauges[0].color = HudColor{40, 255, 128};
-  auto f = with_code(lint_hud(L), "HUD010");
+  auto f = with_code(lint_hud(L), "W115");
   ASSERT_EQ(f.size(), 1u);
   EXPECT_EQ(f[0].message, "the layout uses 5 colours; at most 4 (the palette's roles)");
 }
@@ -144,7 +144,7 @@ TEST(LintHud, BlinkRates) {
   HudLayout L = default_layout();
   L.gauges[static_cast<std::size_t>(L.index_of("rollover"))].blink = {6.0, 0.5};
   L.gauges[static_cast<std::size_t>(L.index_of("out_of_fuel"))].blink = {4.0, 0.5};
-  auto f = with_code(lint_hud(L), "HUD011");
+  auto f = with_code(lint_hud(L), "W116");
   ASSERT_EQ(f.size(), 2u) << dump(f);
   EXPECT_EQ(f[0].message, "gauge 'out_of_fuel': the gauge flashes 4 times per second; at most 3 (photosensitivity)");
   EXPECT_EQ(f[1].message, "gauge 'rollover': the gauge blinks at 6 Hz, outside 0.8..5 Hz");
@@ -153,24 +153,24 @@ TEST(LintHud, BlinkRates) {
 TEST(LintHud, RedNeedsASecondCue) {
   auto g = tachometer({}, 0);
   std::get<AnalogDialDesc>(g.body).critical[0].cue = CriticalCue::none;
-  auto f = with_code(lint_hud(single(g)), "HUD012");
+  auto f = with_code(lint_hud(single(g)), "W117");
   ASSERT_EQ(f.size(), 1u);
   HudLayout L = default_layout();
   L.gauges[static_cast<std::size_t>(L.index_of("rollover"))].blink = {};
-  EXPECT_EQ(with_code(lint_hud(L), "HUD012").size(), 1u);
+  EXPECT_EQ(with_code(lint_hud(L), "W117").size(), 1u);
 }
 
 TEST(LintHud, DuplicateNamesBadFormatsMissingSources) {
   HudLayout L = default_layout();
   L.gauges.push_back(L.gauges[0]);
   L.gauges.back().at = {0.5, 0.6};
-  EXPECT_EQ(with_code(lint_hud(L), "HUD013").size(), 1u);
+  EXPECT_EQ(with_code(lint_hud(L), "E027").size(), 1u);
   auto g = weight_digital({}, 0);
   std::get<DigitalDesc>(g.body).format = "{:.0q}";
   g.source.clear();
   auto f = lint_hud(single(g));
-  EXPECT_EQ(with_code(f, "HUD014").size(), 1u) << dump(f);
-  EXPECT_EQ(with_code(f, "HUD015").size(), 1u) << dump(f);
+  EXPECT_EQ(with_code(f, "E029").size(), 1u) << dump(f);
+  EXPECT_EQ(with_code(f, "E013").size(), 1u) << dump(f);
 }
 
 TEST(GaugeBox, DialIsItsDiameterSquare) {

@@ -149,7 +149,7 @@ TEST_P(GaugeSnapshot, MatchesGolden) {
 INSTANTIATE_TEST_SUITE_P(Hud, GaugeSnapshot, ::testing::ValuesIn(gauge_cases()),
                          [](const auto& info) { return info.param.name; });
 
-// The full default HUD in the states of the paper's Figs 8 and 12.
+// The full default HUD (content/hud/default.hud) in the states of the paper's Figs 8 and 12.
 struct HudCase {
   std::string name;
   Frame frame;
@@ -192,7 +192,8 @@ class DefaultHudSnapshot : public ::testing::TestWithParam<HudCase> {};
 
 TEST_P(DefaultHudSnapshot, MatchesGolden) {
   const HudCase& c = GetParam();
-  EXPECT_TRUE(matches_snapshot(c.name, render_pair(default_layout(), c.frame, {640, 360})));
+  static const dsl::HudLayout layout = load_default_hud();
+  EXPECT_TRUE(matches_snapshot(c.name, render_pair(layout, c.frame, {640, 360})));
 }
 
 INSTANTIATE_TEST_SUITE_P(Hud, DefaultHudSnapshot, ::testing::ValuesIn(hud_cases()),

@@ -7,7 +7,10 @@
 #include <string>
 #include <vector>
 
+#include <stdexcept>
+
 #include "dsl/desc_hud.h"
+#include "dsl/dsl.h"
 #include "hud/hud_primitives.h"
 
 namespace hudsim::hud::testing {
@@ -153,10 +156,10 @@ inline dsl::HudLayout default_layout() {
   L.name = "default";
   L.gauges.push_back(tachometer({0.085, 0.80}, 0.27));
   L.gauges.push_back(speedometer({0.24, 0.80}, 0.27));
-  L.gauges.push_back(fuel_gauge({0.37, 0.84}, 0.18));
+  L.gauges.push_back(fuel_gauge({0.375, 0.83}, 0.20));
   L.gauges.push_back(roll_inclinometer({0.50, 0.15}, 0.26));
   L.gauges.push_back(gear_sign({0.50, 0.84}, 0.15));
-  L.gauges.push_back(brake_sign({0.585, 0.85}, 0.085));
+  L.gauges.push_back(brake_sign({0.59, 0.85}, 0.10));
   L.gauges.push_back(height_bar({0.80, 0.60}, 0.36));
   L.gauges.push_back(tilt_arc({0.925, 0.52}, 0.22));
   L.gauges.push_back(weight_digital({0.925, 0.78}, 0.08));
@@ -173,6 +176,15 @@ inline dsl::HudLayout default_layout() {
     L.gauges.push_back(g);
   }
   return L;
+}
+
+// The product's default layout, loaded from content/hud/default.hud (throws with the diagnostics).
+inline dsl::HudLayout load_default_hud() {
+  dsl::Session session;
+  dsl::HudLayout layout;
+  bool ok = dsl::load_hud(session, std::string(HUDSIM_CONTENT_DIR) + "/hud/default.hud", layout);
+  if (!ok || session.diags.warning_count() > 0) throw std::runtime_error(session.diags.render_text());
+  return layout;
 }
 
 // Signal values by name -> the slot vector of a model (unknown names are ignored here).
