@@ -13,6 +13,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -25,6 +26,7 @@
 
 #include "dsl/dsl.h"
 #include "hud/hud.h"
+#include "hud/hud_signals_file.h"
 
 namespace {
 
@@ -33,199 +35,6 @@ using namespace hudsim;
 struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
-
-// One frame of a signals file: its source line and values per layout slot.
-struct Row {
-  int line = 0;
-  double time = 0.0;
-  std::vector<double> values;
-};
-
-struct Column {
-  int slot = -1;  // -1: time
-  double factor = 1.0;
-};
-
-std::string trim(std::string s) {
-  auto ws = [](unsigned char c) { return std::isspace(c) != 0; };
-  while (!s.empty() && ws(s.back())) s.pop_back();
-  std::size_t i = 0;
-  while (i < s.size() && ws(s[i])) ++i;
-  return s.substr(i);
-}
-
-std::string did_you_mean(const hud::HudModel& model, const std::string& name) {
-  std::vector<std::string_view> names(model.signals().begin(), model.signals().end());
-  names.push_back("time");
-  std::string_view near = dsl::nearest(name, names);
-  std::string msg;
-  if (!near.empty()) msg = fmt::format("; did you mean '{}'?", near);
-  std::string all;
-  for (const auto& s : model.signals()) all += (all.empty() ? "" : ", ") + s;
-  return msg + fmt::format(" (the layout reads: time, {})", all);
-}
-
-Column column_for(const hud::HudModel& model, std::string header, const std::string& where) {
-  Column c;
-  std::string unit;
-  if (auto open = header.find('['); open != std::string::npos) {
-    auto close = header.find(']', open);
-    if (close == std::string::npos) throw BadInput(where + ": error: unclosed '[' in column header");
-    unit = trim(header.substr(open + 1, close - open - 1));
-    header = trim(header.substr(0, open));
-  }
-  if (header == "time") {
-    c.slot = -1;
-  } else {
-    c.slot = model.slot(header);
-    if (c.slot < 0)
-      throw BadInput(fmt::format("{}: error: unknown signal '{}'{}", where, header, did_you_mean(model, header)));
-  }
-  if (!unit.empty()) {
-    auto u = dsl::parse_unit(unit);
-    if (!u) throw BadInput(fmt::format("{}: error: unknown unit '{}'", where, unit));
-    c.factor = u->factor;
-  }
-  return c;
-}
-
-std::vector<Row> read_csv(const hud::HudModel& model, const std::string& path, const std::string& text) {
-  std::vector<Row> rows;
-  std::istringstream in(text);
-  std::string line;
-  int line_no = 0;
-  std::vector<Column> cols;
-  bool have_time = false;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (trim(line).empty() || trim(line)[0] == '#') continue;
-    std::vector<std::pair<std::string, int>> cells;  // text, column (1-based)
-    std::size_t start = 0;
-    while (true) {
-      std::size_t comma = line.find(',', start);
-      cells.emplace_back(line.substr(start, comma - start), static_cast<int>(start) + 1);
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
-    if (cols.empty()) {
-      for (auto& [cell, col] : cells) {
-        cols.push_back(column_for(model, trim(cell), fmt::format("{}:{}:{}", path, line_no, col)));
-        if (cols.back().slot < 0) have_time = true;
-      }
-      if (!have_time) throw BadInput(fmt::format("{}:{}:1: error: the header has no 'time' column", path, line_no));
-      continue;
-    }
-    if (cells.size() != cols.size())
-      throw BadInput(fmt::format("{}:{}:1: error: {} values, the header has {} columns", path, line_no, cells.size(),
-                                 cols.size()));
-    Row r;
-    r.line = line_no;
-    r.values.assign(model.signals().size(), 0.0);
-    for (std::size_t i = 0; i < cells.size(); ++i) {
-      std::string cell = trim(cells[i].first);
-      char* end = nullptr;
-      double v = std::strtod(cell.c_str(), &end);
-      if (cell.empty() || *end != '\0' || !std::isfinite(v))
-        throw BadInput(fmt::format("{}:{}:{}: error: '{}' is not a number", path, line_no, cells[i].second, cell));
-      v *= cols[i].factor;
-      if (cols[i].slot < 0) r.time = v;
-      else r.values[static_cast<std::size_t>(cols[i].slot)] = v;
-    }
-    rows.push_back(std::move(r));
-  }
-  if (cols.empty()) throw BadInput(path + ":1:1: error: the signals file is empty");
-  return rows;
-}
-
-// A small reader for the JSON this tool accepts: an array of flat objects of numbers.
-struct Json {
-  const std::string& s;
-  const std::string& path;
-  std::size_t i = 0;
-  int line = 1;
-  std::size_t line_start = 0;
-  [[noreturn]] void fail(const std::string& what) {
-    throw BadInput(fmt::format("{}:{}:{}: error: {}", path, line, i - line_start + 1, what));
-  }
-  std::string where() const { return fmt::format("{}:{}:{}", path, line, i - line_start + 1); }
-  void ws() {
-    while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) {
-      if (s[i] == '\n') ++line, line_start = i + 1;
-      ++i;
-    }
-  }
-  void expect(char c) {
-    ws();
-    if (i >= s.size() || s[i] != c) fail(fmt::format("expected '{}'", c));
-    ++i;
-  }
-  bool peek(char c) {
-    ws();
-    return i < s.size() && s[i] == c;
-  }
-  std::string string() {
-    expect('"');
-    std::string out;
-    while (i < s.size() && s[i] != '"') {
-      if (s[i] == '\\' && i + 1 < s.size()) ++i;
-      out += s[i++];
-    }
-    if (i >= s.size()) fail("unterminated string");
-    ++i;
-    return out;
-  }
-  double number() {
-    ws();
-    const char* b = s.c_str() + i;
-    char* end = nullptr;
-    double v = std::strtod(b, &end);
-    if (end == b || !std::isfinite(v)) fail("expected a number");
-    i += static_cast<std::size_t>(end - b);
-    return v;
-  }
-};
-
-std::vector<Row> read_json(const hud::HudModel& model, const std::string& path, const std::string& text) {
-  Json j{text, path};
-  std::vector<Row> rows;
-  j.expect('[');
-  if (j.peek(']')) return rows;
-  while (true) {
-    j.ws();
-    Row r;
-    r.line = j.line;
-    r.values.assign(model.signals().size(), 0.0);
-    bool have_time = false;
-    j.expect('{');
-    if (!j.peek('}'))
-      while (true) {
-        j.ws();
-        std::string at = j.where();
-        std::string key = j.string();
-        j.expect(':');
-        double v = j.number();
-        Column c = column_for(model, key, at);
-        v *= c.factor;
-        if (c.slot < 0) r.time = v, have_time = true;
-        else r.values[static_cast<std::size_t>(c.slot)] = v;
-        if (j.peek(',')) {
-          ++j.i;
-          continue;
-        }
-        break;
-      }
-    j.expect('}');
-    if (!have_time) throw BadInput(fmt::format("{}:{}: error: the frame has no \"time\"", path, r.line));
-    rows.push_back(std::move(r));
-    if (j.peek(',')) {
-      ++j.i;
-      continue;
-    }
-    break;
-  }
-  j.expect(']');
-  return rows;
-}
 
 cv::Size parse_size(const std::string& s) {
   int w = 0, h = 0;
@@ -286,8 +95,12 @@ std::pair<double, double> slider_range(const hud::HudModel& m, int slot) {
   return {0.0, 1.0};
 }
 
-int preview(const hud::HudModel& model, cv::Size size) {
+int preview(const hud::HudModel& model, cv::Size size, int max_frames) {
   const std::string win = "hudsnap: " + model.layout().name;
+  if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") && !std::getenv("QT_QPA_PLATFORM")) {
+    std::fprintf(stderr, "hudsnap: error: --preview needs a display (DISPLAY is not set)\n");
+    return 2;
+  }
   try {
     cv::namedWindow(win, cv::WINDOW_AUTOSIZE);
   } catch (const cv::Exception& e) {
@@ -301,7 +114,8 @@ int preview(const hud::HudModel& model, cv::Size size) {
     ranges.push_back(slider_range(model, static_cast<int>(s)));
     double lo = ranges[s].first, hi = ranges[s].second;
     pos[s] = hi > lo ? static_cast<int>(std::lround(steps * (std::clamp(0.0, lo, hi) - lo) / (hi - lo))) : 0;
-    cv::createTrackbar(model.signals()[s], win, &pos[s], steps);
+    cv::createTrackbar(model.signals()[s], win, nullptr, steps);
+    cv::setTrackbarPos(model.signals()[s], win, pos[s]);
   }
   hud::HudRenderer renderer(model);
   hud::NeedleFilter filter(model);
@@ -310,6 +124,7 @@ int preview(const hud::HudModel& model, cv::Size size) {
   const double t0 = cv::getTickCount() / cv::getTickFrequency();
   double last = t0;
   while (true) {
+    for (std::size_t s = 0; s < values.size(); ++s) pos[s] = cv::getTrackbarPos(model.signals()[s], win);
     for (std::size_t s = 0; s < values.size(); ++s)
       values[s] = ranges[s].first + (ranges[s].second - ranges[s].first) * pos[s] / double(steps);
     double now = cv::getTickCount() / cv::getTickFrequency();
@@ -324,6 +139,7 @@ int preview(const hud::HudModel& model, cv::Size size) {
     cv::imshow(win, frame);
     int key = cv::waitKey(30);
     if (key == 27 || key == 'q') break;
+    if (max_frames > 0 && --max_frames == 0) break;
     if (cv::getWindowProperty(win, cv::WND_PROP_VISIBLE) < 1) break;
   }
   return 0;
@@ -333,12 +149,14 @@ int run(int argc, char** argv) {
   CLI::App app{"hudsnap: render a HUD layout to PNG frames from a signals file, or preview it"};
   std::string input, signals, out_dir, size_text = "1280x720", bg_spec;
   bool show_preview = false;
+  int preview_frames = 0;
   app.add_option("SCENARIO", input, "a scenario (its HUD) or a .hud layout file")->required();
   app.add_option("--signals", signals, "CSV or JSON file: time plus signal values, one frame per row");
   app.add_option("--out", out_dir, "folder for the PNG frames");
   app.add_option("--size", size_text, "frame size WxH")->capture_default_str();
   app.add_option("--background", bg_spec, "image under the HUD, or sky, soil, transparent (default: plain)");
   app.add_flag("--preview", show_preview, "open a window with a slider per signal");
+  app.add_option("--preview-frames", preview_frames, "close the preview after N frames (0: when closed)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -349,14 +167,12 @@ int run(int argc, char** argv) {
     dsl::HudLayout layout;
     if (!load_layout(input, layout)) return 2;
     hud::HudModel model(std::move(layout));
-    if (show_preview) return preview(model, size);
+    if (show_preview) return preview(model, size, preview_frames);
     if (signals.empty() || out_dir.empty()) throw BadInput("give --signals FILE and --out DIR (or --preview)");
     std::ifstream f(signals, std::ios::binary);
     if (!f) throw BadInput(fmt::format("{}: error: cannot read the signals file", signals));
     std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-    std::size_t first = text.find_first_not_of(" \t\r\n");
-    std::vector<Row> rows = first != std::string::npos && text[first] == '[' ? read_json(model, signals, text)
-                                                                             : read_csv(model, signals, text);
+    std::vector<hud::SignalsRow> rows = hud::read_signals(model, signals, text);
     std::filesystem::create_directories(out_dir);
     const bool transparent = bg_spec == "transparent";
     cv::Mat bg = transparent ? cv::Mat() : background(bg_spec, size);
@@ -379,6 +195,9 @@ int run(int argc, char** argv) {
     }
     std::printf("hudsnap: %zu frame%s written to %s\n", rows.size(), rows.size() == 1 ? "" : "s", out_dir.c_str());
     return 0;
+  } catch (const hud::SignalsFileError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
   } catch (const BadInput& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;

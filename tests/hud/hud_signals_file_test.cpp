@@ -1,0 +1,76 @@
+// Signals files: CSV and JSON frames, units in CSV headers, and the errors with file:line:col.
+#include "hud/hud_signals_file.h"
+
+#include <gtest/gtest.h>
+
+#include "hud_test_layouts.h"
+
+namespace hudsim::hud::testing {
+namespace {
+
+HudModel model() {
+  dsl::HudLayout L;
+  L.gauges.push_back(tachometer({0.2, 0.5}, 0.3));
+  L.gauges.push_back(weight_digital({0.7, 0.5}, 0.1));
+  return HudModel(L);
+}
+
+std::string error_of(const HudModel& m, const std::string& text) {
+  try {
+    read_signals(m, "s.csv", text);
+  } catch (const SignalsFileError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(SignalsFile, CsvWithUnitsInTheHeader) {
+  HudModel m = model();
+  auto rows = read_signals(m, "s.csv", "# a comment\ntime, engine.speed [rpm], bucket.mass\n0, 1500, 0\n0.5, 600, 450\n");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1].line, 4);
+  EXPECT_DOUBLE_EQ(rows[1].time, 0.5);
+  EXPECT_NEAR(rows[0].values[static_cast<std::size_t>(m.slot("engine.speed"))], 1500 * kRpm, 1e-12);
+  EXPECT_DOUBLE_EQ(rows[1].values[static_cast<std::size_t>(m.slot("bucket.mass"))], 450.0);
+}
+
+TEST(SignalsFile, JsonFrames) {
+  HudModel m = model();
+  auto rows = read_signals(m, "s.json", "[ {\"time\": 0, \"engine.speed\": 100.5},\n  {\"time\": 1.5, \"bucket.mass\": 2e2} ]");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_DOUBLE_EQ(rows[0].values[static_cast<std::size_t>(m.slot("engine.speed"))], 100.5);
+  EXPECT_DOUBLE_EQ(rows[1].time, 1.5);
+  EXPECT_DOUBLE_EQ(rows[1].values[static_cast<std::size_t>(m.slot("bucket.mass"))], 200.0);
+  EXPECT_EQ(rows[1].line, 2);
+}
+
+TEST(SignalsFile, UnknownSignalNamesFileLineColumnAndSuggestion) {
+  HudModel m = model();
+  EXPECT_EQ(error_of(m, "time, engine.sped\n0, 1\n"),
+            "s.csv:1:7: error: unknown signal 'engine.sped'; did you mean 'engine.speed'? (the layout reads: time, "
+            "engine.speed, bucket.mass)");
+  try {
+    read_signals(m, "s.json", "[{\"time\": 0},\n {\"time\": 1, \"fuel.level\": 3}]");
+    FAIL();
+  } catch (const SignalsFileError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("s.json:2:14: error: unknown signal 'fuel.level'", 0), 0u) << e.what();
+  }
+}
+
+TEST(SignalsFile, BadRowsAreErrors) {
+  HudModel m = model();
+  EXPECT_EQ(error_of(m, "engine.speed\n1\n"), "s.csv:1:1: error: the header has no 'time' column");
+  EXPECT_EQ(error_of(m, "time, bucket.mass\n0, 1, 2\n"), "s.csv:2:1: error: 3 values, the header has 2 columns");
+  EXPECT_EQ(error_of(m, "time, bucket.mass\n0, heavy\n"), "s.csv:2:4: error: 'heavy' is not a number");
+  EXPECT_EQ(error_of(m, "time, bucket.mass [furlong]\n"), "s.csv:1:7: error: unknown unit 'furlong'");
+  EXPECT_EQ(error_of(m, ""), "s.csv:1:1: error: the signals file is empty");
+  try {
+    read_signals(m, "s.json", "[{\"time\": 0, \"bucket.mass\": }]");
+    FAIL();
+  } catch (const SignalsFileError& e) {
+    EXPECT_EQ(std::string(e.what()), "s.json:1:29: error: expected a number");
+  }
+}
+
+}  // namespace
+}  // namespace hudsim::hud::testing
