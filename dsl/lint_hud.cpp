@@ -335,23 +335,28 @@ struct Linter {
                         g.name, arcmin, v.eye_distance, lim.min_char_arcmin, g.size * lim.min_char_arcmin / arcmin));
     }
     // Colours: the palette's four roles plus any per-gauge override.
-    std::vector<std::pair<HudColor, std::string>> colors{{L.palette.primary, "primary"},
-                                                         {L.palette.recommended, "recommended"},
-                                                         {L.palette.warning, "warning"},
-                                                         {L.palette.danger, "danger"}};
+    struct Use {
+      HudColor c;
+      std::string what;
+      const GaugeDesc* g;
+    };
+    std::vector<Use> colors{{L.palette.primary, "palette colour primary", nullptr},
+                            {L.palette.recommended, "palette colour recommended", nullptr},
+                            {L.palette.warning, "palette colour warning", nullptr},
+                            {L.palette.danger, "palette colour danger", nullptr}};
     for (const auto& g : L.gauges)
-      if (g.color) colors.emplace_back(*g.color, "colour of gauge '" + g.name + "'");
+      if (g.color) colors.push_back({*g.color, "colour of gauge '" + g.name + "'", &g});
     std::set<std::tuple<int, int, int>> distinct;
-    for (const auto& [c, what] : colors) distinct.insert({c.r, c.g, c.b});
+    for (const auto& u : colors) distinct.insert({u.c.r, u.c.g, u.c.b});
     if (static_cast<int>(distinct.size()) > lim.max_colors)
       add(true, "W115", nullptr,
           fmt::format("the layout uses {} colours; at most {} (the palette's roles)", distinct.size(), lim.max_colors));
-    for (const auto& [c, what] : colors) {
+    for (const auto& [c, what, gauge] : colors) {
       for (const auto& bg : v.worst_backgrounds) {
         HudColor behind = L.palette.halo_alpha > 0 ? blend(L.palette.halo, bg, L.palette.halo_alpha) : bg;
         double k = contrast_ratio(c, behind);
         if (k < lim.min_contrast)
-          add(true, "W114", nullptr,
+          add(true, "W114", gauge,
               fmt::format("{} #{:02x}{:02x}{:02x} has contrast {:.2f}:1 over background #{:02x}{:02x}{:02x} "
                           "(with its halo); at least {:g}:1",
                           what, c.r, c.g, c.b, k, bg.r, bg.g, bg.b, lim.min_contrast));

@@ -137,7 +137,7 @@ struct GaugeReader {
     if (b.has("unit")) {
       std::string u = b.text("unit");
       if (auto unit = parse_unit(u)) {
-        g.unit = {u, 1.0 / unit->factor, 0.0};
+        if (!have_dim || unit->dim == dim) g.unit = {u, 1.0 / unit->factor, 0.0};
         if (have_dim && unit->dim != dim)
           b.error(b.where("unit"),
                   fmt::format("dimension mismatch: unit \"{}\" is {}, the range is {}", u, unit->dim.name(), dim.name()),
@@ -333,6 +333,47 @@ struct GaugeReader {
   }
 };
 
+// The keys each gauge kind reads (besides the common ones); used for "does not apply" messages.
+const char* kind_keys(const std::string& kind) {
+  if (kind == "analog")
+    return "range, start, sweep, ticks, minor, label_scale, label_format, label, critical, cue, cue_blink, cue_duty, "
+           "warning, mark, band, caption, digital, format";
+  if (kind == "inclinometer") return "range, limit, ticks, minor, critical, cue, cue_blink, cue_duty, digital, format";
+  if (kind == "bar")
+    return "range, aspect, ticks, minor, label_format, critical, cue, cue_blink, cue_duty, mark, band, caption, "
+           "digital, format";
+  if (kind == "arc")
+    return "range, start, sweep, ticks, minor, label_format, critical, cue, cue_blink, cue_duty, mark, band, caption, "
+           "digital, format";
+  if (kind == "digital") return "range, format, anchor, caption, critical, cue, cue_blink, cue_duty";
+  if (kind == "image") return "image";
+  if (kind == "text") return "text, anchor";
+  if (kind == "gear") return "gear";
+  if (kind == "brake") return "threshold, letter";
+  if (kind == "banner") return "text, detail, priority, image";
+  return "";
+}
+
+// Entries of a gauge its kind did not read: reported here, with the keys the kind takes.
+void report_inapplicable(Block& b, const std::string& kind) {
+  if (!b.entry()) return;
+  for (const Entry& c : b.entry()->children) {
+    if (c.used) continue;
+    c.used = true;
+    bool cue = c.key == "cue" || c.key == "cue_blink" || c.key == "cue_duty";
+    Diagnostic& d = b.error(c.key_range,
+                            cue ? fmt::format("'{}' has no effect: this {} gauge has no `critical` band", c.key, kind)
+                                : fmt::format("'{}' does not apply to a{} {} gauge", c.key,
+                                              std::string("aeiou").find(kind[0]) != std::string::npos ? "n" : "",
+                                              kind),
+                            "E012");
+    if (!cue)
+      d.note(fmt::format("a {} gauge takes: {}; every gauge takes: source, unit, at, size, color, visible, blink, "
+                         "duty, damping",
+                         kind, kind_keys(kind)));
+  }
+}
+
 // `when` of a gauge: one comparison of one signal (optionally abs()) or `signal in a..b`, maybe negated.
 bool lower_condition(const Expr& x, ValueCondition& c) {
   if (x.kind == ExprKind::Not && x.args.size() == 1) {
@@ -372,6 +413,9 @@ bool lower_condition(const Expr& x, ValueCondition& c) {
 }
 
 void lower_hud(Block& root, HudLayout& L) {
+  // One gauge section serves every kind; each kind reads its own keys (the others are reported
+  // per entry by report_inapplicable), so every key counts as read by this loader.
+  for (const Key& k : gauge_section.keys) root.session().mark_queried(&k);
   L.name = root.label_text(0);
   L.source_file = root.session().sources.file(root.file()).path;
   if (Block v = root.child("viewing"); true) {
@@ -399,6 +443,7 @@ void lower_hud(Block& root, HudLayout& L) {
     L.palette.face_alpha = p.number("face_alpha");
   }
   std::vector<SourceRange> where;
+  const int errors_before = root.session().diags.error_count();
   for (Block b : root.all("gauge")) {
     GaugeDesc g;
     g.name = b.label_text(0);
@@ -424,6 +469,7 @@ void lower_hud(Block& root, HudLayout& L) {
     GaugeReader r{b, g, {}, false};
     r.body(kind);
     r.display_unit();
+    report_inapplicable(b, kind);
     bool needs_source = kind != "image" && kind != "text" && kind != "banner";
     if (needs_source && g.source.empty())
       b.error(b.range(), fmt::format("gauge '{}' ({}) needs `source = signal.name`", g.name, kind), "E013");
@@ -433,8 +479,9 @@ void lower_hud(Block& root, HudLayout& L) {
     where.push_back(b.label(0) ? b.label(0)->range : b.range());
     L.gauges.push_back(std::move(g));
   }
-  // Layout and legibility checks, reported at the gauge they concern. Codes the lowering already
-  // reports itself (missing source, duplicate names) are left out.
+  // Layout and legibility checks, on a layout that lowered without errors, reported at the gauge
+  // they concern. Codes the lowering already reports itself (missing source, duplicates) are left out.
+  if (root.session().diags.error_count() > errors_before) return;
   for (const HudFinding& f : lint_hud(L)) {
     if (f.code == "E013" || f.code == "E027") continue;
     SourceRange at = root.range();
