@@ -123,8 +123,7 @@ struct Builder {
     add(PrimKind::polygon, s).points = std::move(pts);
   }
   void image(const std::string& path, Vec2 c, double height) {
-    Style s = st(pal.primary, 0);
-    s.halo = false;
+    Style s = st(pal.primary, 0);  // haloed like strokes: a light pictogram stays legible over sky
     Primitive& p = add(PrimKind::image, s);
     p.text = path;
     p.center = c;

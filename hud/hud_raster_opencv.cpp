@@ -11,6 +11,7 @@
 #include <cmath>
 #include <list>
 #include <map>
+#include <tuple>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -85,6 +86,7 @@ struct Rasterizer::Impl {
   cv::Ptr<cv::freetype::FreeType2> ft;
   std::unordered_map<std::string, cv::Mat> images;       // path -> straight BGRA as loaded
   std::map<std::pair<std::string, int>, cv::Mat> sized;  // (path, height px) -> premultiplied sprite
+  std::map<std::tuple<std::string, int, int>, cv::Mat> sprite_halos;  // (path, height, halo px) -> mask
   // Text runs by (text, em px, halo px); least recently used dropped beyond kMaxTexts.
   static constexpr std::size_t kMaxTexts = 512;
   std::list<std::pair<std::string, TextMask>> lru;
@@ -150,6 +152,22 @@ struct Rasterizer::Impl {
     return sized.emplace(key, out).first->second;
   }
 
+  // The halo of a sprite: its alpha dilated by the halo width, padded by it on every side.
+  const cv::Mat& sprite_halo(const std::string& path, int height_px, int halo_px) {
+    auto key = std::make_tuple(path, height_px, halo_px);
+    if (auto it = sprite_halos.find(key); it != sprite_halos.end()) return it->second;
+    const cv::Mat& s = sprite(path, height_px);
+    cv::Mat mask;
+    if (!s.empty()) {
+      cv::Mat alpha;
+      cv::extractChannel(s, alpha, 3);
+      cv::copyMakeBorder(alpha, alpha, halo_px, halo_px, halo_px, halo_px, cv::BORDER_CONSTANT, 0);
+      cv::Mat k = cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * halo_px + 1, 2 * halo_px + 1});
+      cv::dilate(alpha, mask, k);
+    }
+    return sprite_halos.emplace(key, mask).first->second;
+  }
+
   // Places a text run: returns the mask's top-left corner in canvas pixels.
   static cv::Point text_origin(const Primitive& p, const TextMask& m, double scale, int em_px) {
     double x = p.center.x * scale, y = p.center.y * scale;
@@ -196,8 +214,14 @@ struct Rasterizer::Impl {
         blend_mask(c, m.halo, o.x, o.y, pal.halo, pal.halo_alpha * p.style.alpha);
         break;
       }
-      case PrimKind::image:
+      case PrimKind::image: {
+        int h = std::max(1, static_cast<int>(std::lround(p.em * scale)));
+        const cv::Mat& m = sprite_halo(p.text, h, hw);
+        if (m.empty()) break;
+        blend_mask(c, m, static_cast<int>(std::lround(p.center.x * scale - m.cols / 2.0)),
+                   static_cast<int>(std::lround(p.center.y * scale - m.rows / 2.0)), pal.halo, pal.halo_alpha);
         break;
+      }
     }
   }
 

@@ -14,7 +14,19 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hudlint.cpp)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hudsnap.cpp)
   add_executable(hudsnap hudsnap.cpp)
-  target_link_libraries(hudsnap PRIVATE hudsim_dsl hudsim_hud CLI11::CLI11)
+  target_link_libraries(hudsnap PRIVATE hudsim_dsl hudsim_hud opencv_highgui CLI11::CLI11)
   target_compile_definitions(hudsnap PRIVATE HUDSIM_CONTENT_DIR="${HUDSIM_SOURCE_DIR}/content")
   target_include_directories(hudsnap PRIVATE ${HUDSIM_SOURCE_DIR})
+  # Command-line checks: frames are written; an unknown signal is a file:line:col error (exit 2).
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_ok.csv "time, engine.speed [rpm], bucket.mass\n0, 1500, 450\n0.5, 2300, 0\n")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_bad.csv "time, engine.sped\n0, 1\n")
+  add_test(NAME hudsnap.renders_frames
+           COMMAND hudsnap ${HUDSIM_SOURCE_DIR}/content/hud/default.hud --signals ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_ok.csv
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_frames --size 640x360)
+  set_tests_properties(hudsnap.renders_frames PROPERTIES PASS_REGULAR_EXPRESSION "2 frames written")
+  add_test(NAME hudsnap.unknown_signal
+           COMMAND hudsnap ${HUDSIM_SOURCE_DIR}/content/hud/default.hud --signals ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_bad.csv
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_frames)
+  set_tests_properties(hudsnap.unknown_signal PROPERTIES
+                       PASS_REGULAR_EXPRESSION "hudsnap_bad.csv:1:7: error: unknown signal 'engine.sped'; did you mean 'engine.speed'")
 endif()

@@ -1,6 +1,7 @@
 // hudsnap: renders a HUD layout to PNGs from a signals file, or previews it with a slider per signal.
 //
-//   hudsnap SCENARIO|LAYOUT.hud --signals FILE --out DIR [--size WxH] [--background IMAGE|sky|soil|transparent]
+//   hudsnap SCENARIO|LAYOUT.hud --signals FILE --out DIR [--size WxH]
+//           [--background IMAGE|sky|soil|horizon|transparent]
 //   hudsnap SCENARIO|LAYOUT.hud --preview [--size WxH]
 //
 // Signals files hold one frame per row: `time` plus signal values in SI units (rad/s, m, kg,
@@ -54,6 +55,24 @@ cv::Mat background(const std::string& spec, cv::Size size) {
       cv::Scalar c = spec == "sky" ? cv::Scalar(235 + 12 * t, 212 + 22 * t, 178 + 42 * t)
                                    : cv::Scalar(30 + 10 * t, 42 + 10 * t, 56 + 12 * t);
       m.row(y).setTo(c);
+    }
+    return m;
+  }
+  if (spec == "horizon") {  // bright sky over dark soil, the horizon at 45 % of the height
+    cv::Mat m(size, CV_8UC3);
+    const int horizon = static_cast<int>(0.45 * size.height);
+    for (int y = 0; y < size.height; ++y) {
+      if (y < horizon) {
+        double t = double(y) / std::max(1, horizon - 1);
+        m.row(y).setTo(cv::Scalar(225 + 22 * t, 190 + 44 * t, 150 + 72 * t));
+      } else {
+        double t = double(y - horizon) / std::max(1, size.height - horizon - 1);
+        for (int x = 0; x < size.width; ++x) {
+          double f = 0.5 + 0.5 * std::sin(0.09 * y * (1 + t) + 0.004 * x) * std::sin(0.013 * x + 0.02 * y);
+          m.at<cv::Vec3b>(y, x) = {static_cast<uchar>(34 + 14 * f - 8 * t), static_cast<uchar>(50 + 16 * f - 10 * t),
+                                   static_cast<uchar>(68 + 20 * f - 12 * t)};
+        }
+      }
     }
     return m;
   }
@@ -154,7 +173,7 @@ int run(int argc, char** argv) {
   app.add_option("--signals", signals, "CSV or JSON file: time plus signal values, one frame per row");
   app.add_option("--out", out_dir, "folder for the PNG frames");
   app.add_option("--size", size_text, "frame size WxH")->capture_default_str();
-  app.add_option("--background", bg_spec, "image under the HUD, or sky, soil, transparent (default: plain)");
+  app.add_option("--background", bg_spec, "image under the HUD, or sky, soil, horizon, transparent (default: plain)");
   app.add_flag("--preview", show_preview, "open a window with a slider per signal");
   app.add_option("--preview-frames", preview_frames, "close the preview after N frames (0: when closed)");
   try {

@@ -123,6 +123,11 @@ std::vector<GaugeCase> gauge_cases() {
   c.push_back({"brake_on", brake, {{{"brake.pedal", 1.0}}}, {160, 160}});
   {
     dsl::HudLayout L;
+    L.gauges.push_back(gauge("icon", "", {0.5, 0.5}, 0.5, dsl::ImageDesc{fuel_pump_png()}));
+    c.push_back({"image_png", L, {}, {160, 160}});
+  }
+  {
+    dsl::HudLayout L;
     L.gauges.push_back(gauge("msg", "", {0.5, 0.5}, 0.16, dsl::TextDesc{"Lower the bucket to the marks"}));
     c.push_back({"text_message", L, {}, {480, 120}});
   }
@@ -131,6 +136,8 @@ std::vector<GaugeCase> gauge_cases() {
     L.gauges.push_back(banner("b", "OUT OF FUEL", "Breakdown: the engine stopped", dsl::BannerPriority::danger,
                               {0.5, 0.5}, 0.5));
     c.push_back({"banner_danger", L, {{}, 0.1}, {480, 120}});
+    std::get<dsl::BannerDesc>(L.gauges[0].body).image = fuel_pump_png();
+    c.push_back({"banner_danger_image", L, {{}, 0.1}, {480, 120}});
     L.gauges[0] = banner("b", "LOW FUEL", "", dsl::BannerPriority::warning, {0.5, 0.5}, 0.5);
     c.push_back({"banner_warning", L, {}, {480, 120}});
     L.gauges[0] = banner("b", "TASK DONE", "1.5 t of sand moved", dsl::BannerPriority::info, {0.5, 0.5}, 0.5);

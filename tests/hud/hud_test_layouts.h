@@ -149,6 +149,8 @@ inline dsl::GaugeDesc banner(std::string name, std::string text, std::string det
   return g;
 }
 
+inline std::string fuel_pump_png() { return std::string(HUDSIM_CONTENT_DIR) + "/images/fuel_pump.png"; }
+
 // The paper's HUD (Table 1): tachometer, speedometer, roll inclinometer, gear indicator, fuel gauge,
 // bucket height, tilt and weight, gear and brake signs, out-of-fuel and rollover banners.
 inline dsl::HudLayout default_layout() {
@@ -167,6 +169,7 @@ inline dsl::HudLayout default_layout() {
     auto g = banner("out_of_fuel", "OUT OF FUEL", "Breakdown: the engine stopped", dsl::BannerPriority::danger,
                     {0.5, 0.42}, 0.12);
     g.shown_when = dsl::ValueCondition{"fuel.level", {-1e9, 0.01}, false, false};
+    std::get<dsl::BannerDesc>(g.body).image = fuel_pump_png();
     L.gauges.push_back(g);
   }
   {
