@@ -581,11 +581,12 @@ void build_gauge(const HudModel& m, std::size_t i, double aspect, const FrameInp
         }
       },
       g.body);
-  if (D && in && !in->highlight.empty()) highlight(b, g, in->highlight[i], aspect);
+  if (D && in && in->highlight.size() == m.gauge_count()) highlight(b, g, in->highlight[i], aspect);
 }
 
+// Per-gauge inputs of the wrong length are ignored (the layout's defaults apply).
 bool visible_in(const HudModel& m, std::size_t i, std::span<const std::uint8_t> visible) {
-  return visible.empty() ? m.layout().gauges[i].visible : visible[i] != 0;
+  return visible.size() != m.gauge_count() ? m.layout().gauges[i].visible : visible[i] != 0;
 }
 
 }  // namespace
@@ -618,7 +619,7 @@ int HudModel::slot(std::string_view signal) const {
 // ---- frame queries --------------------------------------------------------------------------------
 
 double gauge_value(const HudModel& m, std::size_t i, const FrameInput& in) {
-  if (!in.displayed.empty()) return in.displayed[i];
+  if (in.displayed.size() == m.gauge_count()) return std::isfinite(in.displayed[i]) ? in.displayed[i] : 0.0;
   int s = m.source_slot(i);
   if (s < 0 || static_cast<std::size_t>(s) >= in.values.size()) return 0.0;
   double v = in.values[s];
@@ -631,6 +632,7 @@ bool gauge_shown(const HudModel& m, std::size_t i, const FrameInput& in) {
   if (g.shown_when) {
     int s = m.condition_slot(i);
     double v = (s >= 0 && static_cast<std::size_t>(s) < in.values.size()) ? in.values[s] : 0.0;
+    if (!std::isfinite(v)) return false;  // a condition on a missing or broken value never shows
     if (g.shown_when->abs) v = std::abs(v);
     bool inside = g.shown_when->band.contains(v);
     if (inside == g.shown_when->negate) return false;

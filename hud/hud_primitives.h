@@ -77,7 +77,8 @@ class HudModel {
 
 enum class Highlight : std::uint8_t { none, recommended, warning, danger, primary };
 
-// Everything a frame depends on besides the layout.
+// Everything a frame depends on besides the layout. Per-gauge spans of another length than the
+// layout's gauge count are ignored; non-finite values are drawn as 0 (conditions on them never hold).
 struct FrameInput {
   std::span<const double> values;      // one per HudModel::signals(), SI
   double time = 0.0;                   // s, drives blinking

@@ -342,10 +342,14 @@ HudRenderer::HudRenderer(const HudModel& model, std::string font_path) : model_(
 }
 
 const cv::Mat& HudRenderer::render(const FrameInput& in, cv::Size size) {
+  if (size.width < 1 || size.height < 1 || size.width > 16384 || size.height > 16384)
+    throw std::invalid_argument("HUD size " + std::to_string(size.width) + "x" + std::to_string(size.height) +
+                                " is outside 1x1..16384x16384");
   const dsl::HudLayout& L = model_->layout();
   const double aspect = double(size.width) / size.height;
   std::vector<std::uint8_t> vis(model_->gauge_count());
-  for (std::size_t i = 0; i < vis.size(); ++i) vis[i] = in.visible.empty() ? L.gauges[i].visible : in.visible[i];
+  for (std::size_t i = 0; i < vis.size(); ++i)
+    vis[i] = in.visible.size() != vis.size() ? L.gauges[i].visible : in.visible[i] != 0;
   if (cache_enabled_) {
     if (!cache_valid_ || static_layer_.size() != size || vis != cached_visible_) {
       static_layer_.create(size, CV_8UC4);

@@ -3,6 +3,7 @@
 // bright-sky and a dark-soil background. Tolerances: see hud_snapshot.h.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <opencv2/imgproc.hpp>
 
 #include "hud/hud.h"
@@ -258,6 +259,24 @@ TEST(Composite, HudAreaFromViewing) {
   v.area_in_view = {0.1, 0.05, 0.8, 0.5};
   cv::Rect r = hud_area(v, {1000, 800});
   EXPECT_EQ(r, cv::Rect(100, 40, 800, 400));
+}
+
+// Broken inputs never crash: NaN and infinite values, short per-gauge spans, absurd sizes.
+TEST(HudRenderer, BadInputsAreSafe) {
+  HudModel model(default_layout());
+  HudRenderer r(model);
+  std::vector<double> v(model.signals().size(), std::nan(""));
+  v[0] = std::numeric_limits<double>::infinity();
+  std::vector<std::uint8_t> short_mask{1, 0};
+  std::vector<double> short_displayed{1.0};
+  FrameInput in;
+  in.values = v;
+  in.visible = short_mask;
+  in.displayed = short_displayed;
+  in.time = std::nan("");
+  EXPECT_GT(cv::countNonZero(r.render(in, {320, 180}).reshape(1)), 1000);
+  EXPECT_THROW(r.render(in, {0, 100}), std::invalid_argument);
+  EXPECT_FALSE(gauge_shown(model, static_cast<std::size_t>(model.layout().index_of("rollover")), in));
 }
 
 TEST(Rasterizer, MissingImageIsAClearError) {
