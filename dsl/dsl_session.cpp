@@ -299,8 +299,9 @@ bool lower_tree(Session& session, int index, ContentTree& out) {
     session.sensors = &out.machine.sensors;
   }
   if (out.world_file >= 0) ok = session.lower(out.world_file, out.world) && ok;
-  if (out.hud_file >= 0) ok = session.lower(out.hud_file, out.hud) && ok;
-  session.hud = out.hud_file >= 0 ? &out.hud : nullptr;
+  bool hud_ok = out.hud_file >= 0 && session.lower(out.hud_file, out.hud);
+  ok = (out.hud_file < 0 || hud_ok) && ok;
+  session.hud = hud_ok ? &out.hud : nullptr;  // gauge names are checked only against a HUD that loaded
   const LoadedFile& f = session.loaded(index);
   for (auto [kind, slot] : {std::pair{Kind::Machine, out.machine_file}, std::pair{Kind::Hud, out.hud_file}})
     if (slot < 0 && f.ast.header_ok) {

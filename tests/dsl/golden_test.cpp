@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "dsl/dsl.h"
+#include "dsl/dsl_lint.h"
 
 namespace fs = std::filesystem;
 using namespace hudsim::dsl;
@@ -69,7 +70,12 @@ std::string run_golden_case(const std::string& text) {
   }
   for (const auto& [path, body] : files) session.add_virtual_file(path, body);
   ContentTree tree;
-  load_any(session, first, tree);
+  int index = load_any(session, first, tree);
+  // Like hudlint: the lint checks run over a tree that loaded without errors.
+  if (index >= 0 && !session.diags.has_errors()) {
+    LintContext context{session, tree, index};
+    run_lints(context);
+  }
   return session.diags.render_text();
 }
 

@@ -1,0 +1,231 @@
+// hudsnap: renders a HUD layout to PNGs from a signals file, or previews it with a slider per signal.
+//
+//   hudsnap SCENARIO|LAYOUT.hud --signals FILE --out DIR [--size WxH]
+//           [--background IMAGE|sky|soil|horizon|transparent]
+//   hudsnap SCENARIO|LAYOUT.hud --preview [--size WxH]
+//
+// Signals files hold one frame per row: `time` plus signal values in SI units (rad/s, m, kg,
+// fraction). A CSV column may name its unit in brackets (`engine.speed [rpm]`); a JSON file is an
+// array of flat objects ({"time": 0.5, "engine.speed": 150}). Names the layout does not read are
+// errors reported as file:line:col. Exit codes: 0 success, 2 bad input.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <opencv2/highgui.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "dsl/dsl.h"
+#include "hud/hud.h"
+#include "hud/hud_signals_file.h"
+
+namespace {
+
+using namespace hudsim;
+
+struct BadInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+cv::Size parse_size(const std::string& s) {
+  int w = 0, h = 0;
+  char x = 0;
+  std::istringstream in(s);
+  if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || w < 16 || h < 16 || w > 8192 || h > 8192)
+    throw BadInput(fmt::format("--size: expected WxH between 16x16 and 8192x8192, got '{}'", s));
+  return {w, h};
+}
+
+cv::Mat background(const std::string& spec, cv::Size size) {
+  if (spec.empty()) return cv::Mat(size, CV_8UC3, cv::Scalar(58, 52, 48));
+  if (spec == "sky" || spec == "soil") {
+    cv::Mat m(size, CV_8UC3);
+    for (int y = 0; y < size.height; ++y) {
+      double t = double(y) / std::max(1, size.height - 1);
+      cv::Scalar c = spec == "sky" ? cv::Scalar(235 + 12 * t, 212 + 22 * t, 178 + 42 * t)
+                                   : cv::Scalar(30 + 10 * t, 42 + 10 * t, 56 + 12 * t);
+      m.row(y).setTo(c);
+    }
+    return m;
+  }
+  if (spec == "horizon") {  // bright sky over dark soil, the horizon at 45 % of the height
+    cv::Mat m(size, CV_8UC3);
+    const int horizon = static_cast<int>(0.45 * size.height);
+    for (int y = 0; y < size.height; ++y) {
+      if (y < horizon) {
+        double t = double(y) / std::max(1, horizon - 1);
+        m.row(y).setTo(cv::Scalar(225 + 22 * t, 190 + 44 * t, 150 + 72 * t));
+      } else {
+        double t = double(y - horizon) / std::max(1, size.height - horizon - 1);
+        for (int x = 0; x < size.width; ++x) {
+          double f = 0.5 + 0.5 * std::sin(0.09 * y * (1 + t) + 0.004 * x) * std::sin(0.013 * x + 0.02 * y);
+          m.at<cv::Vec3b>(y, x) = {static_cast<uchar>(34 + 14 * f - 8 * t), static_cast<uchar>(50 + 16 * f - 10 * t),
+                                   static_cast<uchar>(68 + 20 * f - 12 * t)};
+        }
+      }
+    }
+    return m;
+  }
+  cv::Mat img = cv::imread(spec, cv::IMREAD_COLOR);
+  if (img.empty()) throw BadInput(fmt::format("--background: cannot read image '{}'", spec));
+  cv::resize(img, img, size, 0, 0, cv::INTER_AREA);
+  return img;
+}
+
+bool load_layout(const std::string& path, dsl::HudLayout& layout) {
+  dsl::Session session;
+  dsl::ContentTree tree;
+  int index = dsl::load_any(session, path, tree);
+  bool ok = index >= 0 && !session.diags.has_errors();
+  if (session.diags.error_count() + session.diags.warning_count() > 0)
+    std::fputs(session.diags.render_text().c_str(), stderr);
+  if (!ok) return false;
+  if (tree.hud_file < 0) {
+    std::fprintf(stderr, "%s: error: neither a scenario nor a hud layout (it has no HUD to draw)\n", path.c_str());
+    return false;
+  }
+  layout = std::move(tree.hud);
+  return true;
+}
+
+// The range a slider sweeps for a signal: that of the first gauge reading it.
+std::pair<double, double> slider_range(const hud::HudModel& m, int slot) {
+  for (std::size_t i = 0; i < m.gauge_count(); ++i) {
+    const auto& g = m.layout().gauges[i];
+    if (m.source_slot(i) != slot && m.condition_slot(i) != slot) continue;
+    if (auto* d = std::get_if<dsl::AnalogDialDesc>(&g.body)) return {d->range.lo, d->range.hi};
+    if (auto* d = std::get_if<dsl::BarDesc>(&g.body)) return {d->range.lo, d->range.hi};
+    if (auto* d = std::get_if<dsl::ArcDesc>(&g.body)) return {d->range.lo, d->range.hi};
+    if (auto* d = std::get_if<dsl::InclinometerDesc>(&g.body)) return {-d->range, d->range};
+    if (auto* d = std::get_if<dsl::GearSignDesc>(&g.body); d && !d->gears.empty())
+      return {d->gears.front().value, d->gears.back().value};
+    if (std::get_if<dsl::DigitalDesc>(&g.body)) return {0.0, 1000.0};
+  }
+  return {0.0, 1.0};
+}
+
+int preview(const hud::HudModel& model, cv::Size size, int max_frames) {
+  const std::string win = "hudsnap: " + model.layout().name;
+  if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") && !std::getenv("QT_QPA_PLATFORM")) {
+    std::fprintf(stderr, "hudsnap: error: --preview needs a display (DISPLAY is not set)\n");
+    return 2;
+  }
+  try {
+    cv::namedWindow(win, cv::WINDOW_AUTOSIZE);
+  } catch (const cv::Exception& e) {
+    std::fprintf(stderr, "hudsnap: error: cannot open a window (no display?): %s\n", e.what());
+    return 2;
+  }
+  const int steps = 1000;
+  std::vector<int> pos(model.signals().size(), 0);
+  std::vector<std::pair<double, double>> ranges;
+  for (std::size_t s = 0; s < model.signals().size(); ++s) {
+    ranges.push_back(slider_range(model, static_cast<int>(s)));
+    double lo = ranges[s].first, hi = ranges[s].second;
+    pos[s] = hi > lo ? static_cast<int>(std::lround(steps * (std::clamp(0.0, lo, hi) - lo) / (hi - lo))) : 0;
+    cv::createTrackbar(model.signals()[s], win, nullptr, steps);
+    cv::setTrackbarPos(model.signals()[s], win, pos[s]);
+  }
+  hud::HudRenderer renderer(model);
+  hud::NeedleFilter filter(model);
+  std::vector<double> values(model.signals().size());
+  cv::Mat bg = background("sky", size), frame;
+  const double t0 = cv::getTickCount() / cv::getTickFrequency();
+  double last = t0;
+  while (true) {
+    for (std::size_t s = 0; s < values.size(); ++s) pos[s] = cv::getTrackbarPos(model.signals()[s], win);
+    for (std::size_t s = 0; s < values.size(); ++s)
+      values[s] = ranges[s].first + (ranges[s].second - ranges[s].first) * pos[s] / double(steps);
+    double now = cv::getTickCount() / cv::getTickFrequency();
+    filter.update(values, now - last);
+    last = now;
+    hud::FrameInput in;
+    in.values = values;
+    in.displayed = filter.displayed();
+    in.time = now - t0;
+    bg.copyTo(frame);
+    hud::composite_over(renderer.render(in, size), frame, {0, 0, size.width, size.height});
+    cv::imshow(win, frame);
+    int key = cv::waitKey(30);
+    if (key == 27 || key == 'q') break;
+    if (max_frames > 0 && --max_frames == 0) break;
+    if (cv::getWindowProperty(win, cv::WND_PROP_VISIBLE) < 1) break;
+  }
+  return 0;
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"hudsnap: render a HUD layout to PNG frames from a signals file, or preview it"};
+  std::string input, signals, out_dir, size_text = "1280x720", bg_spec;
+  bool show_preview = false;
+  int preview_frames = 0;
+  app.add_option("SCENARIO", input, "a scenario (its HUD) or a .hud layout file")->required();
+  app.add_option("--signals", signals, "CSV or JSON file: time plus signal values, one frame per row");
+  app.add_option("--out", out_dir, "folder for the PNG frames");
+  app.add_option("--size", size_text, "frame size WxH")->capture_default_str();
+  app.add_option("--background", bg_spec, "image under the HUD, or sky, soil, horizon, transparent (default: plain)");
+  app.add_flag("--preview", show_preview, "open a window with a slider per signal");
+  app.add_option("--preview-frames", preview_frames, "close the preview after N frames (0: when closed)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    cv::Size size = parse_size(size_text);
+    dsl::HudLayout layout;
+    if (!load_layout(input, layout)) return 2;
+    hud::HudModel model(std::move(layout));
+    if (show_preview) return preview(model, size, preview_frames);
+    if (signals.empty() || out_dir.empty()) throw BadInput("give --signals FILE and --out DIR (or --preview)");
+    std::ifstream f(signals, std::ios::binary);
+    if (!f) throw BadInput(fmt::format("{}: error: cannot read the signals file", signals));
+    std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    std::vector<hud::SignalsRow> rows = hud::read_signals(model, signals, text);
+    std::filesystem::create_directories(out_dir);
+    const bool transparent = bg_spec == "transparent";
+    cv::Mat bg = transparent ? cv::Mat() : background(bg_spec, size);
+    hud::HudRenderer renderer(model);
+    cv::Rect area = hud::hud_area(model.layout().viewing, size);
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      hud::FrameInput in;
+      in.values = rows[k].values;
+      in.time = rows[k].time;
+      std::string name = (std::filesystem::path(out_dir) / fmt::format("frame_{:04d}.png", k)).string();
+      bool ok;
+      if (transparent) {
+        ok = cv::imwrite(name, hud::unpremultiply(renderer.render(in, size)));
+      } else {
+        cv::Mat frame = bg.clone();
+        hud::composite_over(renderer.render(in, area.size()), frame, area);
+        ok = cv::imwrite(name, frame);
+      }
+      if (!ok) throw BadInput(fmt::format("cannot write '{}'", name));
+    }
+    std::printf("hudsnap: %zu frame%s written to %s\n", rows.size(), rows.size() == 1 ? "" : "s", out_dir.c_str());
+    return 0;
+  } catch (const hud::SignalsFileError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const BadInput& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hudsnap: error: %s\n", e.what());
+    return 2;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return run(argc, argv); }
