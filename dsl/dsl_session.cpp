@@ -115,8 +115,10 @@ int Session::load(const std::string& path, SourceRange from) {
   int index = static_cast<int>(files_.size()) - 1;
   by_canonical_[canonical] = index;
   files_[static_cast<size_t>(index)].canonical = canonical;
+  int errors_before = diags.error_count();
   File ast = parse_file(sources, source, diags);
   files_[static_cast<size_t>(index)].ast = std::move(ast);
+  files_[static_cast<size_t>(index)].parse_ok = diags.error_count() == errors_before;
 
   stack_.push_back(canonical);
   // Follow imports (top-level `import "path"` entries).
@@ -167,7 +169,8 @@ bool Session::check(int index) {
   }
   int before = diags.error_count();
   check_entries(*this, f.ast.entries, file_section(kind), f.ast.header_range, fmt::format("{} file", f.ast.kind));
-  f.check_ok = diags.error_count() == before;
+  // A file with syntax errors is checked (for more diagnostics) but never lowered.
+  f.check_ok = diags.error_count() == before && f.parse_ok;
   return f.check_ok;
 }
 

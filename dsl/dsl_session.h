@@ -21,6 +21,7 @@ struct LoadedFile {
   std::string canonical;               // key for cycle detection and sharing
   std::vector<int> imports;            // indices (into Session::files) of imported files
   std::vector<SourceRange> import_ranges;
+  bool parse_ok = false;               // no lexer/parser error in this file
   bool checked = false;                // schema check done
   bool check_ok = false;
 };

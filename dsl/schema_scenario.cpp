@@ -122,7 +122,8 @@ class ScenarioLowering {
       if (s_.repeat_from < 0) {
         std::vector<std::string_view> names;
         for (const auto& t : s_.tasks) names.push_back(t.name);
-        Diagnostic& d = root_.error(root_.expr("repeat_from")->range, fmt::format("no task named '{}'", from), "E022");
+        const Expr* x = root_.expr("repeat_from");
+        Diagnostic& d = root_.error(x ? x->range : root_.where("repeat_from"), fmt::format("no task named '{}'", from), "E022");
         auto near = nearest(from, names);
         if (!near.empty()) d.help(fmt::format("did you mean '{}'?", near));
       }
