@@ -94,17 +94,34 @@ const std::vector<DiagCode>& diagnostic_codes() {
       {"W110", "gauge band outside its range or overlapping another band"},
       {"W111", "ticks do not divide the range"},
       {"W112", "mark outside the range"},
+      {"W113", "characters smaller than 16 arcmin"},
+      {"W114", "contrast below 4.5:1 over a worst-case background"},
+      {"W115", "more than 4 colours"},
+      {"W116", "blink rate outside 0.8..5 Hz or above 3 flashes per second"},
+      {"W117", "red without a second cue"},
   };
   return codes;
 }
 
+Diagnostic* Diagnostics::duplicate(const std::string& code, SourceRange where, const std::string& message) {
+  for (const auto& d : list_)
+    if (d.code == code && d.range.file == where.file && d.range.begin == where.begin && d.range.end == where.end &&
+        d.message == message) {
+      discarded_ = Diagnostic{};
+      return &discarded_;
+    }
+  return nullptr;
+}
+
 Diagnostic& Diagnostics::error(std::string code, SourceRange where, std::string message) {
+  if (Diagnostic* d = duplicate(code, where, message)) return *d;
   ++errors_;
   list_.push_back({Severity::Error, std::move(code), std::move(message), where, {}, {}});
   return list_.back();
 }
 
 Diagnostic& Diagnostics::warning(std::string code, SourceRange where, std::string message) {
+  if (Diagnostic* d = duplicate(code, where, message)) return *d;
   ++warnings_;
   list_.push_back({Severity::Warning, std::move(code), std::move(message), where, {}, {}});
   return list_.back();

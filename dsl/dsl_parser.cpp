@@ -432,12 +432,19 @@ class Parser {
   // ---- entries
   void parse_entry_or_recover(std::vector<Entry>& out, int depth) {
     size_t start = pos_;
+    Entry e;
     try {
-      Entry e;
       parse_entry(e, depth);
       out.push_back(std::move(e));
     } catch (const SyntaxError&) {
       recover(start);
+      if (!e.key.empty()) {
+        Entry broken;
+        broken.key = e.key;
+        broken.key_range = broken.range = e.key_range;
+        broken.broken = true;
+        out.push_back(std::move(broken));
+      }
     }
   }
 
@@ -691,7 +698,7 @@ class Parser {
     if (at(Tok::Percent)) return true;
     if (!at(Tok::Ident) || is_keyword(cur().text)) return false;
     Tok next = peek().kind;
-    if (!peek().newline_before && (next == Tok::Equals || next == Tok::LBrace)) return false;  // a new entry
+    if (!peek().newline_before && next == Tok::Equals) return false;  // `key = ...`: a new entry
     return true;
   }
   void parse_unit_suffix(Expr& x) {

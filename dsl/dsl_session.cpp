@@ -115,8 +115,10 @@ int Session::load(const std::string& path, SourceRange from) {
   int index = static_cast<int>(files_.size()) - 1;
   by_canonical_[canonical] = index;
   files_[static_cast<size_t>(index)].canonical = canonical;
+  int errors_before = diags.error_count();
   File ast = parse_file(sources, source, diags);
   files_[static_cast<size_t>(index)].ast = std::move(ast);
+  files_[static_cast<size_t>(index)].parse_ok = diags.error_count() == errors_before;
 
   stack_.push_back(canonical);
   // Follow imports (top-level `import "path"` entries).
@@ -167,7 +169,8 @@ bool Session::check(int index) {
   }
   int before = diags.error_count();
   check_entries(*this, f.ast.entries, file_section(kind), f.ast.header_range, fmt::format("{} file", f.ast.kind));
-  f.check_ok = diags.error_count() == before;
+  // A file with syntax errors is checked (for more diagnostics) but never lowered.
+  f.check_ok = diags.error_count() == before && f.parse_ok;
   return f.check_ok;
 }
 
@@ -229,6 +232,40 @@ bool Session::lower_kind(int index, Kind kind, void* desc) {
   return diags.error_count() == before;
 }
 
+SourceRange Session::range_at(const std::string& file, int line, int column) const {
+  for (int i = 0; i < sources.size(); ++i) {
+    const SourceFile& f = sources.file(i);
+    if (f.path != file || line < 1 || static_cast<size_t>(line) > f.line_starts.size() || column < 1) continue;
+    uint32_t begin = f.line_starts[static_cast<size_t>(line) - 1];
+    // Columns count code points.
+    for (int c = 1; c < column && begin < f.text.size() && f.text[begin] != '\n'; ++begin)
+      if ((static_cast<unsigned char>(f.text[begin + 1]) & 0xC0) != 0x80) ++c;
+    uint32_t end = begin;
+    while (end < f.text.size() && f.text[end] != ' ' && f.text[end] != '\n' && f.text[end] != '\t') ++end;
+    return {i, begin, end > begin ? end : begin + 1};
+  }
+  return {};
+}
+
+ConditionScope Session::condition_scope() const {
+  ConditionScope scope;
+  if (!sensors) return scope;
+  const SensorCatalogue* catalogue = sensors;
+  scope.signal = [catalogue](std::string_view name) {
+    SignalInfo info;
+    if (const SensorDesc* d = catalogue->find(std::string(name))) {
+      info.known = true;
+      info.dim = d->dim;
+      info.lo = d->lo;
+      info.hi = d->hi;
+      info.unit = d->unit;
+    }
+    return info;
+  };
+  for (const auto& d : catalogue->sensors) scope.signal_names.push_back(d.name);
+  return scope;
+}
+
 // ---------------------------------------------------------------- per kind
 bool load_machine(Session& session, const std::string& path, MachineDesc& out) {
   int index = session.load(path);
@@ -242,11 +279,14 @@ bool load_hud(Session& session, const std::string& path, HudLayout& out) {
   int index = session.load(path);
   if (index < 0) return false;
   bool ok = true;
+  MachineDesc machine;
   if (int m = session.import_of(index, Kind::Machine); m >= 0) {
-    MachineDesc machine;
     ok = session.lower(m, machine) && ok;
+    session.sensors = &machine.sensors;
   }
-  return session.lower(index, out) && ok;
+  ok = session.lower(index, out) && ok;
+  session.sensors = nullptr;
+  return ok;
 }
 
 namespace {
@@ -257,9 +297,14 @@ bool lower_tree(Session& session, int index, ContentTree& out) {
   out.machine_file = session.import_of(index, Kind::Machine);
   out.world_file = session.import_of(index, Kind::World);
   out.hud_file = session.import_of(index, Kind::Hud);
-  if (out.machine_file >= 0) ok = session.lower(out.machine_file, out.machine) && ok;
+  if (out.machine_file >= 0) {
+    ok = session.lower(out.machine_file, out.machine) && ok;
+    session.sensors = &out.machine.sensors;
+  }
   if (out.world_file >= 0) ok = session.lower(out.world_file, out.world) && ok;
-  if (out.hud_file >= 0) ok = session.lower(out.hud_file, out.hud) && ok;
+  bool hud_ok = out.hud_file >= 0 && session.lower(out.hud_file, out.hud);
+  ok = (out.hud_file < 0 || hud_ok) && ok;
+  session.hud = hud_ok ? &out.hud : nullptr;  // gauge names are checked only against a HUD that loaded
   const LoadedFile& f = session.loaded(index);
   for (auto [kind, slot] : {std::pair{Kind::Machine, out.machine_file}, std::pair{Kind::Hud, out.hud_file}})
     if (slot < 0 && f.ast.header_ok) {
@@ -274,7 +319,10 @@ bool lower_tree(Session& session, int index, ContentTree& out) {
 bool load_scenario(Session& session, const std::string& path, ContentTree& out) {
   int index = session.load(path);
   if (index < 0) return false;
-  return lower_tree(session, index, out);
+  bool ok = lower_tree(session, index, out);
+  session.sensors = nullptr;  // they point into `out`
+  session.hud = nullptr;
+  return ok;
 }
 
 int load_any(Session& session, const std::string& path, ContentTree& out) {
@@ -290,9 +338,12 @@ int load_any(Session& session, const std::string& path, ContentTree& out) {
     if (int m = session.import_of(index, Kind::Machine); m >= 0) {
       out.machine_file = m;
       session.lower(m, out.machine);
+      session.sensors = &out.machine.sensors;
     }
     session.lower(index, out.hud);
   }
+  session.sensors = nullptr;  // they point into `out`
+  session.hud = nullptr;
   return index;
 }
 

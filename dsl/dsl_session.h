@@ -21,6 +21,7 @@ struct LoadedFile {
   std::string canonical;               // key for cycle detection and sharing
   std::vector<int> imports;            // indices (into Session::files) of imported files
   std::vector<SourceRange> import_ranges;
+  bool parse_ok = false;               // no lexer/parser error in this file
   bool checked = false;                // schema check done
   bool check_ok = false;
 };
@@ -33,6 +34,12 @@ class Session {
 
   SourceManager sources;
   Diagnostics diags;
+  // Context for the kinds that refer to others, set by the load_* functions before lowering:
+  // the sensor catalogue of the machine in use and the HUD layout of the scenario.
+  const SensorCatalogue* sensors = nullptr;
+  const HudLayout* hud = nullptr;
+  // A ConditionScope over `sensors` (every signal name accepted when there is no catalogue).
+  ConditionScope condition_scope() const;
 
   // Serves `path` from memory instead of the file system (tests, fuzzing). With
   // set_filesystem(false), only such files exist.
@@ -65,6 +72,9 @@ class Session {
   std::string dir_of_source(int source) const;
   // Resolves `relative` against the folder of source file `source`.
   std::string resolve(int source, std::string_view relative) const;
+
+  // The range of the word at file:line:col (1-based), for findings located by line and column.
+  SourceRange range_at(const std::string& file, int line, int column) const;
 
   // Schema machinery used by Block.
   const Expr* default_expr(const Key& key);

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "dsl/dsl.h"
+#include "dsl/dsl_lint.h"
 
 namespace fs = std::filesystem;
 using namespace hudsim::dsl;
@@ -69,7 +70,12 @@ std::string run_golden_case(const std::string& text) {
   }
   for (const auto& [path, body] : files) session.add_virtual_file(path, body);
   ContentTree tree;
-  load_any(session, first, tree);
+  int index = load_any(session, first, tree);
+  // Like hudlint: the lint checks run over a tree that loaded without errors.
+  if (index >= 0 && !session.diags.has_errors()) {
+    LintContext context{session, tree, index};
+    run_lints(context);
+  }
   return session.diags.render_text();
 }
 
@@ -98,14 +104,11 @@ TEST(Golden, AllCases) {
     for (size_t p = actual.find("warning["); p != std::string::npos; p = actual.find("warning[", p + 1))
       codes_seen.insert(actual.substr(p + 8, 4));
   }
-  EXPECT_GE(cases, 34);  // raised to 40 with the scenario cases
+  EXPECT_GE(cases, 40);
   if (update) return;
   // Every error code the loader can report has at least one golden case (W1xx: hudlint tests).
-  // Codes of the scenario schema and conditions (next commit) are not reachable yet.
-  static const std::set<std::string> pending = {"E016", "E022", "E023", "E024", "E028", "E031",
-                                                "E032", "E033", "E034", "E036"};
   for (const auto& c : diagnostic_codes()) {
-    if (c.code[0] == 'E' && !pending.count(c.code)) {
+    if (c.code[0] == 'E') {
       EXPECT_TRUE(codes_seen.count(c.code)) << "no golden case for " << c.code << " " << c.title;
     }
   }
