@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <list>
 #include <map>
 #include <tuple>
@@ -393,15 +394,28 @@ void composite_over(const cv::Mat& hud, cv::Mat& view, cv::Rect area) {
   cv::Mat layer = hud;
   if (hud.size() != area.size()) cv::resize(hud, layer, area.size(), 0, 0, cv::INTER_AREA);
   const int n = view.channels();
+  constexpr std::uint64_t kAlphas = 0xFF000000FF000000ull;  // alpha bytes of two BGRA pixels
   for (int y = 0; y < area.height; ++y) {
     const std::uint8_t* s = layer.ptr<std::uint8_t>(y);
     std::uint8_t* d = view.ptr<std::uint8_t>(area.y + y) + n * area.x;
-    for (int x = 0; x < area.width; ++x, s += 4, d += n) {
+    int x = 0;
+    while (x < area.width) {
+      // Most of a HUD is transparent: skip 8 transparent pixels at a time.
+      if (x + 8 <= area.width) {
+        std::uint64_t w[4];
+        std::memcpy(w, s, sizeof w);
+        if (((w[0] | w[1] | w[2] | w[3]) & kAlphas) == 0) {
+          x += 8, s += 32, d += 8 * n;
+          continue;
+        }
+      }
       const int a = s[3];
-      if (a == 0) continue;
-      const int inv = 255 - a;
-      for (int k = 0; k < 3; ++k) d[k] = static_cast<std::uint8_t>(std::min(255, s[k] + (d[k] * inv + 127) / 255));
-      if (n == 4) d[3] = static_cast<std::uint8_t>(std::min(255, a + (d[3] * inv + 127) / 255));
+      if (a != 0) {
+        const int inv = 255 - a;
+        for (int k = 0; k < 3; ++k) d[k] = static_cast<std::uint8_t>(std::min(255, s[k] + (d[k] * inv + 127) / 255));
+        if (n == 4) d[3] = static_cast<std::uint8_t>(std::min(255, a + (d[3] * inv + 127) / 255));
+      }
+      ++x, s += 4, d += n;
     }
   }
 }

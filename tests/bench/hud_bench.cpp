@@ -3,7 +3,8 @@
 //   BM_HudFrameCold    primitives -> pixels with the static cache off (every face, tick, label redrawn)
 //   BM_HudFrameCached  the product path: cached static layer + moving parts
 //   BM_HudFirstFrame   a new renderer per frame (font load, empty text cache): the worst case
-//   BM_HudComposite    compositing the layer over a 1280x720 view
+//   BM_HudComposite    copying a 1280x720 view and compositing the layer over it
+//   BM_CopyBgra720p    baseline: one copy of a 1280x720 BGRA image (the floor of any cached frame)
 // Values sweep every frame (needles move, digits change), so the text cache sees new strings.
 #include <benchmark/benchmark.h>
 
@@ -83,6 +84,15 @@ void BM_HudComposite(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_HudComposite)->Unit(benchmark::kMicrosecond);
+
+void BM_CopyBgra720p(benchmark::State& state) {
+  cv::Mat a(kSize, CV_8UC4, cv::Scalar(1, 2, 3, 4)), b;
+  for (auto _ : state) {
+    a.copyTo(b);
+    benchmark::DoNotOptimize(b.data);
+  }
+}
+BENCHMARK(BM_CopyBgra720p)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
