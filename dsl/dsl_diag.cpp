@@ -94,7 +94,7 @@ const std::vector<DiagCode>& diagnostic_codes() {
       {"W110", "gauge band outside its range or overlapping another band"},
       {"W111", "ticks do not divide the range"},
       {"W112", "mark outside the range"},
-      {"W113", "characters smaller than 16 arcmin"},
+      {"W113", "characters smaller than 16 arcmin or strokes thinner than a display pixel"},
       {"W114", "contrast below 4.5:1 over a worst-case background"},
       {"W115", "more than 4 colours"},
       {"W116", "blink rate outside 0.8..5 Hz or above 3 flashes per second"},

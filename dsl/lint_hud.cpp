@@ -334,6 +334,13 @@ struct Linter {
                         "(size >= {:.3f})",
                         g.name, arcmin, v.eye_distance, lim.min_char_arcmin, g.size * lim.min_char_arcmin / arcmin));
     }
+    // Strokes: the finest line must cover at least one pixel of the target display.
+    const double area_deg = 2.0 * std::atan(v.area_height / (2.0 * v.eye_distance)) * (180.0 / kPi);
+    const double fine_px = L.palette.fine_stroke_width * area_deg * v.pixels_per_degree;
+    if (fine_px < 1.0)
+      add(true, "W113", nullptr,
+          fmt::format("the fine stroke is {:.2f} px wide on a display of {:g} pixels per degree; at least 1 px",
+                      fine_px, v.pixels_per_degree));
     // Colours: the palette's four roles plus any per-gauge override.
     struct Use {
       HudColor c;

@@ -36,7 +36,7 @@ HudColor blend(HudColor fg, HudColor bg, double alpha);
 //  W107 gauge outside the HUD area       W108 gauges overlap
 //  W109 clutter (coverage or count)      E035 range empty or inverted
 //  W110 band outside the range           W111 ticks do not divide the range
-//  W112 mark outside the range           W113 characters smaller than 16 arcmin
+//  W112 mark outside the range           W113 characters smaller than 16 arcmin (or strokes < 1 px)
 //  W114 contrast below 4.5:1             W115 more than 4 colours
 //  W116 blink rate outside 0.8..5 Hz or more than 3 flashes/s
 //  W117 red without a second cue         E027 duplicate gauge name

@@ -120,6 +120,14 @@ TEST(LintHud, CharacterHeight) {
   EXPECT_FALSE(with_code(lint_hud(far), "W113").empty());
 }
 
+TEST(LintHud, StrokesCoverAPixelOfTheDisplay) {
+  HudLayout L = default_layout();
+  L.viewing.pixels_per_degree = 5.0;  // 38 deg of area height -> 190 px: a 0.0022 stroke is 0.42 px
+  auto f = with_code(lint_hud(L), "W113");
+  ASSERT_EQ(f.size(), 1u) << dump(lint_hud(L));
+  EXPECT_EQ(f[0].message, "the fine stroke is 0.42 px wide on a display of 5 pixels per degree; at least 1 px");
+}
+
 TEST(LintHud, ContrastOverWorstBackground) {
   HudLayout L = single(tachometer({}, 0));
   L.palette.halo_alpha = 0.0;  // no halo: white over bright sky fails
