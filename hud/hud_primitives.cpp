@@ -305,8 +305,10 @@ void incl_static(Builder& b, const dsl::GaugeDesc& g, const dsl::InclinometerDes
   for (double s : {-1.0, 1.0}) {
     double a = s * d.limit;
     b.line(at_radius(o.c, rs + 0.07 * r, a), at_radius(o.c, rs - 0.20 * r, a), b.pal.danger, 2.0 * b.stroke());
-    b.text(format_value("{:.0f}", std::abs(display(g.unit, d.limit))), at_radius(o.c, 0.58 * r, a), 0.16 * r,
-           b.pal.danger);
+    // The value sits under the red zone, clear of the mark and the pointer.
+    double a_label = s * (d.limit + 0.5 * (d.range - d.limit));
+    b.text(format_value("{:.0f}", std::abs(display(g.unit, d.limit))) + "\u00b0", at_radius(o.c, 0.64 * r, a_label),
+           0.15 * r, b.pal.danger);
   }
   // Level reference: short horizontal lines either side of the silhouette.
   double yg = o.c.y + 0.30 * r;
