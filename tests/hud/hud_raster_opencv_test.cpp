@@ -77,6 +77,8 @@ struct GaugeCase {
   cv::Size size = kTile;
 };
 
+void PrintTo(const GaugeCase& c, std::ostream* os) { *os << c.name; }
+
 std::vector<GaugeCase> gauge_cases() {
   std::vector<GaugeCase> c;
   auto tach = alone(tachometer({}, 0));
@@ -162,6 +164,8 @@ struct HudCase {
   std::string name;
   Frame frame;
 };
+
+void PrintTo(const HudCase& c, std::ostream* os) { *os << c.name; }
 
 std::vector<HudCase> hud_cases() {
   auto base = [](std::map<std::string, double> over) {
