@@ -8,6 +8,7 @@
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 #include "hud/hud_primitives.h"
 
@@ -24,8 +25,10 @@ class Rasterizer {
   // Loads (once) a PNG used by image primitives. Throws std::runtime_error naming the path.
   void preload_image(const std::string& path);
   // Draws `list` over `canvas` (premultiplied CV_8UC4): backdrops, then halos, then fills.
-  // The pixel scale is canvas.rows per area height.
-  void draw(const DrawList& list, const dsl::HudPalette& palette, cv::Mat& canvas);
+  // The pixel scale is canvas.rows per area height. With `touched`, appends one pixel box per
+  // gauge that covers everything drawn for it.
+  void draw(const DrawList& list, const dsl::HudPalette& palette, cv::Mat& canvas,
+            std::vector<cv::Rect>* touched = nullptr);
 
  private:
   struct Impl;
@@ -53,6 +56,8 @@ class HudRenderer {
   std::vector<std::uint8_t> cached_visible_;
   bool cache_valid_ = false;
   int static_builds_ = 0;
+  int restored_build_ = -1;         // the static build frame_ was last fully restored from
+  std::vector<cv::Rect> touched_;  // boxes the moving parts of the last frame drew into
   DrawList list_;
 };
 

@@ -178,6 +178,47 @@ struct Rasterizer::Impl {
     return {static_cast<int>(std::lround(ink_left)) - m.ink_x0, static_cast<int>(std::lround(base_y)) - m.baseline};
   }
 
+  // A conservative pixel box of everything a primitive (and its halo) may touch.
+  cv::Rect bounds(const Primitive& p, const dsl::HudPalette& pal, double scale) {
+    const int hw = px_width(pal.halo_width, scale);
+    const double pad = px_width(p.style.width, scale) / 2.0 + hw + 3.0;
+    double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
+    auto grow = [&](double x, double y) {
+      x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+    };
+    switch (p.kind) {
+      case PrimKind::line:
+      case PrimKind::polyline:
+      case PrimKind::polygon:
+        for (Vec2 v : p.points) grow(v.x * scale, v.y * scale);
+        break;
+      case PrimKind::arc:
+        for (Vec2 v : arc_points(p, scale)) grow(v.x * scale, v.y * scale);
+        break;
+      case PrimKind::circle:
+        grow((p.center.x - p.radius) * scale, (p.center.y - p.radius) * scale);
+        grow((p.center.x + p.radius) * scale, (p.center.y + p.radius) * scale);
+        break;
+      case PrimKind::text: {
+        int em_px = std::max(4, static_cast<int>(std::lround(p.em * scale)));
+        const TextMask& m = text(p.text, em_px, p.style.halo ? hw : 0);
+        cv::Point o = text_origin(p, m, scale, em_px);
+        return {o.x - 1, o.y - 1, m.fill.cols + 2, m.fill.rows + 2};
+      }
+      case PrimKind::image: {
+        int h = std::max(1, static_cast<int>(std::lround(p.em * scale)));
+        const cv::Mat& sp = sprite(p.text, h);
+        grow(p.center.x * scale - sp.cols / 2.0, p.center.y * scale - sp.rows / 2.0);
+        grow(p.center.x * scale + sp.cols / 2.0, p.center.y * scale + sp.rows / 2.0);
+        break;
+      }
+    }
+    if (x1 < x0) return {};
+    int ix0 = static_cast<int>(std::floor(x0 - pad)), iy0 = static_cast<int>(std::floor(y0 - pad));
+    int ix1 = static_cast<int>(std::ceil(x1 + pad)), iy1 = static_cast<int>(std::ceil(y1 + pad));
+    return {ix0, iy0, ix1 - ix0 + 1, iy1 - iy0 + 1};
+  }
+
   void draw_halo(const Primitive& p, const dsl::HudPalette& pal, cv::Mat& c, double scale) {
     const int hw = px_width(pal.halo_width, scale);
     const cv::Scalar col = premul(pal.halo, pal.halo_alpha * p.style.alpha);
@@ -322,9 +363,21 @@ void Rasterizer::preload_image(const std::string& path) {
   impl_->images.emplace(path, img);
 }
 
-void Rasterizer::draw(const DrawList& list, const dsl::HudPalette& pal, cv::Mat& canvas) {
+void Rasterizer::draw(const DrawList& list, const dsl::HudPalette& pal, cv::Mat& canvas, std::vector<cv::Rect>* touched) {
   CV_Assert(canvas.type() == CV_8UC4);
   const double scale = canvas.rows;
+  if (touched) {
+    // One box per gauge: the union of its primitives' boxes.
+    std::map<int, cv::Rect> by_gauge;
+    const cv::Rect all(0, 0, canvas.cols, canvas.rows);
+    for (const auto& p : list.prims) {
+      cv::Rect r = impl_->bounds(p, pal, scale) & all;
+      if (r.empty()) continue;
+      auto [it, fresh] = by_gauge.emplace(p.gauge, r);
+      if (!fresh) it->second |= r;
+    }
+    for (const auto& [g, r] : by_gauge) touched->push_back(r);
+  }
   for (const auto& p : list.prims)
     if (p.style.backdrop) impl_->draw_backdrop(p, canvas, scale);
   for (const auto& p : list.prims)
@@ -362,7 +415,13 @@ const cv::Mat& HudRenderer::render(const FrameInput& in, cv::Size size) {
       cache_valid_ = true;
       ++static_builds_;
     }
-    static_layer_.copyTo(frame_);
+    // Restore only what the moving parts of the last frame touched (all of it after a rebuild).
+    if (frame_.size() != size || static_builds_ != restored_build_) {
+      static_layer_.copyTo(frame_);
+      restored_build_ = static_builds_;
+    } else {
+      for (const cv::Rect& r : touched_) static_layer_(r).copyTo(frame_(r));
+    }
   } else {
     frame_.create(size, CV_8UC4);
     frame_.setTo(cv::Scalar::all(0));
@@ -370,10 +429,12 @@ const cv::Mat& HudRenderer::render(const FrameInput& in, cv::Size size) {
     build_static(*model_, aspect, vis, list_);
     raster_.draw(list_, L.palette, frame_);
     ++static_builds_;
+    restored_build_ = -1;
   }
   list_.clear();
   build_dynamic(*model_, aspect, in, list_);
-  raster_.draw(list_, L.palette, frame_);
+  touched_.clear();
+  raster_.draw(list_, L.palette, frame_, cache_enabled_ ? &touched_ : nullptr);
   return frame_;
 }
 

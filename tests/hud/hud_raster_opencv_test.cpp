@@ -216,17 +216,27 @@ TEST(HudRenderer, CachedEqualsCold) {
   HudModel model(default_layout());
   HudRenderer cached(model), cold(model);
   cold.set_cache_enabled(false);
-  for (double rpm : {900.0, 1700.0, 2400.0}) {
-    auto v = values_for(model, {{"engine.speed", rpm * kRpm}, {"fuel.level", 0.05}, {"gear", 1}});
+  // A sequence in which needles move, digits change, cues blink and banners come and go: the cached
+  // renderer restores only what the previous frame touched, and must still match a cold render.
+  const std::vector<std::map<std::string, double>> frames{
+      {{"engine.speed", 900 * kRpm}, {"fuel.level", 0.05}, {"gear", 1}},
+      {{"engine.speed", 2400 * kRpm}, {"fuel.level", 0.005}, {"gear", -1}, {"brake.pedal", 1}},
+      {{"engine.speed", 1700 * kRpm}, {"fuel.level", 0.5}, {"cabin.roll", -25 * kDeg}, {"bucket.mass", 1450}},
+      {{"engine.speed", 1000 * kRpm}, {"fuel.level", 0.5}, {"bucket.height", 3.4}, {"bucket.tilt", -0.7}},
+      {{"engine.speed", 0.0}, {"fuel.level", 0.9}},
+  };
+  int k = 0;
+  for (const auto& f : frames) {
+    auto v = values_for(model, f);
     FrameInput in;
     in.values = v;
-    in.time = rpm / 1000.0;
+    in.time = 0.37 * k++;
     cv::Mat a = cached.render(in, {640, 360}).clone();
     const cv::Mat& b = cold.render(in, {640, 360});
-    EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0) << "at " << rpm << " rpm";
+    EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0) << "frame " << k;
   }
   EXPECT_EQ(cached.static_builds(), 1);
-  EXPECT_EQ(cold.static_builds(), 3);
+  EXPECT_EQ(cold.static_builds(), static_cast<int>(frames.size()));
 }
 
 // Changing the visibility rebuilds the static layer; hidden gauges leave no pixels.
