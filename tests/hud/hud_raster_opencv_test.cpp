@@ -3,6 +3,7 @@
 // bright-sky and a dark-soil background. Tolerances: see hud_snapshot.h.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <limits>
 #include <opencv2/imgproc.hpp>
 
@@ -118,6 +119,7 @@ std::vector<GaugeCase> gauge_cases() {
     std::get<dsl::DigitalDesc>(g.body).critical = {{{600, 1e9}, dsl::CriticalCue::blink_and_outline, {2, 0.5}}};
     c.push_back({"digital_critical", alone(g, 0.22), {{{"bucket.mass", 640}}, 0.1}, {320, 160}});
   }
+  c.push_back({"digital_recommended", load, {{{"bucket.mass", 300}}, 0.0, {{"load", Highlight::recommended}}}, {320, 160}});
   auto gear = alone(gear_sign({}, 0), 0.5);
   c.push_back({"gear_neutral", gear, {{{"gear", 0}}}});
   c.push_back({"gear_second", gear, {{{"gear", 2}}}});
@@ -210,6 +212,32 @@ TEST_P(DefaultHudSnapshot, MatchesGolden) {
 
 INSTANTIATE_TEST_SUITE_P(Hud, DefaultHudSnapshot, ::testing::ValuesIn(hud_cases()),
                          [](const auto& info) { return info.param.name; });
+
+// A missing golden fails and is not created (outside the explicit refresh).
+TEST(Snapshot, MissingGoldenFails) {
+  if (updating_snapshots()) GTEST_SKIP() << "HUDSIM_UPDATE_SNAPSHOTS=1 creates goldens";
+  cv::Mat img(8, 8, CV_8UC3, cv::Scalar(1, 2, 3));
+  auto r = matches_snapshot("no_such_golden", img);
+  EXPECT_FALSE(r);
+  EXPECT_NE(std::string(r.message()).find("missing golden"), std::string::npos) << r.message();
+  EXPECT_FALSE(std::filesystem::exists(golden_dir() / "no_such_golden.png"));
+}
+
+// A changed image fails with the first differing pixel; small anti-aliasing noise passes.
+TEST(Snapshot, ToleranceAndFirstDifferingPixel) {
+  if (updating_snapshots()) GTEST_SKIP() << "HUDSIM_UPDATE_SNAPSHOTS=1 rewrites goldens";
+  cv::Mat golden = cv::imread((golden_dir() / "brake_on.png").string(), cv::IMREAD_COLOR);
+  ASSERT_FALSE(golden.empty());
+  cv::Mat noisy = golden.clone();
+  for (int i = 0; i < kMaxDifferingPixels; ++i) noisy.at<cv::Vec3b>(i, i) += cv::Vec3b(40, 40, 40);
+  noisy.at<cv::Vec3b>(100, 100)[1] = static_cast<uchar>(std::min(255, noisy.at<cv::Vec3b>(100, 100)[1] + kChannelTolerance));
+  EXPECT_TRUE(matches_snapshot("brake_on", noisy));
+  cv::Mat changed = golden.clone();
+  changed(cv::Rect(10, 20, 30, 30)).setTo(cv::Scalar(0, 0, 255));
+  auto r = matches_snapshot("brake_on", changed);
+  EXPECT_FALSE(r);
+  EXPECT_NE(std::string(r.message()).find("first at (10, 20)"), std::string::npos) << r.message();
+}
 
 // The cache is a memo: cached and cold rendering give the same pixels, frame after frame.
 TEST(HudRenderer, CachedEqualsCold) {
