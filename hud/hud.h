@@ -4,8 +4,10 @@
 //   HudRenderer    primitives -> premultiplied BGRA layer, static parts cached (hud_raster.h)
 //   composite_over the layer over the windshield area of a view image
 //   NeedleFilter   optional needle damping: the HUD's only state, kept outside the render function
+//   read_signals   CSV / JSON signals files (hudsnap, tests)
 #pragma once
 
 #include "dsl/dsl_desc.h"
 #include "hud/hud_primitives.h"
 #include "hud/hud_raster.h"
+#include "hud/hud_signals_file.h"

@@ -257,9 +257,10 @@ Live live_state(const dsl::GaugeDesc& g, const dsl::HudPalette& pal, const std::
 void critical_ring(Builder& b, Round o, const Live& l) {
   if (l.critical && l.cue_outline && l.cue_on) b.circle(o.c, 1.04 * o.r, b.pal.danger, 1.6 * b.stroke(), false);
 }
-void critical_rect(Builder& b, const dsl::HudBox& box, const Live& l) {
+void critical_rect(Builder& b, const dsl::HudBox& box, double pad, const Live& l) {
   if (l.critical && l.cue_outline && l.cue_on)
-    b.polyline(rounded_rect(box.x0, box.y0, box.x1, box.y1, 0.012), true, b.pal.danger, 1.6 * b.stroke());
+    b.polyline(rounded_rect(box.x0 - pad, box.y0 - pad, box.x1 + pad, box.y1 + pad, 0.012), true, b.pal.danger,
+               1.6 * b.stroke());
 }
 
 std::string value_text(const dsl::GaugeDesc& g, const std::string& fmt, double v) {
@@ -393,7 +394,7 @@ void bar_dynamic(Builder& b, const dsl::GaugeDesc& g, const dsl::BarDesc& d, con
               l.color);
   b.line({q.x0 + 0.01 * s, yv}, {q.x1 - 0.01 * s, yv}, l.color, 1.5 * b.stroke());
   if (d.digital) b.text(value_text(g, d.digital_format, l.value), {xm, q.y1 + 0.085 * s}, 0.09 * s, l.color);
-  critical_rect(b, dsl::gauge_box(g, b.out.aspect), l);
+  critical_rect(b, dsl::gauge_box(g, b.out.aspect), 0.0, l);
 }
 
 // Arc gauge (bucket tilt) ---------------------------------------------------------------------------
@@ -455,7 +456,7 @@ void digital_dynamic(Builder& b, const dsl::GaugeDesc& g, const dsl::DigitalDesc
                                                       : c.x + (w_val - w_unit) / 2;
   b.text(value, {split, c.y + 0.36 * s}, s, l.color, HAnchor::right, VAnchor::baseline);
   if (!unit.empty()) b.text(unit, {split + gap, c.y + 0.36 * s}, unit_em, l.color, HAnchor::left, VAnchor::baseline);
-  critical_rect(b, dsl::gauge_box(g, b.out.aspect), l);
+  critical_rect(b, dsl::gauge_box(g, b.out.aspect), 0.08 * g.size, l);
 }
 
 // Gear sign ----------------------------------------------------------------------------------------
@@ -532,8 +533,12 @@ void highlight(Builder& b, const dsl::GaugeDesc& g, Highlight h, double aspect) 
       b.circle({g.at.x * aspect, g.at.y}, 0.5 * g.size * 1.10, col, 1.6 * b.stroke(), false);
       break;
     default:
-      b.polyline(rounded_rect(box.x0 - 0.008, box.y0 - 0.008, box.x1 + 0.008, box.y1 + 0.008, 0.015), true, col,
+    {
+      // Digits are measured by estimate: give readouts room for the real glyphs.
+      const double pad = g.kind() == dsl::GaugeKind::digital ? std::max(0.008, 0.12 * g.size) : 0.008;
+      b.polyline(rounded_rect(box.x0 - pad, box.y0 - pad, box.x1 + pad, box.y1 + pad, 0.015), true, col,
                  1.6 * b.stroke());
+    }
   }
 }
 
