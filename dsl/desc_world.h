@@ -7,9 +7,41 @@
 
 namespace hudsim::dsl {
 
+// A patch of ground with its own surface (friction, rolling resistance), an axis-aligned rectangle
+// in the world x-y plane; later regions override earlier ones.
+struct TerrainRegionDesc {
+  std::string name;
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // m
+  double friction = 1.0;            // scale on the tire's mu_s and mu_c (road-condition factor)
+  double rolling_resistance = 1.0;  // scale on the tire's rolling-resistance coefficient
+};
+
+// Rigid ground z = h(x, y) (world z up).
+struct TerrainDesc {
+  enum class Kind { flat, slope, bumps, undulations, heightmap } kind = Kind::flat;
+  double height = 0.0;              // m, base level
+  // slope: h = height + tan(slope_angle) * (cos(slope_heading) x + sin(slope_heading) y)
+  double slope_angle = 0.0;         // rad
+  double slope_heading = 0.0;       // rad, direction of steepest ascent in the x-y plane
+  // bumps: half-cosine bumps of bump_height and bump_length (along x), every bump_spacing m in x
+  // starting at bump_start, across the full width
+  double bump_height = 0.0, bump_length = 1.0, bump_spacing = 10.0, bump_start = 0.0;
+  // undulations: h += amplitude sin(2 pi x / wavelength_x) sin(2 pi y / wavelength_y)
+  double amplitude = 0.0, wavelength_x = 10.0, wavelength_y = 10.0;
+  // heightmap: a grey PNG; black = height, white = height + heightmap_range; the image covers
+  // size_x x size_y metres centred on origin_x, origin_y; image row 0 is the +y edge
+  std::string heightmap_file;       // resolved path
+  double heightmap_range = 1.0;     // m
+  double size_x = 100.0, size_y = 100.0, origin_x = 0.0, origin_y = 0.0;
+  double friction = 1.0;            // default surface (outside every region)
+  double rolling_resistance = 1.0;
+  std::vector<TerrainRegionDesc> regions;
+};
+
 struct WorldDesc {
   std::string name;
   std::string source_file;
+  TerrainDesc terrain;
 };
 
 }  // namespace hudsim::dsl
