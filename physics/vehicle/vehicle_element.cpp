@@ -369,7 +369,9 @@ void VehicleElement::shaft_torques(const ElementContext& ctx, std::span<const do
     const std::size_t zi = static_cast<std::size_t>(shafts_ + 2 * w);
     const TireEval t = evaluate_tire(w, ctx, x[static_cast<std::size_t>(sh)], x[zi], x[zi + 1], h_);
     tau(sh) += t.spin_torque;
-    damping(sh) = t.damping;
+    // Only the damping beyond what an explicit step handles (h c / J > 1) is taken implicitly;
+    // with it the wheel behaves as if its inertia were max(J, h c) during transients.
+    damping(sh) = std::max(0.0, t.damping - wheels_[static_cast<std::size_t>(w)].inertia / h_);
     if (tires) (*tires)[static_cast<std::size_t>(w)] = t;
   }
   // Slipping friction devices: capacity against the (frozen) slip direction.
@@ -446,11 +448,8 @@ void VehicleElement::evaluate(const ElementContext& ctx, std::span<const double>
 void VehicleElement::update_capacities(const ElementContext& ctx, std::span<const double> x) {
   const ActuatorInputs& in = inputs_of(ctx);
   devices_[kClutch].capacity = clutch_capacity_ * std::clamp(1.0 - in.clutch, 0.0, 1.0);
-  devices_[kEngine].capacity = running_ ? 0.0 : engine_f0_;
-  if (running_) {
-    devices_[kEngine].locked = false;
-    devices_[kEngine].dir = 0.0;
-  }
+  devices_[kEngine].capacity = engine_f0_;  // the Coulomb part of the engine friction
+  devices_[kEngine].locked = devices_[kEngine].locked && !running_;
   for (int w = 0; w < static_cast<int>(wheels_.size()); ++w) {
     const Wheel& wh = wheels_[static_cast<std::size_t>(w)];
     const std::size_t zi = static_cast<std::size_t>(shafts_ + 2 * w);
@@ -511,7 +510,7 @@ void VehicleElement::begin_step(const ElementContext& ctx, double h, std::span<d
     Device& dev = devices_[static_cast<std::size_t>(d)];
     if (dev.locked) continue;
     const double rel = relative_speed(d, x);
-    if (std::abs(rel) >= eps_ || dev.capacity <= 0.0) {
+    if (std::abs(rel) >= eps_ || dev.capacity <= 0.0 || (d == kEngine && running_)) {
       dev.dir = sign(rel);
       continue;
     }
@@ -636,6 +635,12 @@ void VehicleElement::check_finite(std::span<const double> x) const {
 
 // ---------------------------------------------------------------------------------------------
 // Initial state, signals, energy
+
+void VehicleElement::set_initial_speed(double v) {
+  initial_speed_ = v;
+  for (std::size_t w = 0; w < wheels_.size(); ++w) devices_[kFirstWheel + w].locked = v == 0.0;
+  rebuild_projection();
+}
 
 void VehicleElement::initial_state(std::span<double> x) const {
   std::fill(x.begin(), x.end(), 0.0);

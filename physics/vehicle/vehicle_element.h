@@ -23,8 +23,10 @@
 //
 // Stiffness. The LuGre damping sigma1 F_n acts on the wheel spin with a rate r^2 sigma1 F_n / J up
 // to ~1e3 1/s, so the shaft accelerations are taken linearly implicit in it:
-// sdot = (I + h P C)^-1 P tau with C the tire damping per wheel shaft; the bristles use
-// lugre_evaluate()'s implicit rate. Both leave steady states unchanged.
+// sdot = (I + h P C)^-1 P tau with C the part of the tire damping c per wheel shaft that an
+// explicit step cannot take, C = max(0, c - J / h); the bristles use lugre_evaluate()'s implicit
+// rate. Both leave steady states unchanged; during transients a stiff wheel (h c > J) responds as
+// if its spin inertia were h c (first-order error, zero for the reference tractor's wheels).
 //
 // Loads. Each tire's contact force acts on its carrier body at the contact point; every shaft's
 // housing (a wheel's carrier; the chassis for engine, input and output shafts) takes
@@ -94,7 +96,7 @@ class VehicleElement final : public ForceElement {
 
   // Set-up before initial_state(): rolling at speed v (m/s) along the wheels' heading, engine
   // at idle, neutral, wheels free.
-  void set_initial_speed(double v) { initial_speed_ = v; }
+  void set_initial_speed(double v);
   // Cranks a stopped engine (starter torque until start_speed) if there is fuel.
   void request_start() { crank_ = true; }
 

@@ -82,5 +82,361 @@ TEST(VehicleElement, NormalForceEqualsLoadAtRest) {
   EXPECT_LT(s.body().v_W.norm(), 1e-4);
 }
 
+
+// ---- stiction: parked on a slope below the friction limit -----------------------------------
+TEST(VehicleElement, ParkedOnSlopeDoesNotCreep) {
+  // 15 % slope (8.5 deg); parking brake on the rear wheels only, neutral, 2WD. The rear tires need
+  // mu = m g sin / F_n,rear ~ 0.25 < mu_s = 0.9. Limit: < 1 mm of travel in 60 s after settling.
+  const double angle = std::atan(0.15);
+  test::RigidBody b = test::reference_chassis();
+  b.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(angle, Vec3::UnitY()).inverse());  // pitch nose-up on the slope (x uphill)
+  b.p_W.z() += 0.0;
+  Scene s(test::reference_tractor(), slope(angle), b);
+  s.rig.inputs.parking_brake = true;
+  s.run(3.0);
+  const Vec3 p0 = s.body().p_W;
+  s.run(60.0);
+  const double travel = (s.body().p_W - p0).norm();
+  EXPECT_LT(travel, 1e-3) << "creep over 60 s";
+  EXPECT_TRUE(s.vehicle->wheel_stuck(2) && s.vehicle->wheel_stuck(3));
+}
+
+// The same vehicle without the parking brake rolls down (the test above can fail).
+TEST(VehicleElement, UnbrakedOnSlopeRollsDown) {
+  const double angle = std::atan(0.15);
+  test::RigidBody b = test::reference_chassis();
+  b.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(angle, Vec3::UnitY()).inverse());
+  Scene s(test::reference_tractor(), slope(angle), b);
+  const Vec3 p0 = s.body().p_W;
+  s.run(3.0);
+  EXPECT_LT(s.body().p_W.x() - p0.x(), -1.0);
+}
+
+// ---- engine: governed speed under load ------------------------------------------------------
+TEST(VehicleElement, GovernedIdleSpeedUnderPumpLoad) {
+  const dsl::VehicleDesc d = test::reference_tractor();
+  for (double load : {0.0, 100.0, 250.0}) {
+    Scene s(d);
+    s.rig.pump_torque = load;
+    s.run(4.0);
+    // Closed form: u(w) T_full(w) - f1 w - f0 = load with u = gain (w_idle - w) (throttle 0).
+    double lo = 50.0, hi = d.engine.idle_speed;
+    for (int i = 0; i < 200; ++i) {
+      const double w = 0.5 * (lo + hi);
+      const double u = s.vehicle->engine_fuel_command(0.0, w);
+      const double net = s.vehicle->engine_indicated_torque(u, w) - s.vehicle->engine_friction_torque(w) -
+                         s.vehicle->engine_static_friction() - load;
+      (net > 0 ? lo : hi) = w;
+    }
+    const double expected = 0.5 * (lo + hi);
+    EXPECT_NEAR(s.signal("engine.speed"), expected, 1e-3) << "load " << load;
+    // Droop of the proportional governor: below 40 rpm at 250 N m.
+    EXPECT_GT(s.signal("engine.speed"), d.engine.idle_speed - 40.0 * kPi / 30.0);
+    EXPECT_TRUE(s.vehicle->engine_running());
+  }
+}
+
+TEST(VehicleElement, RevLimiterCapsFreeRevving) {
+  const dsl::VehicleDesc d = test::reference_tractor();
+  Scene s(d);
+  s.rig.inputs.throttle = 1.0;
+  s.run(4.0);
+  const double w = s.signal("engine.speed");
+  EXPECT_LT(w, d.engine.rev_limit);
+  EXPECT_GT(w, d.engine.rev_limit - d.engine.rev_limit_band);
+}
+
+// ---- gear ratios give the expected wheel speed ----------------------------------------------
+TEST(VehicleElement, GearRatiosGiveExpectedWheelSpeed) {
+  const dsl::VehicleDesc d = test::reference_tractor();
+  for (int gear : {1, 2, -1}) {
+    Scene s(d);
+    s.rig.inputs.clutch = 1.0;
+    s.rig.inputs.gear = gear;
+    s.run(1.0);
+    EXPECT_EQ(s.vehicle->engaged_gear(), gear);
+    for (int i = 0; i < 1000; ++i) {  // release the clutch over 1.3 s
+      s.rig.inputs.clutch = 1.0 - i / 1000.0;
+      s.rig.step(kH);
+    }
+    s.rig.inputs.clutch = 0.0;
+    s.run(6.0);
+    ASSERT_TRUE(s.vehicle->clutch_stuck()) << "gear " << gear << " engine " << s.signal("engine.speed") << " input "
+                                           << s.rig.x[1] << " v " << s.body().v_W.x();
+    double ratio = 0;
+    for (const auto& g : d.gearbox.gears) if (g.number == gear) ratio = g.ratio;
+    const double total = ratio * d.axles[0].final_drive;
+    const double we = s.signal("engine.speed");
+    const double wr = s.signal("wheel.rear_left.speed");
+    EXPECT_NEAR(wr, we / total, 1e-9 * std::abs(we)) << "gear " << gear;
+    // The vehicle rolls at the wheel's speed times its loaded radius (small slip).
+    // The vehicle rolls at the wheel's speed times its loaded radius r - F_n / K (small slip).
+    const double v = s.body().v_W.x();
+    const double r_loaded = 0.8 - s.signal("wheel.rear_left.force_z") / 4.0e5;
+    EXPECT_NEAR(v, wr * r_loaded, 0.005 * std::abs(wr * r_loaded)) << "gear " << gear;
+    EXPECT_NEAR(s.signal("vehicle.speed"), wr * 0.8, 1e-12);
+  }
+}
+
+TEST(VehicleElement, ShiftInterruptsTorqueForTheShiftTime) {
+  dsl::VehicleDesc d = test::reference_tractor();
+  d.gearbox.shift_time = 0.25;
+  Scene s(d);
+  s.rig.inputs.clutch = 1.0;
+  s.rig.inputs.gear = 2;
+  int neutral_steps = 0;
+  for (int i = 0; i < 400; ++i) {
+    s.rig.step(kH);
+    if (s.vehicle->engaged_gear() == 0) ++neutral_steps;
+  }
+  EXPECT_EQ(s.vehicle->engaged_gear(), 2);
+  EXPECT_NEAR(neutral_steps * kH, 0.25, 1.5 * kH);
+}
+
+// ---- fuel -------------------------------------------------------------------------------------
+TEST(VehicleElement, FuelUsedEqualsIntegralOfTheMap) {
+  const dsl::VehicleDesc d = test::reference_tractor();
+  Scene s(d);
+  s.rig.pump_torque = 150.0;
+  const double m0 = s.rig.x[static_cast<std::size_t>(s.vehicle->fuel_index())];
+  // Integrate the map along the trajectory with the trapezoidal rule, independently of the element.
+  const Table2 bsfc(d.fuel.bsfc, "bsfc");
+  auto map_rate = [&] {
+    const double w = s.rig.x[0];
+    const double u = s.vehicle->engine_fuel_command(s.rig.inputs.throttle, w);
+    const double T = u * Table1(d.engine.full_load_torque, "T")(w);
+    return bsfc(w, T) * T * w;
+  };
+  double integral = 0.0, prev = map_rate();
+  for (int i = 0; i < 20000; ++i) {  // 26 s, with a throttle ramp in the middle
+    s.rig.inputs.throttle = (i > 5000 && i < 15000) ? 0.3 * (i - 5000) / 10000.0 : 0.0;
+    s.rig.step(kH);
+    const double now = map_rate();
+    integral += 0.5 * kH * (prev + now);
+    prev = now;
+  }
+  const double used = m0 - s.rig.x[static_cast<std::size_t>(s.vehicle->fuel_index())];
+  EXPECT_GT(used, 0.0);
+  EXPECT_NEAR(used, integral, 2e-3 * integral);
+  // Level signals.
+  const double m = s.rig.x[static_cast<std::size_t>(s.vehicle->fuel_index())];
+  EXPECT_NEAR(s.signal("fuel.level"), m / (d.fuel.density * d.fuel.tank_capacity), 1e-12);
+  EXPECT_NEAR(s.signal("fuel.volume"), m / d.fuel.density, 1e-12);
+}
+
+TEST(VehicleElement, EngineStopsWhenTheTankIsEmpty) {
+  dsl::VehicleDesc d = test::reference_tractor();
+  d.fuel.initial_level = 1e-6 / d.fuel.tank_capacity;  // 1 mL: about 6 s at idle
+  Scene s(d);
+  s.run(12.0);
+  EXPECT_FALSE(s.vehicle->engine_running());
+  EXPECT_EQ(s.signal("fuel.level"), 0.0);
+  EXPECT_EQ(s.signal("fuel.rate"), 0.0);
+  EXPECT_NEAR(s.signal("engine.speed"), 0.0, 1e-9);  // spun down and stuck on its friction
+}
+
+TEST(VehicleElement, EngineStallsWhenTheClutchIsDumpedUphill) {
+  // Second gear on a 30 % slope, clutch released at once at idle: the engine cannot hold idle.
+  const double angle = std::atan(0.3);
+  test::RigidBody b = test::reference_chassis();
+  b.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(angle, Vec3::UnitY()).inverse());
+  dsl::VehicleDesc d = test::reference_tractor();
+  Scene s(d, slope(angle), b);
+  s.rig.inputs.parking_brake = true;
+  s.rig.inputs.clutch = 1.0;
+  s.rig.inputs.gear = 5;
+  s.run(1.0);
+  s.rig.inputs.clutch = 0.0;
+  s.run(3.0);
+  EXPECT_FALSE(s.vehicle->engine_running());
+  s.rig.inputs.clutch = 1.0;
+  s.vehicle->request_start();
+  s.run(2.0);
+  EXPECT_TRUE(s.vehicle->engine_running());
+}
+
+// ---- coast-down from rolling resistance -------------------------------------------------------
+TEST(VehicleElement, CoastDownFromRollingResistance) {
+  const dsl::VehicleDesc d = test::reference_tractor();
+  const double v0 = 4.0;
+  test::RigidBody b = test::reference_chassis();
+  b.v_W = Vec3(v0, 0, 0);
+  Scene s(d, {}, b, v0);
+  // Analytic: F = f m g decelerates m + sum J / r^2 + J_out (i_f / r_rear)^2 (neutral, 2WD).
+  // Loaded radii r - F_n / K from the static axle loads.
+  const double r_front = 0.6 - 0.2 * 5000.0 * kG / 3.0e5, r_rear = 0.8 - 0.3 * 5000.0 * kG / 4.0e5;
+  const double m_eff = 5000.0 + 2 * 20.0 / (r_front * r_front) + 2 * 60.0 / (r_rear * r_rear) +
+                       d.gearbox.output_inertia * std::pow(d.axles[0].final_drive / r_rear, 2);
+  const double a = 0.03 * 5000.0 * kG / m_eff;
+  const double t_stop = v0 / a;
+  int steps = 0;
+  while (s.body().v_W.x() > 0.0 && steps < 100000) {
+    s.rig.step(kH);
+    ++steps;
+  }
+  EXPECT_NEAR(steps * kH, t_stop, 0.01 * t_stop);
+  s.run(2.0);
+  EXPECT_LT(std::abs(s.body().v_W.x()), 1e-3);  // at rest it stays at rest
+}
+
+// ---- braking distance vs mu -------------------------------------------------------------------
+TEST(VehicleElement, LockedWheelBrakingDistanceVsMu) {
+  dsl::VehicleDesc d = test::reference_tractor();
+  for (auto& w : d.wheels) w.brake_torque = 30000.0;  // strong enough to keep all wheels locked
+  const double v0 = 8.0;
+  for (double friction : {0.4, 0.7, 1.0}) {
+    dsl::TerrainDesc t;
+    t.friction = friction;
+    test::RigidBody b = test::reference_chassis();
+    b.v_W = Vec3(v0, 0, 0);
+    Scene s(d, t, b, 0.0);  // wheels locked from the start: the distance from lock-up
+    // Bristles at their sliding deflection z = -theta g(v0) / sigma0 (the steady state of Eq 21).
+    for (int w = 0; w < 4; ++w)
+      s.rig.x[static_cast<std::size_t>(s.vehicle->bristle_index(w))] =
+          -stribeck(s.vehicle->lugre(w), v0, friction) / s.vehicle->lugre(w).sigma0;
+    s.rig.inputs.brake = 1.0;
+    while (s.body().v_W.x() > 0.05) s.rig.step(kH);
+    const double distance = s.body().p_W.x();
+    // Sliding friction per unit load: theta g(v) + sigma2 v (all wheels locked, Eq 20 in steady state).
+    const LuGreParams& p = s.vehicle->lugre(0);
+    double expected = 0.0;
+    const int n = 4000;
+    for (int i = 0; i < n; ++i) {  // d = int v dv / (g mu(v)), midpoint rule
+      const double v = 0.05 + (v0 - 0.05) * (i + 0.5) / n;
+      expected += v / (kG * (stribeck(p, v, friction) + p.sigma2 * v)) * (v0 - 0.05) / n;
+    }
+    EXPECT_NEAR(distance, expected, 0.03 * expected) << "friction " << friction;
+  }
+}
+
+// ---- stability of the stiff tire at h = 1.3 ms with both integrators ----------------------
+TEST(VehicleElement, StableAtRealTimeStepWithExplicitIntegrators) {
+  for (auto integ : {test::Integrator::symplectic_euler, test::Integrator::rk4}) {
+    dsl::VehicleDesc d = test::reference_tractor();
+    for (auto& w : d.wheels) w.inertia = 5.0;  // light wheels: r^2 sigma1 F_n / J ~ 1e4 1/s
+    Scene s(d);
+    s.rig.integrator = integ;
+    s.rig.inputs.four_wheel_drive = true;
+    s.rig.inputs.clutch = 1.0;
+    s.rig.inputs.gear = 2;
+    s.run(0.5);
+    s.rig.inputs.clutch = 0.0;
+    s.rig.inputs.throttle = 1.0;
+    double max_jump = 0.0;
+    for (int i = 0; i < 4000; ++i) {
+      const double before = s.rig.x[3];
+      s.rig.step(kH);
+      if (i > 2000) max_jump = std::max(max_jump, std::abs(s.rig.x[3] - before));
+    }
+    for (double v : s.rig.x) ASSERT_TRUE(std::isfinite(v));
+    EXPECT_GT(s.body().v_W.x(), 0.5);
+    EXPECT_LT(max_jump, 0.02) << "wheel speed oscillates step to step";
+    // Hard braking from speed with both integrators.
+    s.rig.inputs.throttle = 0.0;
+    s.rig.inputs.clutch = 1.0;
+    s.rig.inputs.brake = 1.0;
+    s.run(4.0);
+    for (double v : s.rig.x) ASSERT_TRUE(std::isfinite(v));
+    EXPECT_LT(std::abs(s.body().v_W.x()), 0.01);
+  }
+}
+
+// ---- open vs locked differential; 4WD -----------------------------------------------------------
+TEST(VehicleElement, OpenDifferentialSplitsTorqueEquallyAndLockEqualisesSpeeds) {
+  // Left rear wheel on ice (friction 0.05): the open differential spins it, the lock does not.
+  dsl::TerrainDesc t;
+  t.regions.push_back({"ice", -10, 10, 0.3, 10, 0.05, 1.0});
+  for (bool lock : {false, true}) {
+    Scene s(test::reference_tractor(), t);
+    s.rig.inputs.clutch = 1.0;
+    s.rig.inputs.gear = 1;
+    s.rig.inputs.diff_lock = lock;
+    s.run(0.5);
+    s.rig.inputs.clutch = 0.0;
+    s.rig.inputs.throttle = 0.6;
+    s.run(2.0);
+    const double wl = s.signal("wheel.rear_left.speed"), wr = s.signal("wheel.rear_right.speed");
+    if (lock) {
+      EXPECT_NEAR(wl, wr, 1e-9);
+      EXPECT_GT(s.body().v_W.x(), 0.2);
+    } else {
+      EXPECT_GT(wl, 3.0 * std::abs(wr) + 0.5);  // the ice wheel spins
+    }
+  }
+}
+
+TEST(VehicleElement, FourWheelDriveCouplesTheAxles) {
+  Scene s(test::reference_tractor());
+  s.rig.inputs.four_wheel_drive = true;
+  s.rig.inputs.clutch = 1.0;
+  s.rig.inputs.gear = 2;
+  s.run(0.5);
+  s.rig.inputs.clutch = 0.0;
+  s.rig.inputs.throttle = 0.5;
+  s.run(3.0);
+  const double front = 0.5 * (s.signal("wheel.front_left.speed") + s.signal("wheel.front_right.speed"));
+  const double rear = 0.5 * (s.signal("wheel.rear_left.speed") + s.signal("wheel.rear_right.speed"));
+  EXPECT_NEAR(front * 7.5, rear * 10.0, 1e-9 * std::abs(rear));
+  EXPECT_GT(std::abs(s.signal("wheel.front_left.force_x")), 100.0);  // the front axle pulls
+}
+
+// ---- signals and determinism ------------------------------------------------------------------
+TEST(VehicleElement, SignalsAreDescribedAndFinite) {
+  Scene s(test::reference_tractor());
+  std::vector<ElementSignal> names;
+  s.vehicle->describe_signals(names);
+  EXPECT_EQ(names.size(), 12u + 5u * 4u);
+  for (const auto& n : names) EXPECT_FALSE(n.unit.empty()) << n.name;
+  EXPECT_EQ(names[0].name, "engine.speed");
+  EXPECT_EQ(names[0].unit, "rad/s");
+  s.run(0.2);
+  for (double v : s.signals()) EXPECT_TRUE(std::isfinite(v));
+  EXPECT_EQ(s.signal("gear"), 0.0);
+  EXPECT_EQ(s.signal("clutch.state"), 0.0);
+}
+
+TEST(VehicleElement, DeterministicBitForBit) {
+  auto run = [] {
+    Scene s(test::reference_tractor());
+    s.rig.inputs.clutch = 1.0;
+    s.rig.inputs.gear = 1;
+    s.run(0.4);
+    s.rig.inputs.clutch = 0.0;
+    s.rig.inputs.throttle = 0.7;
+    s.run(1.0);
+    return s.rig.x;
+  };
+  const auto a = run(), b = run();
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+}
+
+// ---- bad input ------------------------------------------------------------------------------------
+TEST(VehicleElement, RejectsBadDescriptionsWithClearMessages) {
+  const dsl::TerrainDesc td;
+  const auto terrain = make_terrain(td);
+  auto resolve = [](const std::string&) { return BodyIndex{1}; };
+  auto message = [&](const dsl::VehicleDesc& d) {
+    try {
+      VehicleElement e(d, *terrain, resolve);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  dsl::VehicleDesc d = test::reference_tractor();
+  d.gearbox.gears.erase(d.gearbox.gears.begin() + 1);
+  EXPECT_EQ(message(d), "vehicle 'vehicle': the gear list has no neutral");
+  d = test::reference_tractor();
+  d.engine.full_load_torque.x[3] = d.engine.full_load_torque.x[2];
+  EXPECT_EQ(message(d), "vehicle 'vehicle': engine full-load torque: axis is not strictly increasing at row 4");
+  d = test::reference_tractor();
+  d.clutch.capacity = -1.0;
+  EXPECT_EQ(message(d), "vehicle 'vehicle': clutch capacity must not be negative");
+  d = test::reference_tractor();
+  d.gearbox.gears[2].ratio = -3.0;
+  EXPECT_EQ(message(d), "vehicle 'vehicle': gear '1' needs a positive ratio (forward) or a negative one (reverse)");
+}
+
 }  // namespace
 }  // namespace hudsim::physics::vehicle
