@@ -86,6 +86,7 @@ const std::vector<UnitEntry>& unit_table() {
       {"km", 1e3, dims::length, "kilometre"},
       {"kg", 1.0, dims::mass, "kilogram"},
       {"t", 1e3, dims::mass, "tonne"},
+      {"g", 1e-3, dims::mass, "gram (fuel maps: g/kWh, g/h)"},
       {"s", 1.0, dims::time, "second"},
       {"ms", 1e-3, dims::time, "millisecond"},
       {"min", 60.0, dims::time, "minute"},
@@ -106,6 +107,7 @@ const std::vector<UnitEntry>& unit_table() {
       {"W", 1.0, dims::power, "watt"},
       {"kW", 1e3, dims::power, "kilowatt"},
       {"J", 1.0, dims::torque, "joule (same dimension as N m)"},
+      {"kWh", 3.6e6, dims::torque, "kilowatt hour (fuel maps: g/kWh)"},
       {"%", 0.01, dims::none, "percent"},
   };
   return table;
