@@ -1,0 +1,44 @@
+// In-place LDL^T of a small dense symmetric positive definite matrix (row-major). Only the upper
+// triangle is read; on return it holds L^T (unit diagonal implied) above the diagonal and D on the
+// diagonal. Right-looking: every update is a contiguous row operation (no reduction chains), so the
+// compiler vectorises it. No allocation.
+#pragma once
+
+namespace hudsim::physics {
+
+// Returns -1 on success, else the index of the first non-positive (or non-finite) pivot.
+inline int ldlt_factor(double* A, int n, double* /*scratch, unused*/ = nullptr) {
+  for (int j = 0; j < n; ++j) {
+    double* Aj = A + j * n;
+    const double d = Aj[j];
+    if (!(d > 0.0) || !(d < 1e300)) return j;
+    const double inv = 1.0 / d;
+    for (int i = j + 1; i < n; ++i) {
+      const double f = Aj[i] * inv;
+      if (f == 0.0) continue;  // tree sparsity: no coupling between branches
+      double* __restrict Ai = A + i * n;
+      const double* __restrict Ajr = Aj;
+      for (int k = i; k < n; ++k) Ai[k] -= f * Ajr[k];
+    }
+    for (int i = j + 1; i < n; ++i) Aj[i] *= inv;
+  }
+  return -1;
+}
+
+// Solves (L D L^T) x = b in place (x holds b on entry).
+inline void ldlt_solve(const double* A, int n, double* x) {
+  for (int k = 0; k < n; ++k) {
+    const double xk = x[k];
+    const double* Ak = A + k * n;
+    for (int i = k + 1; i < n; ++i) x[i] -= Ak[i] * xk;
+  }
+  for (int i = 0; i < n; ++i) x[i] /= A[i * n + i];
+  for (int i = n - 1; i >= 0; --i) {
+    const double* Ai = A + i * n;
+    double s = x[i];
+    for (int k = i + 1; k < n; ++k) s -= Ai[k] * x[k];
+    x[i] = s;
+  }
+}
+
+}  // namespace hudsim::physics
