@@ -541,7 +541,9 @@ void VehicleElement::begin_step(const ElementContext& ctx, double h, std::span<d
 }
 
 void VehicleElement::end_step(const ElementContext& ctx, double h, std::span<double> x) {
-  check_finite(x);
+  // A blow-up is recorded (last_error()) and left for the solver's state check to stop the run;
+  // the discrete updates are skipped (they would only spread the non-finite values).
+  if (!check_finite(x)) return;
   const std::size_t fi = static_cast<std::size_t>(fuel_index());
   // Engine events: out of fuel, stall, start.
   if (x[fi] <= 0.0) {
@@ -619,7 +621,7 @@ void VehicleElement::end_step(const ElementContext& ctx, double h, std::span<dou
   }
 }
 
-void VehicleElement::check_finite(std::span<const double> x) const {
+bool VehicleElement::check_finite(std::span<const double> x) {
   for (int i = 0; i < static_cast<int>(x.size()); ++i) {
     if (std::isfinite(x[static_cast<std::size_t>(i)])) continue;
     std::string what;
@@ -629,8 +631,10 @@ void VehicleElement::check_finite(std::span<const double> x) const {
     else if (i < shafts_) what = "wheel '" + wheels_[static_cast<std::size_t>(i - 3)].name + "' speed";
     else if (i < fuel_index()) what = "wheel '" + wheels_[static_cast<std::size_t>((i - shafts_) / 2)].name + "' bristle deflection";
     else what = "fuel mass";
-    throw std::runtime_error(fmt::format("{}: {} is not finite (numerical blow-up)", name_, what));
+    error_ = fmt::format("{}: {} is not finite (numerical blow-up)", name_, what);
+    return false;
   }
+  return true;
 }
 
 // ---------------------------------------------------------------------------------------------

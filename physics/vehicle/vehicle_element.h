@@ -100,6 +100,8 @@ class VehicleElement final : public ForceElement {
   // Cranks a stopped engine (starter torque until start_speed) if there is fuel.
   void request_start() { crank_ = true; }
 
+  // The first numerical blow-up seen by end_step ("" when none), naming the state.
+  const std::string& last_error() const { return error_; }
   // Discrete state, for tests and the plugin.
   int engaged_gear() const { return gear_engaged_ < 0 ? 0 : gears_[static_cast<std::size_t>(gear_engaged_)].number; }
   bool engine_running() const { return running_; }
@@ -162,9 +164,10 @@ class VehicleElement final : public ForceElement {
                      std::array<TireEval, kMaxWheels>* tires) const;
   double relative_speed(int d, std::span<const double> x) const;
   void update_capacities(const ElementContext& ctx, std::span<const double> x);
-  void check_finite(std::span<const double> x) const;
+  bool check_finite(std::span<const double> x);  // false (and error_ set) on a non-finite state
 
   std::string name_;
+  std::string error_;
   const Terrain& terrain_;
   std::vector<Wheel> wheels_;
   std::vector<Axle> axles_;

@@ -411,6 +411,14 @@ TEST(VehicleElement, DeterministicBitForBit) {
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
 }
 
+TEST(VehicleElement, BlowUpIsReportedByNameNotThrown) {
+  Scene s(test::reference_tractor());
+  s.run(0.1);
+  s.rig.x[static_cast<std::size_t>(s.vehicle->bristle_index(2))] = NAN;
+  EXPECT_NO_THROW(s.vehicle->end_step(s.rig.current(), kH, s.rig.x));
+  EXPECT_EQ(s.vehicle->last_error(), "vehicle: wheel 'rear_left' bristle deflection is not finite (numerical blow-up)");
+}
+
 // ---- bad input ------------------------------------------------------------------------------------
 TEST(VehicleElement, RejectsBadDescriptionsWithClearMessages) {
   const dsl::TerrainDesc td;
