@@ -8,6 +8,7 @@
 #include <cstring>
 #include <memory>
 
+#include "dsl/dsl.h"
 #include "physics/vehicle/vehicle_test_rig.h"
 
 namespace hudsim::physics::vehicle {
@@ -309,6 +310,78 @@ TEST(VehicleElement, LockedWheelBrakingDistanceVsMu) {
   }
 }
 
+// ---- a single wheel on a slope vs the friction angle ------------------------------------------
+// One wheel on a 1 t carrier that can only translate (rotation locked), on slopes of angle theta.
+struct WheelOnSlope {
+  static constexpr double kMass = 1000.0, kRadius = 0.6, kK = 3.0e5;
+  static dsl::VehicleDesc desc(double rolling_resistance) {
+    dsl::VehicleDesc d = test::reference_tractor();
+    dsl::WheelDesc w = d.wheels[0];
+    w.name = "wheel";
+    w.center = {0, 0, 0};
+    w.radius = kRadius;
+    w.vertical_stiffness = kK;
+    w.vertical_damping = 2.0 * std::sqrt(kK * kMass);  // critically damped
+    w.parking_torque = 1e6;
+    w.rolling_resistance = rolling_resistance;
+    d.wheels = {w};
+    d.axles.clear();
+    return d;
+  }
+  static test::RigidBody carrier(double theta) {
+    test::RigidBody b;
+    b.mass = kMass;
+    b.inertia_B = Vec3(100, 100, 100).asDiagonal();
+    b.lock_rotation = true;
+    const double static_deflection = kMass * kG * std::cos(theta) / kK;
+    b.p_W = Vec3(0, 0, (kRadius - static_deflection) / std::cos(theta));
+    return b;
+  }
+};
+
+TEST(VehicleElement, LockedWheelHoldsBelowAndSlidesAboveTheFrictionAngle) {
+  const LuGreParams p;
+  const double friction_angle = std::atan(p.mu_s);
+  {
+    const double theta = 0.9 * friction_angle;
+    Scene s(WheelOnSlope::desc(0.03), slope(theta), WheelOnSlope::carrier(theta));
+    s.rig.inputs.parking_brake = true;
+    s.run(1.0);
+    const Vec3 p0 = s.body().p_W;
+    s.run(5.0);
+    EXPECT_LT((s.body().p_W - p0).norm(), 1e-3) << "creeps below the friction angle";
+  }
+  {
+    const double theta = 1.1 * friction_angle;
+    Scene s(WheelOnSlope::desc(0.03), slope(theta), WheelOnSlope::carrier(theta));
+    s.rig.inputs.parking_brake = true;
+    s.run(2.0);
+    const double v1 = s.body().v_W.norm();
+    s.run(1.0);
+    const double v2 = s.body().v_W.norm();
+    EXPECT_GT(v1, 0.5) << "holds above the friction angle";
+    // Sliding: a = g (sin theta - (g(v) + sigma2 v) cos theta) at the mean speed.
+    const double v = 0.5 * (v1 + v2);
+    const double expected = kG * (std::sin(theta) - (stribeck(p, v) + p.sigma2 * v) * std::cos(theta));
+    EXPECT_NEAR(v2 - v1, expected, 0.02 * expected);
+  }
+}
+
+TEST(VehicleElement, FreeWheelRollsDownTheSlopeAtTheRollingAcceleration) {
+  // a = g (sin theta - f cos theta) / (1 + J / (m r^2)) with the loaded radius.
+  const double theta = 10.0 * kPi / 180.0, f = 0.03;
+  Scene s(WheelOnSlope::desc(f), slope(theta), WheelOnSlope::carrier(theta));
+  s.run(0.5);
+  const double v1 = s.body().v_W.norm();
+  s.run(2.0);
+  const double v2 = s.body().v_W.norm();
+  const double r = WheelOnSlope::kRadius - WheelOnSlope::kMass * kG * std::cos(theta) / WheelOnSlope::kK;
+  const double J = 20.0;
+  const double expected = kG * (std::sin(theta) - f * std::cos(theta)) / (1.0 + J / (WheelOnSlope::kMass * r * r));
+  EXPECT_NEAR((v2 - v1) / 2.0, expected, 0.01 * expected);
+  EXPECT_LT(std::abs(s.signal("wheel.wheel.slip")), 0.01);  // rolling, not sliding
+}
+
 // ---- stability of the stiff tire at h = 1.3 ms with both integrators ----------------------
 TEST(VehicleElement, StableAtRealTimeStepWithExplicitIntegrators) {
   for (auto integ : {test::Integrator::symplectic_euler, test::Integrator::rk4}) {
@@ -417,6 +490,28 @@ TEST(VehicleElement, BlowUpIsReportedByNameNotThrown) {
   s.rig.x[static_cast<std::size_t>(s.vehicle->bristle_index(2))] = NAN;
   EXPECT_NO_THROW(s.vehicle->end_step(s.rig.current(), kH, s.rig.x));
   EXPECT_EQ(s.vehicle->last_error(), "vehicle: wheel 'rear_left' bristle deflection is not finite (numerical blow-up)");
+}
+
+// ---- authored in the machine schema ------------------------------------------------------------
+TEST(VehicleElement, AuthoredReferenceTractorDrivesLikeTheCppReference) {
+  dsl::Session session;
+  dsl::MachineDesc machine;
+  ASSERT_TRUE(dsl::load_machine(session, std::string(HUDSIM_TESTS_DIR) + "/physics/vehicle/data/reference_tractor.machine",
+                                machine))
+      << session.diags.render_text();
+  auto drive = [](const dsl::VehicleDesc& d) {
+    Scene s(d);
+    s.rig.inputs.clutch = 1.0;
+    s.rig.inputs.gear = 3;
+    s.run(0.5);
+    s.rig.inputs.clutch = 0.0;
+    s.rig.inputs.throttle = 0.8;
+    s.run(4.0);
+    return std::array<double, 3>{s.body().p_W.x(), s.signal("engine.speed"), s.signal("fuel.volume")};
+  };
+  const auto authored = drive(machine.vehicle), reference = drive(test::reference_tractor());
+  EXPECT_GT(reference[0], 2.0);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(authored[i], reference[i], 1e-3 * std::abs(reference[i])) << i;
 }
 
 // ---- bad input ------------------------------------------------------------------------------------
