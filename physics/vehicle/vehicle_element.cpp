@@ -198,17 +198,18 @@ TireEval VehicleElement::evaluate_tire(int w, const ElementContext& ctx, double 
   const Vec3 a_W = B.R_WB * wh.a_B;
   TireEval out;
   Vec3 sum_p = Vec3::Zero(), sum_n = Vec3::Zero();
-  for (int j = 0; j < wh.discs; ++j) {
+  // Direction from the discs' centres to their lowest points: in the wheel plane, against the
+  // ground normal under the wheel centre (one query per wheel).
+  const Vec3 n0 = terrain_.normal(p_WW.x(), p_WW.y());
+  Vec3 d = -(n0 - n0.dot(a_W) * a_W);
+  const double dn = d.norm();
+  if (dn >= 1e-6) d /= dn;
+  for (int j = 0; j < wh.discs && dn >= 1e-6; ++j) {  // dn < 1e-6: the wheel lies flat, no rolling contact
     const double s = wh.discs == 1 ? 0.0 : wh.width * ((j + 0.5) / wh.discs - 0.5);
-    const Vec3 p_WD = p_WW + s * a_W;  // disc centre
-    const Vec3 n0 = terrain_.normal(p_WD.x(), p_WD.y());
-    Vec3 d = -(n0 - n0.dot(a_W) * a_W);  // towards the ground within the disc plane
-    const double dn = d.norm();
-    if (dn < 1e-6) continue;  // the disc lies flat on the ground: no rolling contact
-    d /= dn;
-    const Vec3 p_WL = p_WD + wh.radius * d;  // lowest point of the disc
-    const double ground = terrain_.height(p_WL.x(), p_WL.y());
-    const Vec3 n = terrain_.normal(p_WL.x(), p_WL.y());
+    const Vec3 p_WL = p_WW + s * a_W + wh.radius * d;  // lowest point of disc j
+    double ground;
+    Vec3 n;
+    terrain_.sample(p_WL.x(), p_WL.y(), ground, n);
     const double penetration = (ground - p_WL.z()) * n.z();
     if (penetration <= 0.0) continue;
     const double rate = -n.dot(B.point_velocity(p_WL));
@@ -396,9 +397,12 @@ void VehicleElement::evaluate(const ElementContext& ctx, std::span<const double>
   ShaftVec tau, damping;
   shaft_torques(ctx, x, tau, damping, &tires);
   tau_last_ = tau;
+  for (std::size_t w = 0; w < wheels_.size(); ++w)
+    contact_last_[w] = {tires[w].normal_force, tires[w].radius, tires[w].rolling_resistance};
+  have_last_ = true;
   // Shaft accelerations, linearly implicit in the tire damping: (I + h P C) sdot = P tau.
   ShaftVec sdot = P_ * tau;
-  if (h_ > 0.0) {
+  if (h_ > 0.0 && damping.maxCoeff() > 0.0) {  // only stiff wheels (h c > J) need the solve
     ShaftMat A = ShaftMat::Identity(shafts_, shafts_);
     A.noalias() += h_ * P_ * damping.asDiagonal();
     sdot = A.partialPivLu().solve(sdot);
@@ -450,13 +454,20 @@ void VehicleElement::update_capacities(const ElementContext& ctx, std::span<cons
   devices_[kClutch].capacity = clutch_capacity_ * std::clamp(1.0 - in.clutch, 0.0, 1.0);
   devices_[kEngine].capacity = engine_f0_;  // the Coulomb part of the engine friction
   devices_[kEngine].locked = devices_[kEngine].locked && !running_;
+  // Rolling resistance from the last evaluation's contact (the final integrator stage).
+  if (!have_last_) {
+    for (int w = 0; w < static_cast<int>(wheels_.size()); ++w) {
+      const std::size_t zi = static_cast<std::size_t>(shafts_ + 2 * w);
+      const TireEval t = evaluate_tire(w, ctx, x[static_cast<std::size_t>(3 + w)], x[zi], x[zi + 1], h_);
+      contact_last_[static_cast<std::size_t>(w)] = {t.normal_force, t.radius, t.rolling_resistance};
+    }
+  }
   for (int w = 0; w < static_cast<int>(wheels_.size()); ++w) {
     const Wheel& wh = wheels_[static_cast<std::size_t>(w)];
-    const std::size_t zi = static_cast<std::size_t>(shafts_ + 2 * w);
-    const TireEval t = evaluate_tire(w, ctx, x[static_cast<std::size_t>(3 + w)], x[zi], x[zi + 1], h_);
+    const Contact& c = contact_last_[static_cast<std::size_t>(w)];
     const double brake = std::clamp(in.brake, 0.0, 1.0) * wh.brake_torque + (in.parking_brake ? wh.parking_torque : 0.0);
     devices_[static_cast<std::size_t>(kFirstWheel + w)].capacity =
-        brake + wh.rolling_resistance * t.rolling_resistance * t.normal_force * t.radius;
+        brake + wh.rolling_resistance * c.rolling_resistance * c.normal_force * c.radius;
   }
 }
 
@@ -557,8 +568,12 @@ void VehicleElement::end_step(const ElementContext& ctx, double h, std::span<dou
     crank_ = false;
   }
   update_capacities(ctx, x);
-  ShaftVec tau, damping;
-  shaft_torques(ctx, x, tau, damping, nullptr);
+  // Shaft torques of the last evaluation (the final integrator stage) decide sticking.
+  ShaftVec tau = tau_last_;
+  if (!have_last_) {
+    ShaftVec damping;
+    shaft_torques(ctx, x, tau, damping, nullptr);
+  }
   // A locked device whose constraint torque exceeds its capacity starts to slip (worst first).
   bool changed = false;
   for (int pass = 0; pass < static_cast<int>(devices_.size()); ++pass) {

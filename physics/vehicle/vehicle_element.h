@@ -200,6 +200,11 @@ class VehicleElement final : public ForceElement {
   ShaftMat P_;
   RowMat rows_;
   ShaftVec tau_last_;
+  struct Contact {
+    double normal_force = 0.0, radius = 0.0, rolling_resistance = 1.0;
+  };
+  std::array<Contact, kMaxWheels> contact_last_{};
+  bool have_last_ = false;
 };
 
 }  // namespace hudsim::physics::vehicle

@@ -96,6 +96,12 @@ Eigen::Vector3d AnalyticTerrain::normal(double x, double y) const {
   return normal_from_gradient(gx, gy);
 }
 
+void AnalyticTerrain::sample(double x, double y, double& h, Eigen::Vector3d& n) const {
+  double gx, gy;
+  height_and_gradient(x, y, h, gx, gy);
+  n = normal_from_gradient(gx, gy);
+}
+
 HeightFieldTerrain::HeightFieldTerrain(int nx, int ny, double x0, double y0, double dx, double dy,
                                        std::vector<double> heights, SurfaceMap surface)
     : nx_(nx), ny_(ny), x0_(x0), y0_(y0), dx_(dx), dy_(dy), heights_(std::move(heights)), surface_(std::move(surface)) {
@@ -138,6 +144,12 @@ Eigen::Vector3d HeightFieldTerrain::normal(double x, double y) const {
   double h, gx, gy;
   height_and_gradient(x, y, h, gx, gy);
   return normal_from_gradient(gx, gy);
+}
+
+void HeightFieldTerrain::sample(double x, double y, double& h, Eigen::Vector3d& n) const {
+  double gx, gy;
+  height_and_gradient(x, y, h, gx, gy);
+  n = normal_from_gradient(gx, gy);
 }
 
 std::unique_ptr<Terrain> make_terrain(const dsl::TerrainDesc& desc) {

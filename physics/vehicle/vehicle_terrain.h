@@ -27,6 +27,11 @@ class Terrain {
   // Upward unit normal of the ground at (x, y): n ~ (-dh/dx, -dh/dy, 1).
   virtual Eigen::Vector3d normal(double x, double y) const = 0;
   virtual SurfaceMaterial material(double x, double y) const = 0;
+  // Height and normal in one query (what the tires ask per disc); override when cheaper.
+  virtual void sample(double x, double y, double& h, Eigen::Vector3d& n) const {
+    h = height(x, y);
+    n = normal(x, y);
+  }
 };
 
 // Friction regions shared by the rigid terrains: axis-aligned rectangles, later ones win.
@@ -52,6 +57,7 @@ class AnalyticTerrain final : public Terrain {
   double height(double x, double y) const override;
   Eigen::Vector3d normal(double x, double y) const override;
   SurfaceMaterial material(double x, double y) const override { return surface_.at(x, y); }
+  void sample(double x, double y, double& h, Eigen::Vector3d& n) const override;
 
  private:
   void height_and_gradient(double x, double y, double& h, double& dh_dx, double& dh_dy) const;
@@ -69,6 +75,7 @@ class HeightFieldTerrain final : public Terrain {
   double height(double x, double y) const override;
   Eigen::Vector3d normal(double x, double y) const override;
   SurfaceMaterial material(double x, double y) const override { return surface_.at(x, y); }
+  void sample(double x, double y, double& h, Eigen::Vector3d& n) const override;
   int nx() const { return nx_; }
   int ny() const { return ny_; }
 
