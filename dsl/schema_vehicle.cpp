@@ -295,7 +295,7 @@ void lower_vehicle(Block& root, MachineDesc& m) {
     gd.ratio = r;
     if (r < 0) gd.number = -(reverse--);
     else if (r > 0) gd.number = ++forward;
-    gd.name = r == 0 ? "N" : (r < 0 ? "R" + std::to_string(-gd.number) : std::to_string(gd.number));
+    gd.name = r == 0 ? std::string("N") : (r < 0 ? fmt::format("R{}", -gd.number) : fmt::format("{}", gd.number));
     d.gearbox.gears.push_back(gd);
   }
 

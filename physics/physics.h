@@ -13,3 +13,6 @@
 #include "physics/multibody/mb_model.h"
 #include "physics/multibody/mb_state.h"
 #include "physics/multibody/mb_step.h"
+#include "physics/vehicle/vehicle_element.h"
+#include "physics/vehicle/vehicle_lugre.h"
+#include "physics/vehicle/vehicle_terrain.h"

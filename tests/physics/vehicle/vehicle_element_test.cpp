@@ -84,6 +84,54 @@ TEST(VehicleElement, NormalForceEqualsLoadAtRest) {
 }
 
 
+// ---- the tire in its contact frame ---------------------------------------------------------------
+// A wheel pressed into flat ground by delta, its carrier moving at speed v at slip angle alpha and
+// the wheel spinning at omega; the bristles are iterated to their steady state at these fixed
+// kinematics. The forces must match the closed-form steady state of Eqs 20-22 in the contact
+// frame (x along the heading, y to the left), oppose the slip, and the spin torque be -r F_x.
+TEST(VehicleElement, TireForcesInTheContactFrameMatchTheSteadyState) {
+  dsl::VehicleDesc d = test::reference_tractor();
+  const auto terrain = make_terrain({});
+  VehicleElement e(d, *terrain, [](const std::string&) { return BodyIndex{1}; });
+  const double delta = 0.03, v = 4.0;
+  const int w = 2;  // rear left: radius 0.8, centre (-1, 0.925, -0.2) from the carrier's CoM
+  for (double alpha : {0.0, 0.05, -0.1}) {
+    for (double slip : {0.0, 0.1, -0.2}) {
+      std::vector<BodyKinematics> bodies(2);
+      bodies[1].p_WBcm = Vec3(1.0, -0.925, 0.2 + 0.8 - delta);  // wheel centre at (0, 0, 0.8 - delta)
+      const Vec3 v_W(v * std::cos(alpha), v * std::sin(alpha), 0.0);
+      bodies[1].v_WO = v_W;  // pure translation
+      ElementContext ctx;
+      ctx.bodies = bodies;
+      const double r = 0.8 - delta;
+      const double omega = v * std::cos(alpha) * (1.0 + slip) / r;
+      double zx = 0, zy = 0;
+      TireEval t;
+      for (int i = 0; i < 20000; ++i) {
+        t = e.evaluate_tire(w, ctx, omega, zx, zy, kH);
+        zx += kH * t.zdot_x;
+        zy += kH * t.zdot_y;
+      }
+      EXPECT_NEAR(t.normal_force, 4.0e5 * delta, 1e-6);
+      EXPECT_NEAR(t.radius, r, 1e-12);
+      const LuGreParams& p = e.lugre(w);
+      const double vrx = r * omega - v * std::cos(alpha), vry = -v * std::sin(alpha);
+      const double speed = std::hypot(vrx, vry);
+      const double denom_x = p.sigma0 * speed / stribeck(p, speed) + p.kappa * r * std::abs(omega);
+      const double denom_y = p.sigma0_lateral * speed / stribeck(p, speed) + p.kappa * r * std::abs(omega);
+      const double fx = (denom_x > 0 ? p.sigma0 * vrx / denom_x : 0.0) + p.sigma2 * vrx;
+      const double fy = (denom_y > 0 ? p.sigma0_lateral * vry / denom_y : 0.0) + p.sigma2 * vry;
+      EXPECT_NEAR(t.fx, fx * t.normal_force, 1e-6 * t.normal_force) << alpha << " " << slip;
+      EXPECT_NEAR(t.fy, fy * t.normal_force, 1e-6 * t.normal_force) << alpha << " " << slip;
+      EXPECT_LE(t.fy * v_W.y(), 0.0);  // the lateral force opposes the lateral sliding
+      EXPECT_NEAR(t.spin_torque, -r * t.fx, 1e-9 * std::max(1.0, std::abs(t.fx)));
+      EXPECT_NEAR(t.f_W.z(), t.normal_force, 1e-9);
+      EXPECT_NEAR(t.f_W.x(), t.fx, 1e-9);
+      EXPECT_NEAR(t.f_W.y(), t.fy, 1e-9);
+    }
+  }
+}
+
 // ---- stiction: parked on a slope below the friction limit -----------------------------------
 TEST(VehicleElement, ParkedOnSlopeDoesNotCreep) {
   // 15 % slope (8.5 deg); parking brake on the rear wheels only, neutral, 2WD. The rear tires need
