@@ -329,13 +329,24 @@ void VehicleElement::rebuild_projection() {
   }
 }
 
-void VehicleElement::project_speeds(std::span<double> x) const {
+void VehicleElement::project_speeds(const ElementContext& ctx, std::span<double> x, Impulses& impulses) const {
   // s+ = s - M A^T (A M A^T)^+ A s, written with the projector: s+ = P J s.
   ShaftVec s(shafts_);
   for (int i = 0; i < shafts_; ++i) s(i) = x[static_cast<std::size_t>(i)];
   const ShaftVec js = inertia_.cwiseProduct(s);
   const ShaftVec sp = P_ * js;
   for (int i = 0; i < shafts_; ++i) x[static_cast<std::size_t>(i)] = sp(i);
+  // The jump conserves the shafts' momentum along the constraints, not the angular momentum
+  // vector (shafts on different axes); the housings take the difference as an angular impulse,
+  // applied as a constant torque over the next integration step.
+  const BodyKinematics& C = ctx.bodies[static_cast<std::size_t>(chassis_.value)];
+  const Vec3 crank_W = C.R_WB * crank_axis_B_;
+  for (int i = 0; i < 3; ++i) impulses.chassis -= inertia_(i) * (sp(i) - s(i)) * crank_W;
+  for (int w = 0; w < static_cast<int>(wheels_.size()); ++w) {
+    const Wheel& wh = wheels_[static_cast<std::size_t>(w)];
+    const Vec3 a_W = ctx.bodies[static_cast<std::size_t>(wh.body.value)].R_WB * wh.a_B;
+    impulses.wheel[static_cast<std::size_t>(w)] -= wh.inertia * (sp(3 + w) - s(3 + w)) * a_W;
+  }
 }
 
 void VehicleElement::constraint_torques(const RowMat& A, const ShaftVec& tau, RowVec& lambda) const {
@@ -432,12 +443,14 @@ void VehicleElement::evaluate(const ElementContext& ctx, std::span<const double>
     const Vec3 a_W = B.R_WB * wh.a_B;
     const double s = x[static_cast<std::size_t>(3 + w)];
     loads.add_torque(wh.body, -wh.inertia * (sdot(3 + w) * a_W + s * B.w_WB.cross(a_W)));
+    if (h_ > 0.0) loads.add_torque(wh.body, impulse_now_.wheel[static_cast<std::size_t>(w)] / h_);
   }
   {
     const BodyKinematics& C = ctx.bodies[static_cast<std::size_t>(chassis_.value)];
     const Vec3 a_W = C.R_WB * crank_axis_B_;
     Vec3 t_W = Vec3::Zero();
     for (int i = 0; i < 3; ++i) t_W -= inertia_(i) * (sdot(i) * a_W + x[static_cast<std::size_t>(i)] * C.w_WB.cross(a_W));
+    if (h_ > 0.0) t_W += impulse_now_.chassis / h_;
     if (chassis_.value != 0) loads.add_torque(chassis_, t_W);
   }
   if (ctx.coupling) {
@@ -474,6 +487,8 @@ void VehicleElement::update_capacities(const ElementContext& ctx, std::span<cons
 void VehicleElement::begin_step(const ElementContext& ctx, double h, std::span<double> x) {
   h_ = h;
   const ActuatorInputs& in = inputs_of(ctx);
+  impulse_now_ = impulse_next_;  // impulses of the last end_step act over this step
+  impulse_next_ = Impulses{};
   bool changed = false;
   // Gear requests: disengage at once, engage the requested gear after the shift time.
   int requested = gear_target_;
@@ -512,7 +527,7 @@ void VehicleElement::begin_step(const ElementContext& ctx, double h, std::span<d
     }
   if (changed) {
     rebuild_projection();
-    project_speeds(x);
+    project_speeds(ctx, x, impulse_now_);
   }
   // Slip directions for the step; devices at rest try to stick.
   ShaftVec tau, damping;
@@ -542,7 +557,7 @@ void VehicleElement::begin_step(const ElementContext& ctx, double h, std::span<d
           count - 1;
     if (std::abs(lambda(row)) <= dev.capacity) {
       rebuild_projection();
-      project_speeds(x);
+      project_speeds(ctx, x, impulse_now_);
       dev.dir = 0.0;
     } else {
       dev.locked = false;
@@ -620,7 +635,7 @@ void VehicleElement::end_step(const ElementContext& ctx, double h, std::span<dou
     for (int k = 0; k < d; ++k) row += devices_[static_cast<std::size_t>(k)].locked ? 1 : 0;
     if (std::abs(lambda(row)) <= dev.capacity) {
       rebuild_projection();
-      project_speeds(x);
+      project_speeds(ctx, x, impulse_next_);
       dev.dir = 0.0;
       changed = true;
     } else {
@@ -629,7 +644,7 @@ void VehicleElement::end_step(const ElementContext& ctx, double h, std::span<dou
     }
   }
   // Keep the speeds on the constraints (removes round-off drift).
-  project_speeds(x);
+  project_speeds(ctx, x, impulse_next_);
   for (int d = 0; d < static_cast<int>(devices_.size()); ++d) {
     Device& dev = devices_[static_cast<std::size_t>(d)];
     if (!dev.locked && std::abs(relative_speed(d, x)) >= eps_) dev.dir = sign(relative_speed(d, x));

@@ -157,7 +157,14 @@ class VehicleElement final : public ForceElement {
   void device_row(int d, RowMat& A, int r) const;  // writes device d's stick constraint into row r
   void build_rows(RowMat& A) const;       // the active constraint rows
   void rebuild_projection();              // P from the active rows
-  void project_speeds(std::span<double> x) const;
+  struct Impulses {
+    Vec3 chassis = Vec3::Zero();
+    std::array<Vec3, kMaxWheels> wheel{};
+    Impulses() { wheel.fill(Vec3::Zero()); }
+  };
+  // Momentum-conserving projection of the shaft speeds onto the active constraints; the angular
+  // impulse the housings must take is added to `impulses`.
+  void project_speeds(const ElementContext& ctx, std::span<double> x, Impulses& impulses) const;
   // Constraint torques of the active rows for the shaft torques tau.
   void constraint_torques(const RowMat& A, const ShaftVec& tau, RowVec& lambda) const;
   void shaft_torques(const ElementContext& ctx, std::span<const double> x, ShaftVec& tau, ShaftVec& damping,
@@ -204,6 +211,7 @@ class VehicleElement final : public ForceElement {
     double normal_force = 0.0, radius = 0.0, rolling_resistance = 1.0;
   };
   std::array<Contact, kMaxWheels> contact_last_{};
+  Impulses impulse_now_, impulse_next_;  // housing impulses applied over this / the next step
   bool have_last_ = false;
 };
 

@@ -501,6 +501,37 @@ TEST(VehicleElement, FourWheelDriveCouplesTheAxles) {
   EXPECT_GT(std::abs(s.signal("wheel.front_left.force_x")), 100.0);  // the front axle pulls
 }
 
+// ---- conservation: angular momentum of chassis plus shafts in free flight ---------------------
+// No gravity, no ground contact: revving the engine in gear spins crank and wheels; their reaction
+// torques on the housings must keep the total angular momentum (chassis + shafts) constant.
+TEST(VehicleElement, AngularMomentumOfChassisAndShaftsIsConservedInFreeFlight) {
+  dsl::VehicleDesc d = test::reference_tractor();
+  test::RigidBody b = test::reference_chassis();
+  b.p_W.z() = 50.0;
+  b.w_W = Vec3(0.1, -0.2, 0.3);  // tumbling, so the gyroscopic terms matter too
+  Scene s(d, {}, b);
+  s.rig.gravity.setZero();
+  auto momentum = [&] {
+    const test::RigidBody& c = s.body();
+    const Mat3 R = c.q_WB.toRotationMatrix();
+    Vec3 L = R * c.inertia_B * R.transpose() * c.w_W;
+    const Vec3 crank = R * Vec3::UnitX(), spin = R * Vec3::UnitY();
+    L += (1.5 * s.rig.x[0] + 0.08 * s.rig.x[1] + 0.5 * s.rig.x[2]) * crank;
+    for (int w = 0; w < 4; ++w) L += (w < 2 ? 20.0 : 60.0) * s.rig.x[static_cast<std::size_t>(3 + w)] * spin;
+    return L;
+  };
+  s.rig.inputs.clutch = 1.0;
+  s.rig.inputs.gear = 3;
+  s.run(0.5);
+  const Vec3 L0 = momentum();
+  s.rig.inputs.clutch = 0.0;
+  s.rig.inputs.throttle = 1.0;
+  s.run(2.0);
+  EXPECT_GT(std::abs(s.signal("wheel.rear_left.speed")), 3.0);  // the shafts did spin up
+  // Tolerance: 1e-6 of the chassis' |I w| (~2400 N m s), the last step's pending housing impulse included.
+  EXPECT_LT((momentum() - L0).norm(), 1e-6 * 2400.0) << "L0 " << L0.transpose() << " L " << momentum().transpose();
+}
+
 // ---- signals and determinism ------------------------------------------------------------------
 TEST(VehicleElement, SignalsAreDescribedAndFinite) {
   Scene s(test::reference_tractor());
