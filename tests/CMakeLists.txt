@@ -28,3 +28,8 @@ foreach(src ${bench_sources})
   target_link_libraries(${name} PRIVATE hudsim_engine hudsim_physics_plugin hudsim_hud hudsim_dsl benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE HUDSIM_CONTENT_DIR="${HUDSIM_SOURCE_DIR}/content")
 endforeach()
+
+# The side-by-side peer benchmark (MuJoCo, ODE dynamics, Simbody): only with -DHUDSIM_PEERS=ON.
+if(HUDSIM_PEERS)
+  add_subdirectory(peers)
+endif()
