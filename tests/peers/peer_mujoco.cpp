@@ -12,6 +12,11 @@
 namespace hudsim::peers {
 namespace {
 
+std::string& last_warning() {
+  static std::string text;
+  return text;
+}
+
 enum class Integrator { euler, rk4, implicit };
 
 struct MujocoSettings {
@@ -47,7 +52,7 @@ std::string model_xml(ModelKind kind, double h, const MujocoSettings& settings) 
            "\" diaginertia=\"" + vec3(base_inertia()) + "\"/>";
     for (int k = 0; k < kChainRods; ++k) {
       xml += rod_body_xml("rod" + std::to_string(k + 1), kChainRod,
-                          Eigen::Vector3d(k == 0 ? 0.0 : kChainRod, 0, 0));
+                          Eigen::Vector3d(k == 0 ? kChainJoint1 : kChainRod, 0, 0));
     }
     for (int k = 0; k <= kChainRods; ++k) xml += "</body>";
   }
@@ -113,7 +118,7 @@ struct MujocoRun {
     for (int i = 0; i < n; ++i) mj_step(m, d);
     if (d->warning[mjWARN_BADQACC].number || d->warning[mjWARN_BADQPOS].number ||
         d->warning[mjWARN_BADQVEL].number) {
-      throw std::runtime_error("mujoco: simulation became unstable (bad qpos/qvel/qacc warning)");
+      throw std::runtime_error("mujoco: " + last_warning());
     }
   }
 
@@ -154,7 +159,11 @@ struct MujocoRun {
     return (anchor_W(coupler, m->eq_data) - anchor_W(rocker, m->eq_data + 3)).norm();
   }
 
-  double crank_angle() const { return kind == ModelKind::four_bar ? d->qpos[0] : 0.0; }
+  double probe() {
+    if (kind == ModelKind::four_bar) return d->qpos[0];
+    observe_kinematics();
+    return d->xipos[3 * (m->nbody - 1) + 1];
+  }
 };
 
 Peer make_peer(const std::string& key, const std::string& settings_text, MujocoSettings settings,
@@ -169,14 +178,14 @@ Peer make_peer(const std::string& key, const std::string& settings_text, MujocoS
   peer.step = [run](int n) { run->step(n); };
   peer.energy = [run] { return run->energy(); };
   peer.closure = [run] { return run->closure(); };
-  peer.crank_angle = [run] { return run->crank_angle(); };
+  peer.probe = [run] { return run->probe(); };
   return peer;
 }
 
 }  // namespace
 
 PeerList make_mujoco_peers() {
-  mju_user_warning = [](const char* message) { std::fprintf(stderr, "mujoco warning: %s\n", message); };
+  mju_user_warning = [](const char* message) { last_warning() = message; };
   PeerList peers;
   const std::string stiff = ", connect solref (2h, 1) solimp (0.99, 0.999, 0.001)";
   peers.push_back(make_peer("mj-euler-dflt", "Euler, Newton solver, default connect solref (0.02, 1)",

@@ -79,7 +79,7 @@ struct OdeRun {
       add_hinge(bodies[1], bodies[2], pose.p_WC);                          // C: coupler - rocker
       add_hinge(bodies[2], nullptr, Eigen::Vector3d(kGround, 0.0, 0.0));  // D: rocker - ground
     } else {
-      Eigen::Vector3d p_WJ = Eigen::Vector3d::Zero();
+      Eigen::Vector3d p_WJ(kChainJoint1, 0.0, 0.0);
       for (int k = 1; k <= kChainRods; ++k) {
         add_hinge(bodies[k - 1], bodies[k], p_WJ);
         const Eigen::Vector3d p_WBcm = samples[k].p_WBcm;
@@ -135,9 +135,10 @@ struct OdeRun {
     return worst;
   }
 
-  double crank_angle() const {
+  double probe() const {
+    if (kind == ModelKind::chain13) return dBodyGetPosition(bodies.back())[1];
     const dReal* R = dBodyGetRotation(bodies[0]);
-    return std::atan2(R[4], R[0]);  // the body x axis (first column) in the world xy plane
+    return std::atan2(R[4], R[0]);  // the crank's x axis (first column) in the world xy plane
   }
 };
 
@@ -152,7 +153,7 @@ Peer make_peer(const std::string& key, const std::string& settings_text, OdeSett
   peer.step = [run](int n) { run->step(n); };
   peer.energy = [run] { return run->energy(); };
   peer.closure = [run] { return run->closure(); };
-  peer.crank_angle = [run] { return run->crank_angle(); };
+  peer.probe = [run] { return run->probe(); };
   return peer;
 }
 

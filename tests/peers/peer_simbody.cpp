@@ -68,7 +68,7 @@ struct SimbodyRun {
       inertias.push_back(I);
       masses.push_back(kBaseMass);
       for (int k = 0; k < kChainRods; ++k) {
-        MobilizedBody::Pin rod(mobods.back(), Transform(Vec3(k == 0 ? 0.0 : kChainRod, 0, 0)),
+        MobilizedBody::Pin rod(mobods.back(), Transform(Vec3(k == 0 ? kChainJoint1 : kChainRod, 0, 0)),
                                rod_body(kChainRod), Transform(Vec3(0)));
         mobods.push_back(rod);
         inertias.push_back(rod_inertia(kChainRod));
@@ -147,7 +147,13 @@ struct SimbodyRun {
     return (a - b).norm();
   }
 
-  double crank_angle() const { return kind == ModelKind::four_bar ? mobods[0].getOneQ(state(), 0) : 0.0; }
+  double probe() const {
+    if (kind == ModelKind::four_bar) return mobods[0].getOneQ(state(), 0);
+    const SimTK::State& s = state();
+    system->realize(s, SimTK::Stage::Position);
+    const SimTK::MobilizedBody& last = mobods.back();
+    return last.findStationLocationInGround(s, last.getBodyMassCenterStation(s))[1];
+  }
 };
 
 Peer make_peer(const std::string& key, const std::string& settings_text, Method method) {
@@ -161,7 +167,7 @@ Peer make_peer(const std::string& key, const std::string& settings_text, Method 
   peer.step = [run](int n) { run->step(n); };
   peer.energy = [run] { return run->energy(); };
   peer.closure = [run] { return run->closure(); };
-  peer.crank_angle = [run] { return run->crank_angle(); };
+  peer.probe = [run] { return run->probe(); };
   return peer;
 }
 
@@ -176,11 +182,11 @@ PeerList make_simbody_peers() {
   return peers;
 }
 
-double simbody_reference_crank_deg_1s() {
+double simbody_reference_probe_1s(ModelKind kind) {
   SimbodyRun run;
-  run.build(ModelKind::four_bar, 1.0, Method::merson, 1e-12, false, 1e-12);
+  run.build(kind, 1.0, Method::merson, 1e-12, false, 1e-12);
   while (run.integrator->getTime() < 1.0 && !run.integrator->isSimulationOver()) run.integrator->stepTo(1.0);
-  return run.crank_angle() * 180.0 / M_PI;
+  return kind == ModelKind::four_bar ? run.probe() * 180.0 / M_PI : run.probe();
 }
 
 }  // namespace hudsim::peers

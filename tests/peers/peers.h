@@ -5,9 +5,10 @@
 //  - four_bar: ground pivots A = (0,0,0), D = (1,0,0); crank AB 0.3 m, coupler BC 1.0 m, rocker DC 0.8 m;
 //    uniform 1 kg thin rods; revolutes about z; gravity -9.81 m/s^2 along y; crank at 90 deg, at rest;
 //    the assembly with C above the ground line (y_C > 0).
-//  - chain13: a floating 1 kg base (uniform cube, 0.1 m edge, centre at the origin, at rest) plus 12
+//  - chain13: a floating 1 kg base (uniform cube, 0.2 m edge, centre at the origin, at rest) plus 12
 //    revolute 0.3 m 1 kg thin rods in series; every joint axis is z of its parent frame, every joint at
-//    0.2 rad and 1 rad/s; joint 1 sits at the base centre, joint k+1 at the tip of rod k.
+//    0.2 rad and 1 rad/s; joint 1 sits at the base's +x face (0.1, 0, 0), joint k+1 at the tip of rod k.
+//    (As physics/multibody/mb_examples.h defines them.)
 // Body frames of rods: origin at the proximal joint, x along the rod, centre of mass at (L/2, 0, 0).
 // Energy = kinetic + gravitational potential m g y_G (zero at y = 0), in J.
 #pragma once
@@ -34,7 +35,8 @@ constexpr double kChainRod = 0.3;       // m
 constexpr double kChainQ0 = 0.2;        // rad, every joint
 constexpr double kChainQd0 = 1.0;       // rad/s, every joint
 constexpr double kBaseMass = 1.0;       // kg
-constexpr double kBaseEdge = 0.1;       // m (uniform cube)
+constexpr double kBaseEdge = 0.2;       // m (uniform cube)
+constexpr double kChainJoint1 = 0.1;    // m, joint 1 at (kChainJoint1, 0, 0) in the base frame
 // Engines that reject a singular inertia (ODE, MuJoCo) get this axial inertia for the thin rods. All
 // motion of both models is planar about z, so it does not enter the energy or the dynamics.
 constexpr double kAxialInertiaFloor = 1e-6;  // kg m^2
@@ -89,7 +91,9 @@ struct Peer {
   std::function<void(int n)> step;                 // n steps of h
   std::function<double()> energy;                  // J
   std::function<double()> closure;                 // m; loop closure / joint constraint violation
-  std::function<double()> crank_angle;             // rad, absolute (may be wrapped; the runner unwraps)
+  // A trajectory probe compared across engines at t = 1 s. four_bar: the crank angle (rad, absolute, may
+  // be wrapped; the runner unwraps it); chain13: y of the last rod's centre of mass (m).
+  std::function<double()> probe;
 };
 
 using PeerList = std::vector<Peer>;
@@ -98,8 +102,11 @@ PeerList make_ode_peers();
 PeerList make_simbody_peers();
 PeerList make_hudsim_peers();  // empty when our solver is not available on this branch
 
-// The tight-tolerance reference of the crank angle at t = 1 s, computed here (Simbody, variable-step
-// Runge-Kutta-Merson at accuracy 1e-12); NaN if not available.
-double simbody_reference_crank_deg_1s();
+// Tight-tolerance references of the probe at t = 1 s, computed here: Simbody with its variable-step
+// Runge-Kutta-Merson at accuracy 1e-12, and an independent Lagrangian of the four-bar in its three
+// absolute angles (two closure equations, Lagrange multipliers, RK4 at 1e-5 s).
+// simbody_reference_probe_1s gives the probe in the runner's units (deg for the four-bar, m for the chain).
+double simbody_reference_probe_1s(ModelKind kind);
+double lagrangian_reference_crank_deg_1s();
 
 }  // namespace hudsim::peers

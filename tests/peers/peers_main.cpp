@@ -6,6 +6,7 @@
 //   build/bin/hudsim_peers [--quick] [--repeats N]
 //     --quick      only h = 1.3 ms, 3 timing repeats (a smoke run)
 //     --repeats N  timing repeats per point (default 5)
+//     --divisors L the step sweep h/k for k in L (default 1,2,4,10; 1 is always included)
 // Exit 0 when every model validates (energy at t = 0 equal to 1e-9 J, closure at t = 0 <= 1e-12 m),
 // 1 when a validation fails, 2 on a bad command line.
 #include "peers.h"
@@ -25,7 +26,8 @@ namespace hudsim::peers {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr long kTimingWindow = 8000;  // steps timed per repeat (the whole 10 s run at h = 1.3 ms)
+constexpr long kTimingWindow = 8000;     // steps timed per repeat at most (the whole run at h = 1.3 ms)
+constexpr double kRepeatBudget = 0.15;   // s of CPU per timed repeat at most (then >= 1000 steps)
 
 double thread_seconds() {
   timespec ts{};
@@ -38,7 +40,9 @@ struct Point {
   long steps = 0;
   double us_step = NAN;   // median over repeats, thread CPU time
   double us_frame = NAN;  // us per 1.3 ms of simulated time = us_step * kStep / h
-  double e0 = NAN, drift = NAN, closure0 = NAN, closure = NAN, crank_deg_1s = NAN;
+  double e0 = NAN, drift = NAN, closure0 = NAN, closure = NAN, probe_1s = NAN;
+  double us_estimate = NAN;  // from the accuracy run (each step timed alone)
+  long timed_steps = 0;
   std::string error;
   bool ok() const { return error.empty(); }
 };
@@ -58,9 +62,12 @@ Point accuracy_run(const Peer& peer, ModelKind kind, double h) {
     p.e0 = peer.energy();
     p.closure0 = peer.closure();
     double drift = 0.0, closure = p.closure0;
-    double crank = peer.crank_angle(), crank_raw = crank;
+    double probe = peer.probe(), probe_raw = probe;
+    double stepping = 0.0;
     for (long i = 1; i <= p.steps; ++i) {
+      const double t0 = thread_seconds();
       peer.step(1);
+      stepping += thread_seconds() - t0;
       const double e = peer.energy(), c = peer.closure();
       if (!std::isfinite(e) || !std::isfinite(c)) {
         p.error = "diverged at step " + std::to_string(i) + " (t = " + std::to_string(i * h) + " s)";
@@ -68,19 +75,19 @@ Point accuracy_run(const Peer& peer, ModelKind kind, double h) {
       }
       drift = std::max(drift, std::abs(e - p.e0));
       closure = std::max(closure, c);
-      if (kind == ModelKind::four_bar) {
-        const double raw = peer.crank_angle();
-        const double crank_prev = crank;
-        crank += std::remainder(raw - crank_raw, 2.0 * kPi);  // unwrap (the crank turns < pi per step)
-        crank_raw = raw;
-        const double t_prev = static_cast<double>(i - 1) * h, t = static_cast<double>(i) * h;
-        if (std::isnan(p.crank_deg_1s) && t >= 1.0) {  // linear interpolation to t = 1 s
-          p.crank_deg_1s = (crank_prev + (crank - crank_prev) * (1.0 - t_prev) / h) * 180.0 / kPi;
-        }
+      const double raw = peer.probe(), probe_prev = probe;
+      // The crank angle is unwrapped (the crank turns < pi per step); the chain's probe is a length.
+      probe = kind == ModelKind::four_bar ? probe + std::remainder(raw - probe_raw, 2.0 * kPi) : raw;
+      probe_raw = raw;
+      const double t_prev = static_cast<double>(i - 1) * h, t = static_cast<double>(i) * h;
+      if (std::isnan(p.probe_1s) && t >= 1.0) {  // linear interpolation to t = 1 s
+        p.probe_1s = probe_prev + (probe - probe_prev) * (1.0 - t_prev) / h;
+        if (kind == ModelKind::four_bar) p.probe_1s *= 180.0 / kPi;
       }
     }
     p.drift = drift;
     p.closure = closure;
+    p.us_estimate = stepping * 1e6 / static_cast<double>(p.steps);
   } catch (const std::exception& e) {
     p.error = e.what();
   }
@@ -88,7 +95,9 @@ Point accuracy_run(const Peer& peer, ModelKind kind, double h) {
 }
 
 void timing_run(const Peer& peer, ModelKind kind, Point& p, int repeats) {
-  const long n = std::min(p.steps, kTimingWindow);
+  const long budget = static_cast<long>(kRepeatBudget * 1e6 / std::max(p.us_estimate, 1e-3));
+  const long n = std::min({p.steps, kTimingWindow, std::max(budget, 1000L)});
+  p.timed_steps = n;
   try {
     peer.build(kind, p.h);
     peer.step(static_cast<int>(n));  // warm-up, not timed
@@ -185,10 +194,13 @@ std::string reading(const Reading& r, const char* format) {
   return "n/a";
 }
 
-void print_main_table(ModelKind kind, const std::vector<Series>& all, double ref_crank) {
+const char* probe_label(ModelKind kind) { return kind == ModelKind::four_bar ? "crank(1s)" : "tipy(1s)"; }
+const char* probe_format(ModelKind kind) { return kind == ModelKind::four_bar ? "%.3f" : "%.5f"; }
+
+void print_main_table(ModelKind kind, const std::vector<Series>& all, double ref_simbody, double ref_lagrange) {
   std::printf("\n== %s: %.0f s at h = %.1f ms ==\n", model_name(kind), kDuration, kStep * 1e3);
   std::printf("%-14s %-16s %9s %12s %12s %12s %11s  %s\n", "key", "engine", "us/step", "E drift [J]",
-              "closure [m]", "E(0) [J]", "crank(1s)", "settings");
+              "closure [m]", "E(0) [J]", probe_label(kind), "settings");
   for (const Series& s : all) {
     if (s.kind != kind) continue;
     const Point& p = s.points.front();
@@ -197,20 +209,25 @@ void print_main_table(ModelKind kind, const std::vector<Series>& all, double ref
       continue;
     }
     std::printf("%-14s %-16s %9.3f %12.3e %12.3e %12.9f %11s  %s\n", s.peer->key.c_str(), s.peer->engine.c_str(),
-                p.us_step, p.drift, p.closure, p.e0, fmt("%.3f", p.crank_deg_1s).c_str(), s.peer->settings.c_str());
+                p.us_step, p.drift, p.closure, p.e0, fmt(probe_format(kind), p.probe_1s).c_str(), s.peer->settings.c_str());
   }
   if (kind == ModelKind::four_bar) {
     std::printf("crank(1s): crank angle at t = 1 s [deg], linear interpolation between the two steps around it.\n");
-    std::printf("reference: %.3f deg (semirecursive.md); Simbody variable-step RK-Merson at accuracy 1e-12: %s deg\n",
-                kReferenceCrankDeg1s, fmt("%.4f", ref_crank).c_str());
+    std::printf("references: %.3f deg (semirecursive.md); computed here: Simbody variable-step RK-Merson at\n"
+                "accuracy 1e-12: %s deg; independent Lagrangian (3 angles + 2 closure equations), RK4 at 1e-5 s: %s deg\n",
+                kReferenceCrankDeg1s, fmt("%.4f", ref_simbody).c_str(), fmt("%.4f", ref_lagrange).c_str());
+  } else {
+    std::printf("tipy(1s): y of the last rod's centre of mass at t = 1 s [m], linear interpolation between steps.\n");
+    std::printf("reference computed here: Simbody variable-step RK-Merson at accuracy 1e-12: %s m\n",
+                fmt("%.6f", ref_simbody).c_str());
   }
 }
 
 void print_sweep(ModelKind kind, const std::vector<Series>& all) {
   std::printf("\n-- %s: step sweep (cost = us per %.1f ms of simulated time = us/step * %.1f ms / h) --\n",
               model_name(kind), kStep * 1e3, kStep * 1e3);
-  std::printf("%-14s %9s %9s %11s %12s %12s %11s\n", "key", "h [ms]", "us/step", "us/1.3ms", "E drift [J]",
-              "closure [m]", "crank(1s)");
+  std::printf("%-14s %9s %9s %11s %12s %12s %11s %7s\n", "key", "h [ms]", "us/step", "us/1.3ms", "E drift [J]",
+              "closure [m]", probe_label(kind), "timed");
   for (const Series& s : all) {
     if (s.kind != kind) continue;
     for (const Point& p : s.points) {
@@ -218,8 +235,8 @@ void print_sweep(ModelKind kind, const std::vector<Series>& all) {
         std::printf("%-14s %9.4f FAILED: %s\n", s.peer->key.c_str(), p.h * 1e3, p.error.c_str());
         continue;
       }
-      std::printf("%-14s %9.4f %9.3f %11.3f %12.3e %12.3e %11s\n", s.peer->key.c_str(), p.h * 1e3, p.us_step,
-                  p.us_frame, p.drift, p.closure, fmt("%.3f", p.crank_deg_1s).c_str());
+      std::printf("%-14s %9.4f %9.3f %11.3f %12.3e %12.3e %11s %7ld\n", s.peer->key.c_str(), p.h * 1e3, p.us_step,
+                  p.us_frame, p.drift, p.closure, fmt(probe_format(kind), p.probe_1s).c_str(), p.timed_steps);
     }
   }
 }
@@ -277,6 +294,7 @@ int main(int argc, char** argv) {
   using namespace hudsim::peers;
   bool quick = false;
   int repeats = 5;
+  std::vector<double> divisors{1, 2, 4, 10};
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) {
       quick = true;
@@ -287,8 +305,26 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "hudsim_peers: --repeats wants 1..99, got '%s'\n", argv[i]);
         return 2;
       }
+    } else if (std::strcmp(argv[i], "--divisors") == 0 && i + 1 < argc) {
+      divisors.clear();
+      const std::string list = argv[++i];
+      size_t at = 0;
+      while (at <= list.size()) {
+        const size_t end = std::min(list.find(',', at), list.size());
+        char* stop = nullptr;
+        const std::string item = list.substr(at, end - at);
+        const double k = std::strtod(item.c_str(), &stop);
+        if (item.empty() || *stop != '\0' || !(k >= 1.0 && k <= 100.0)) {
+          std::fprintf(stderr, "hudsim_peers: --divisors wants numbers in 1..100 separated by commas, got '%s'\n",
+                       list.c_str());
+          return 2;
+        }
+        divisors.push_back(k);
+        at = end + 1;
+      }
+      if (divisors.front() != 1.0) divisors.insert(divisors.begin(), 1.0);
     } else {
-      std::fprintf(stderr, "usage: hudsim_peers [--quick] [--repeats N]\n");
+      std::fprintf(stderr, "usage: hudsim_peers [--quick] [--repeats N] [--divisors 1,2,4,10]\n");
       return 2;
     }
   }
@@ -298,12 +334,13 @@ int main(int argc, char** argv) {
   for (PeerList more : {make_mujoco_peers(), make_ode_peers(), make_simbody_peers()}) {
     peers.insert(peers.end(), more.begin(), more.end());
   }
-  const std::vector<double> divisors = quick ? std::vector<double>{1} : std::vector<double>{1, 2, 4, 10};
+  if (quick) divisors = {1};
 
   std::printf("hudsim_peers: us/step = median of %d timed repeats (thread CPU time) of the first min(N, %ld)\n"
-              "steps from the initial state, after one untimed warm-up repeat; energy drift = max |E(t)-E(0)|\n"
-              "and closure = max constraint position error, both over every step of the full %.0f s run.\n",
-              repeats, kTimingWindow, kDuration);
+              "steps from the initial state (fewer for slow columns: ~%.2f s of CPU, >= 1000 steps), after one\n"
+              "untimed warm-up repeat; energy drift = max |E(t)-E(0)| and closure = max constraint position\n"
+              "error, both over every step of the full %.0f s run.\n",
+              repeats, kTimingWindow, kRepeatBudget, kDuration);
   if (!have_ours) std::printf("NOTE: hudsim's semi-recursive solver is not in this build; its column is left out.\n");
 
   std::vector<Series> all;
@@ -336,9 +373,11 @@ int main(int argc, char** argv) {
                 model_name(kind), e0_ref, valid ? "yes" : "NO");
   }
 
-  const double ref_crank = simbody_reference_crank_deg_1s();
+  std::map<ModelKind, double> ref_simbody;
+  for (ModelKind kind : {ModelKind::four_bar, ModelKind::chain13}) ref_simbody[kind] = simbody_reference_probe_1s(kind);
+  const double ref_lagrange = lagrangian_reference_crank_deg_1s();
   for (ModelKind kind : {ModelKind::four_bar, ModelKind::chain13}) {
-    print_main_table(kind, all, ref_crank);
+    print_main_table(kind, all, ref_simbody[kind], ref_lagrange);
     if (!quick) print_sweep(kind, all);
     if (!quick) print_pareto(kind, all);
   }
