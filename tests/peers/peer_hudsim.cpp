@@ -1,10 +1,103 @@
-// hudsim column: our semi-recursive solver (physics/multibody, branch `multibody`).
-// Until its model builders (physics/multibody/mb_examples.h) are merged here, this column is empty: the
-// runner then prints that our solver is not part of this build instead of any number.
+// hudsim column: our semi-recursive solver (physics/multibody), built from its example builders
+// (physics/multibody/mb_examples.h), which define the same two models as peers.h.
 #include "peers.h"
 
-namespace hudsim::peers {
+#include "physics/multibody/mb_examples.h"
+#include "physics/multibody/mb_kinematics.h"
 
-PeerList make_hudsim_peers() { return {}; }
+#include <memory>
+#include <optional>
+#include <stdexcept>
+
+namespace hudsim::peers {
+namespace {
+
+namespace mb = hudsim::physics;
+namespace ex = hudsim::physics::examples;
+
+struct HudsimRun {
+  std::optional<ex::Simulation> sim;
+  ModelKind kind{};
+  int crank_q = 0;     // the crank's coordinate in State::q
+  int last_body = 0;   // the chain's last rod
+
+  void build(ModelKind model_kind, double h, mb::Integrator integrator, mb::LoopMethod loop) {
+    kind = model_kind;
+    sim.reset();
+    if (kind == ModelKind::four_bar) {
+      sim.emplace(ex::four_bar(integrator, loop, h));
+      crank_q = sim->model().joints[sim->model().find_joint("crank_pivot")].q_start;
+    } else {
+      sim.emplace(ex::chain13(integrator, h));
+      last_body = sim->model().body_count() - 1;
+    }
+  }
+
+  void step(int n) {
+    for (int i = 0; i < n; ++i) {
+      const mb::Status status = sim->step();
+      if (!status.ok()) throw std::runtime_error("hudsim: " + mb::describe(sim->model(), status));
+    }
+  }
+
+  double energy() { return sim->energy(); }
+
+  // The largest separation of the two frame origins of any cut joint (the loop-closure position error).
+  double closure() {
+    const mb::Model& m = sim->model();
+    if (m.cuts.empty()) return 0.0;
+    mb::fwd_position_base_to_tip(m, sim->state().q.data(), sim->workspace());
+    const mb::Workspace& ws = sim->workspace();
+    double worst = 0.0;
+    for (const mb::CutJoint& cut : m.cuts) {
+      for (int r = cut.row_start; r < cut.row_start + cut.row_count; ++r) {
+        const mb::ClosureRow& row = m.rows[r];
+        if (row.kind != mb::ClosureRow::kPoint) continue;
+        const mb::Vec3 p_WFo = mb::point_position(ws, row.body_a, row.p_AcmF_A);
+        const mb::Vec3 p_WMo = mb::point_position(ws, row.body_b, row.p_BcmM_B);
+        worst = std::max(worst, (p_WFo - p_WMo).norm());
+        break;  // the point rows of one cut share their two points
+      }
+    }
+    return worst;
+  }
+
+  double probe() {
+    if (kind == ModelKind::four_bar) return sim->state().q[crank_q];
+    mb::fwd_position_base_to_tip(sim->model(), sim->state().q.data(), sim->workspace());
+    return sim->workspace().body[last_body].p_WBcm.y();
+  }
+};
+
+Peer make_peer(const std::string& key, const std::string& settings_text, mb::Integrator integrator,
+               mb::LoopMethod loop, bool chain_too) {
+  auto run = std::make_shared<HudsimRun>();
+  Peer peer;
+  peer.engine = "hudsim";
+  peer.settings = settings_text;
+  peer.key = key;
+  peer.supports = [chain_too](ModelKind kind) { return kind == ModelKind::four_bar || chain_too; };
+  peer.build = [run, integrator, loop](ModelKind kind, double h) { run->build(kind, h, integrator, loop); };
+  peer.step = [run](int n) { run->step(n); };
+  peer.energy = [run] { return run->energy(); };
+  peer.closure = [run] { return run->closure(); };
+  peer.probe = [run] { return run->probe(); };
+  return peer;
+}
+
+}  // namespace
+
+PeerList make_hudsim_peers() {
+  PeerList peers;
+  peers.push_back(make_peer("hs-rk4-pen", "semi-recursive, RK4, penalty closure (alpha 1e7, xi 1, omega 10)",
+                            mb::Integrator::kRk4, mb::LoopMethod::kPenalty, true));
+  peers.push_back(make_peer("hs-rk4-ali3p", "semi-recursive, RK4, ALI3-P closure", mb::Integrator::kRk4,
+                            mb::LoopMethod::kAli3p, false));
+  peers.push_back(make_peer("hs-trap-pen", "semi-recursive, trapezoidal (Newton), penalty closure",
+                            mb::Integrator::kTrapezoidal, mb::LoopMethod::kPenalty, true));
+  peers.push_back(make_peer("hs-trap-ali3p", "semi-recursive, trapezoidal (Newton), ALI3-P closure",
+                            mb::Integrator::kTrapezoidal, mb::LoopMethod::kAli3p, false));
+  return peers;
+}
 
 }  // namespace hudsim::peers
