@@ -28,3 +28,7 @@ target_compile_definitions(hudsim_peers PRIVATE HUDSIM_SIMBODY_VERSION="${Simbod
 # Simbody 3.7's headers do not compile as C++20 (its index types' operator== become ambiguous with the
 # C++20 reversed comparisons): that one file is C++17.
 set_source_files_properties(peer_simbody.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)
+
+# A smoke run (h = 1.3 ms only) whose exit code carries the model validations (see peers_main.cpp).
+add_test(NAME peers.quick COMMAND hudsim_peers --quick)
+set_tests_properties(peers.quick PROPERTIES LABELS peers TIMEOUT 300)

@@ -7,8 +7,10 @@
 //     --quick      only h = 1.3 ms, 3 timing repeats (a smoke run)
 //     --repeats N  timing repeats per point (default 5)
 //     --divisors L the step sweep h/k for k in L (default 1,2,4,10; 1 is always included)
-// Exit 0 when every model validates (energy at t = 0 equal to 1e-9 J, closure at t = 0 <= 1e-12 m),
-// 1 when a validation fails, 2 on a bad command line.
+// Exit 0 when every model validates: every column's energy at t = 0 equals the model data's to 1e-9 J,
+// closure at t = 0 <= 1e-12 m, the two tight four-bar references agree to 1e-3 deg, and our RK4 column's
+// probe at t = 1 s is within 0.01 deg (four-bar) / 1e-4 m (chain) of the tight reference; 1 when a
+// validation fails, 2 on a bad command line.
 #include "peers.h"
 
 #include <algorithm>
@@ -178,17 +180,19 @@ Reading cost_at_err(const Curve& c, double err) {
   return {};
 }
 
-std::string fmt(const char* format, double value) {
+// A number printed with `format`, after `prefix` ("<=", "~", ...); "-" for NaN.
+std::string fmt(const char* format, double value, const char* prefix = "") {
   if (std::isnan(value)) return "-";
-  char text[64];
-  std::snprintf(text, sizeof text, format, value);
+  char number[64], text[80];
+  std::snprintf(number, sizeof number, format, value);
+  std::snprintf(text, sizeof text, "%s%s", prefix, number);
   return text;
 }
 std::string reading(const Reading& r, const char* format) {
   switch (r.kind) {
     case Read::exact: return fmt(format, r.value);
-    case Read::at_most: return "<=" + fmt(format, r.value);
-    case Read::extrapolated: return "~" + fmt(format, r.value);
+    case Read::at_most: return fmt(format, r.value, "<=");
+    case Read::extrapolated: return fmt(format, r.value, "~");
     case Read::unreachable: return "n/a";
   }
   return "n/a";
@@ -256,10 +260,19 @@ void print_pareto(ModelKind kind, const std::vector<Series>& all) {
   std::printf("Interpolation: piecewise linear in log(cost)-log(error) between adjacent sweep points of a\n"
               "column; '<=' a bound (outside our sweep, on the safe side), '~' extrapolated along the last\n"
               "segment, n/a unreachable. For each peer setting at h = 1.3 ms, the best of our settings.\n");
-  std::printf("%-14s %10s %11s | %11s %-12s %9s | %11s %-12s %9s\n", "peer", "cost", "E drift", "our E",
-              "(ours)", "E ratio", "our cost", "(ours)", "speedup");
+  double our_best_err = INFINITY;  // our most accurate setting at h = 1.3 ms
+  for (const Series* us : ours) our_best_err = std::min(our_best_err, us->points.front().drift);
+  std::printf("%-14s %10s %11s | %11s %-13s %9s | %11s %-13s %9s | %s\n", "peer", "cost", "E drift", "our E",
+              "(ours)", "E ratio", "our cost", "(ours)", "speedup", "peer cost at our best E(1.3 ms)");
+  for (const Series& s : all) {
+    if (s.kind == kind && s.peer->engine != "hudsim" && !s.points.front().ok()) {
+      std::printf("%-14s failed at h = 1.3 ms (%s): no comparison\n", s.peer->key.c_str(), s.points.front().error.c_str());
+    }
+  }
+  int err_met = 0, speed_met = 0;
   for (const Series* peer : theirs) {
     const Point& pp = peer->points.front();
+    const Reading their_cost = cost_at_err(curve_of(*peer), our_best_err);
     Reading best_err, best_cost;
     std::string best_err_key, best_cost_key;
     for (const Series* us : ours) {
@@ -277,14 +290,42 @@ void print_pareto(ModelKind kind, const std::vector<Series>& all) {
     }
     const double err_ratio = best_err.kind == Read::unreachable ? NAN : pp.drift / best_err.value;
     const double speedup = best_cost.kind == Read::unreachable ? NAN : pp.us_frame / best_cost.value;
-    std::string ratio = fmt("%.3g", err_ratio), speed = fmt("%.3g", speedup);
-    if (best_err.kind == Read::at_most) ratio = ">=" + ratio;
-    if (best_cost.kind == Read::at_most) speed = ">=" + speed;
-    if (best_cost.kind == Read::extrapolated) speed = "~" + speed;
-    std::printf("%-14s %10.3f %11.3e | %11s %-12s %9s | %11s %-12s %9s\n", peer->peer->key.c_str(), pp.us_frame,
+    const std::string ratio = fmt("%.3g", err_ratio, best_err.kind == Read::at_most ? ">=" : "");
+    const std::string speed = fmt("%.3g", speedup, best_cost.kind == Read::at_most ? ">=" : best_cost.kind == Read::extrapolated ? "~" : "");
+    std::printf("%-14s %10.3f %11.3e | %11s %-13s %9s | %11s %-13s %9s | %s\n", peer->peer->key.c_str(), pp.us_frame,
                 pp.drift, reading(best_err, "%.3e").c_str(), best_err_key.c_str(), ratio.c_str(),
-                reading(best_cost, "%.3f").c_str(), best_cost_key.c_str(), speed.c_str());
+                reading(best_cost, "%.3f").c_str(), best_cost_key.c_str(), speed.c_str(),
+                their_cost.kind == Read::at_most ? "(peer already as accurate)" : reading(their_cost, "%.1f").c_str());
+    err_met += !std::isnan(err_ratio) && err_ratio >= 100.0;
+    speed_met += !std::isnan(speedup) && speedup >= 2.0;
   }
+  std::printf("cost = us per 1.3 ms of simulated time. Same cost -> E ratio (peer / ours) >= 100 for %d of %zu peer settings;\n"
+              "same energy error -> speedup (peer cost / our cost) >= 2 for %d of %zu (a '>=' bound counts as its value).\n",
+              err_met, theirs.size(), speed_met, theirs.size());
+}
+
+void print_targets(const std::vector<Series>& all) {
+  std::printf("\n-- issue 3 targets for our column (h = 1.3 ms, 10 s) --\n");
+  bool any = false;
+  for (const Series& s : all) {
+    if (s.peer->engine != "hudsim") continue;
+    any = true;
+    const Point& p = s.points.front();
+    if (!p.ok()) {
+      std::printf("%-14s %-14s FAILED: %s\n", model_name(s.kind), s.peer->key.c_str(), p.error.c_str());
+      continue;
+    }
+    auto verdict = [](bool met) { return met ? "met" : "MISSED"; };
+    if (s.kind == ModelKind::four_bar) {
+      std::printf("%-14s %-14s %.3f us/step (<= 1.0: %s), E drift %.2e J (<= 1e-5: %s), closure %.2e m (<= 1e-7: %s)\n",
+                  model_name(s.kind), s.peer->key.c_str(), p.us_step, verdict(p.us_step <= 1.0), p.drift,
+                  verdict(p.drift <= 1e-5), p.closure, verdict(p.closure <= 1e-7));
+    } else {
+      std::printf("%-14s %-14s %.3f us/step (<= 4.5 at RK4 accuracy: %s), E drift %.2e J\n", model_name(s.kind),
+                  s.peer->key.c_str(), p.us_step, verdict(p.us_step <= 4.5), p.drift);
+    }
+  }
+  if (!any) std::printf("hudsim's solver is not part of this build.\n");
 }
 
 }  // namespace
@@ -373,13 +414,31 @@ int main(int argc, char** argv) {
                 model_name(kind), e0_ref, valid ? "yes" : "NO");
   }
 
+  const double ref_lagrange = lagrangian_reference_crank_deg_1s();
   std::map<ModelKind, double> ref_simbody;
   for (ModelKind kind : {ModelKind::four_bar, ModelKind::chain13}) ref_simbody[kind] = simbody_reference_probe_1s(kind);
-  const double ref_lagrange = lagrangian_reference_crank_deg_1s();
+  // The two independent tight references of the four-bar must agree; our RK4 column must reproduce them.
+  if (!(std::abs(ref_simbody[ModelKind::four_bar] - ref_lagrange) <= 1e-3)) {
+    std::printf("VALIDATION FAILED: four-bar crank(1s) references disagree: Simbody %.5f deg, Lagrangian %.5f deg\n",
+                ref_simbody[ModelKind::four_bar], ref_lagrange);
+    valid = false;
+  }
+  for (const Series& s : all) {
+    if (s.peer->key != "hs-rk4-pen" || !s.points.front().ok()) continue;
+    const double tolerance = s.kind == ModelKind::four_bar ? 0.01 : 1e-4;  // deg, m
+    const double deviation = s.points.front().probe_1s - ref_simbody[s.kind];
+    if (!(std::abs(deviation) <= tolerance)) {
+      std::printf("VALIDATION FAILED: %s %s: %s deviates by %.3e from the tight reference (tolerance %.0e)\n",
+                  model_name(s.kind), s.peer->key.c_str(), probe_label(s.kind), deviation, tolerance);
+      valid = false;
+    }
+  }
   for (ModelKind kind : {ModelKind::four_bar, ModelKind::chain13}) {
     print_main_table(kind, all, ref_simbody[kind], ref_lagrange);
     if (!quick) print_sweep(kind, all);
     if (!quick) print_pareto(kind, all);
   }
+  if (!quick) print_targets(all);
+  std::printf("\nvalidation (E(0), closure(0), crank/tip references): %s\n", valid ? "passed" : "FAILED");
   return valid ? 0 : 1;
 }
