@@ -3,6 +3,7 @@
 #   tools/setup.sh          install + configure + build
 #   tools/setup.sh --run    ... then run the main job (build/bin/hudsim, default scenario, headless)
 #   tools/setup.sh --test   ... then run every test through ctest
+#   HUDSIM_PEERS=1 tools/setup.sh   also installs MuJoCo/qhull/Simbody and configures -DHUDSIM_PEERS=ON
 # Idempotent and silent when nothing is missing. Nothing is downloaded at build time.
 set -euo pipefail
 
@@ -11,7 +12,7 @@ build="${HUDSIM_BUILD_DIR:-$root/build}"
 mode="${1:-}"
 case "$mode" in
   ""|--run|--test) ;;
-  -h|--help) sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+  -h|--help) sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
   *) echo "setup.sh: unknown option '$mode' (expected --run or --test)" >&2; exit 2 ;;
 esac
 
@@ -23,6 +24,12 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev
 )
+# The optional peer benchmark (build/bin/hudsim_peers): HUDSIM_PEERS=1 tools/setup.sh
+peers_flag=()
+if [ "${HUDSIM_PEERS:-0}" = 1 ]; then
+  packages+=(libmujoco-dev libqhull-dev libsimbody-dev)
+  peers_flag=(-DHUDSIM_PEERS=ON)
+fi
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
@@ -40,7 +47,7 @@ fi
 
 jobs="$(nproc 2>/dev/null || echo 2)"
 if [ ! -f "$build/CMakeCache.txt" ]; then
-  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "${peers_flag[@]}" >/dev/null
 fi
 cmake --build "$build" --parallel "$jobs" -- --no-print-directory --quiet
 
