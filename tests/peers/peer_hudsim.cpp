@@ -87,12 +87,12 @@ Peer make_peer(const std::string& key, const std::string& settings_text, mb::Int
 
 }  // namespace
 
+// RK4 with ALI3-P is not a column: the solver implements ALI3-P inside the trapezoidal integrator only
+// (mb_integrator_trapezoidal.cpp); RK4 closes loops by the penalty form whatever the loop setting.
 PeerList make_hudsim_peers() {
   PeerList peers;
   peers.push_back(make_peer("hs-rk4-pen", "semi-recursive, RK4, penalty closure (alpha 1e7, xi 1, omega 10)",
                             mb::Integrator::kRk4, mb::LoopMethod::kPenalty, true));
-  peers.push_back(make_peer("hs-rk4-ali3p", "semi-recursive, RK4, ALI3-P closure", mb::Integrator::kRk4,
-                            mb::LoopMethod::kAli3p, false));
   peers.push_back(make_peer("hs-trap-pen", "semi-recursive, trapezoidal (Newton), penalty closure",
                             mb::Integrator::kTrapezoidal, mb::LoopMethod::kPenalty, true));
   peers.push_back(make_peer("hs-trap-ali3p", "semi-recursive, trapezoidal (Newton), ALI3-P closure",
