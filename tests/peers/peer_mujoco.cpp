@@ -187,7 +187,7 @@ Peer make_peer(const std::string& key, const std::string& settings_text, MujocoS
 PeerList make_mujoco_peers() {
   mju_user_warning = [](const char* message) { last_warning() = message; };
   PeerList peers;
-  const std::string stiff = ", connect solref (2h, 1) solimp (0.99, 0.999, 0.001)";
+  const std::string stiff = ", four-bar connect solref (2h, 1) solimp (0.99, 0.999, 0.001)";
   peers.push_back(make_peer("mj-euler-dflt", "Euler, Newton solver, default connect solref (0.02, 1)",
                             {Integrator::euler, false}, false));
   peers.push_back(make_peer("mj-euler", "Euler, Newton solver" + stiff, {Integrator::euler, true}, true));

@@ -245,10 +245,18 @@ void print_sweep(ModelKind kind, const std::vector<Series>& all) {
   }
 }
 
+// A column's point for the comparison: h = 1.3 ms, or its largest step that ran when 1.3 ms failed.
+const Point* compared_point(const Series& s) {
+  for (const Point& p : s.points) {
+    if (p.ok()) return &p;
+  }
+  return nullptr;
+}
+
 void print_pareto(ModelKind kind, const std::vector<Series>& all) {
   std::vector<const Series*> ours, theirs;
   for (const Series& s : all) {
-    if (s.kind != kind || !s.points.front().ok()) continue;
+    if (s.kind != kind || !compared_point(s)) continue;
     (s.peer->engine == "hudsim" ? ours : theirs).push_back(&s);
   }
   std::printf("\n-- %s: Pareto (targets: at the same cost our energy error >= 100x smaller; at the same error "
@@ -259,19 +267,22 @@ void print_pareto(ModelKind kind, const std::vector<Series>& all) {
   }
   std::printf("Interpolation: piecewise linear in log(cost)-log(error) between adjacent sweep points of a\n"
               "column; '<=' a bound (outside our sweep, on the safe side), '~' extrapolated along the last\n"
-              "segment, n/a unreachable. For each peer setting at h = 1.3 ms, the best of our settings.\n");
+              "segment, n/a unreachable. Each peer setting at h = 1.3 ms (or, when that failed, at its largest\n"
+              "step that ran, h shown), against the best of our settings.\n");
   double our_best_err = INFINITY;  // our most accurate setting at h = 1.3 ms
-  for (const Series* us : ours) our_best_err = std::min(our_best_err, us->points.front().drift);
-  std::printf("%-14s %10s %11s | %11s %-13s %9s | %11s %-13s %9s | %s\n", "peer", "cost", "E drift", "our E",
-              "(ours)", "E ratio", "our cost", "(ours)", "speedup", "peer cost at our best E(1.3 ms)");
+  for (const Series* us : ours) {
+    if (us->points.front().ok()) our_best_err = std::min(our_best_err, us->points.front().drift);
+  }
+  std::printf("%-14s %6s %9s %11s | %11s %-12s %9s | %11s %-12s %8s | %s\n", "peer", "h[ms]", "cost", "E drift",
+              "our E", "(ours)", "E ratio", "our cost", "(ours)", "speedup", "peer cost at our best E(1.3 ms)");
   for (const Series& s : all) {
-    if (s.kind == kind && s.peer->engine != "hudsim" && !s.points.front().ok()) {
-      std::printf("%-14s failed at h = 1.3 ms (%s): no comparison\n", s.peer->key.c_str(), s.points.front().error.c_str());
+    if (s.kind == kind && s.peer->engine != "hudsim" && !compared_point(s)) {
+      std::printf("%-14s failed at every step: no comparison\n", s.peer->key.c_str());
     }
   }
   int err_met = 0, speed_met = 0;
   for (const Series* peer : theirs) {
-    const Point& pp = peer->points.front();
+    const Point& pp = *compared_point(*peer);
     const Reading their_cost = cost_at_err(curve_of(*peer), our_best_err);
     Reading best_err, best_cost;
     std::string best_err_key, best_cost_key;
@@ -292,7 +303,7 @@ void print_pareto(ModelKind kind, const std::vector<Series>& all) {
     const double speedup = best_cost.kind == Read::unreachable ? NAN : pp.us_frame / best_cost.value;
     const std::string ratio = fmt("%.3g", err_ratio, best_err.kind == Read::at_most ? ">=" : "");
     const std::string speed = fmt("%.3g", speedup, best_cost.kind == Read::at_most ? ">=" : best_cost.kind == Read::extrapolated ? "~" : "");
-    std::printf("%-14s %10.3f %11.3e | %11s %-13s %9s | %11s %-13s %9s | %s\n", peer->peer->key.c_str(), pp.us_frame,
+    std::printf("%-14s %6.3f %9.3f %11.3e | %11s %-12s %9s | %11s %-12s %8s | %s\n", peer->peer->key.c_str(), pp.h * 1e3, pp.us_frame,
                 pp.drift, reading(best_err, "%.3e").c_str(), best_err_key.c_str(), ratio.c_str(),
                 reading(best_cost, "%.3f").c_str(), best_cost_key.c_str(), speed.c_str(),
                 their_cost.kind == Read::at_most ? "(peer already as accurate)" : reading(their_cost, "%.1f").c_str());
