@@ -163,6 +163,7 @@ Reading err_at_cost(const Curve& c, double cost) {
 }
 
 // Cost needed to reach energy error `err`.
+constexpr double kMaxExtrapolation = 100.0;
 Reading cost_at_err(const Curve& c, double err) {
   if (c.cost.empty()) return {};
   if (err >= c.err.front()) return {c.cost.front(), err == c.err.front() ? Read::exact : Read::at_most};
@@ -171,10 +172,13 @@ Reading cost_at_err(const Curve& c, double err) {
       return {lerp_log(err, c.err[i], c.err[i + 1], c.cost[i], c.cost[i + 1]), Read::exact};
     }
   }
-  // Beyond the finest step: extend the last segment that still gains accuracy.
+  // Beyond the finest step: extend the last segment that still gains accuracy, by 100x in error at most.
+  if (err < c.err.back() / kMaxExtrapolation) return {};
   for (size_t i = c.cost.size() - 1; i > 0; --i) {
     if (c.err[i] < c.err[i - 1]) {
-      return {lerp_log(err, c.err[i - 1], c.err[i], c.cost[i - 1], c.cost[i]), Read::extrapolated};
+      const double cost = lerp_log(err, c.err[i - 1], c.err[i], c.cost[i - 1], c.cost[i]);
+      if (!std::isfinite(cost)) return {};
+      return {cost, Read::extrapolated};
     }
   }
   return {};
@@ -267,8 +271,8 @@ void print_pareto(ModelKind kind, const std::vector<Series>& all) {
   }
   std::printf("Interpolation: piecewise linear in log(cost)-log(error) between adjacent sweep points of a\n"
               "column; '<=' a bound (outside our sweep, on the safe side), '~' extrapolated along the last\n"
-              "segment, n/a unreachable. Each peer setting at h = 1.3 ms (or, when that failed, at its largest\n"
-              "step that ran, h shown), against the best of our settings.\n");
+              "segment (100x in error at most), n/a unreachable. Each peer setting at h = 1.3 ms (or, when\n"
+              "that failed, at its largest step that ran, h shown), against the best of our settings.\n");
   double our_best_err = INFINITY;  // our most accurate setting at h = 1.3 ms
   for (const Series* us : ours) {
     if (us->points.front().ok()) our_best_err = std::min(our_best_err, us->points.front().drift);
