@@ -6,6 +6,6 @@ list(FILTER DSL_SOURCES EXCLUDE REGEX ".*/tools/.*")
 # consumer so that schema fragments registering themselves from static initializers are kept.
 add_library(hudsim_dsl_objects STATIC ${DSL_SOURCES})
 target_include_directories(hudsim_dsl_objects PUBLIC ${HUDSIM_SOURCE_DIR})
-target_link_libraries(hudsim_dsl_objects PUBLIC fmt::fmt)
+target_link_libraries(hudsim_dsl_objects PUBLIC fmt::fmt Eigen3::Eigen)
 add_library(hudsim_dsl INTERFACE)
 target_link_libraries(hudsim_dsl INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,hudsim_dsl_objects>")

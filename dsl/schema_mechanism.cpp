@@ -1,0 +1,266 @@
+// The machine's mechanism: bodies, joints (tree and cut), springs, joint torques, point loads,
+// gravity, integrator, loop-closure method and step. Lowers into MechanismDesc (dsl/desc_mechanism.h).
+//
+//   mechanism {
+//     gravity = (0, -9.81, 0) m/s^2   integrator = rk4   loop_closure = penalty   step = 1.3 ms
+//     body crank { mass = 1 kg  com = (0.15, 0, 0) m  inertia = (0, 0.0075, 0.0075) kg m^2 }
+//     joint crank_pivot revolute { parent = ground  child = crank  position = [90 deg]  locked = on }
+//     joint close revolute { parent = coupler  child = rocker  parent_at = (1, 0, 0) m
+//                            child_at = (0.8, 0, 0) m  cut = on }
+//   }
+#include <Eigen/Geometry>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "dsl/dsl.h"
+
+namespace hudsim::dsl {
+namespace {
+
+const Section body_section{
+    "body",
+    "A rigid body. Its frame is the author's; the centre of mass and the inertia are given in it.",
+    {
+        prop("mass", number(dims::mass).at_least(0.0), "mass").required(),
+        prop("com", vec(3, dims::length), "centre of mass in the body frame").defaults("(0, 0, 0) m"),
+        prop("inertia", vec(3, dims::inertia), "principal moments Ixx, Iyy, Izz about the centre of mass, body axes")
+            .required(),
+        prop("products", vec(3, dims::inertia), "products of inertia Ixy, Ixz, Iyz").defaults("(0, 0, 0) kg m^2"),
+    }};
+
+const Section joint_section{
+    "joint",
+    "A joint between a frame F on the parent and a frame M on the child. F's z axis is the joint axis "
+    "(revolute, prismatic, cylindrical; the planar joint's normal; the universal's first axis is F's x).",
+    {
+        prop("parent", name(), "parent body (ground for the world)").required(),
+        prop("child", name(), "child body").required(),
+        prop("parent_at", vec(3, dims::length), "origin of F in the parent's frame").defaults("(0, 0, 0) m"),
+        prop("parent_axis", vec(3), "z axis of F in the parent's frame").defaults("(0, 0, 1)"),
+        prop("parent_ref", vec(3), "direction of F's x axis (projected normal to the axis)").defaults("(0, 0, 0)"),
+        prop("child_at", vec(3, dims::length), "origin of M in the child's frame").defaults("(0, 0, 0) m"),
+        prop("child_axis", vec(3), "z axis of M in the child's frame").defaults("(0, 0, 1)"),
+        prop("child_ref", vec(3), "direction of M's x axis").defaults("(0, 0, 0)"),
+        prop("position", list_of(any_quantity()),
+             "initial joint coordinates (angles, lengths; Euler parameters for spherical/floating)")
+            .defaults("[]"),
+        prop("velocity", list_of(any_quantity()), "initial joint velocities").defaults("[]"),
+        prop("cut", boolean(), "a cut joint: closes a loop by constraint equations").defaults("off"),
+        prop("locked", boolean(), "kept at its initial position by the initial assembly of the loops").defaults("off"),
+    }};
+
+const Section spring_section{
+    "spring",
+    "A linear spring-damper between two body points.",
+    {
+        prop("a", name(), "first body (ground allowed)").required(),
+        prop("a_at", vec(3, dims::length), "attachment point on a, in a's frame").defaults("(0, 0, 0) m"),
+        prop("b", name(), "second body").required(),
+        prop("b_at", vec(3, dims::length), "attachment point on b, in b's frame").defaults("(0, 0, 0) m"),
+        prop("stiffness", number(dims::stiffness).at_least(0.0), "stiffness").required(),
+        prop("damping", number(dims::damping).at_least(0.0), "damping").defaults("0 N s/m"),
+        prop("rest_length", number(dims::length).at_least(0.0), "rest length").required(),
+    }};
+
+const Section torque_section{
+    "torque",
+    "A constant generalized force on a tree joint coordinate (a motor torque, a prismatic force).",
+    {
+        prop("joint", name(), "tree joint").required(),
+        prop("coordinate", integer(), "coordinate of the joint (0 = first)").defaults("0"),
+        prop("value", any_quantity(), "torque (N m) or force (N)").required(),
+    }};
+
+const Section load_section{
+    "load",
+    "A constant force at a body point and/or a torque, in world axes.",
+    {
+        prop("body", name(), "loaded body").required(),
+        prop("at", vec(3, dims::length), "point in the body frame").defaults("(0, 0, 0) m"),
+        prop("force", vec(3, dims::force), "force, world axes").defaults("(0, 0, 0) N"),
+        prop("torque", vec(3, dims::torque), "torque, world axes").defaults("(0, 0, 0) N m"),
+    }};
+
+const Section penalty_section{
+    "penalty",
+    "Loop-closure parameters (penalty and ALI3-P).",
+    {
+        prop("alpha", number().at_least(0.0), "penalty factor (0 = scale with the masses and the step)").defaults("0"),
+        prop("xi", number().at_least(0.0), "damping ratio of the constraint stabilisation").defaults("1"),
+        prop("omega", number(dims::angular_velocity).at_least(0.0), "natural frequency of the stabilisation")
+            .defaults("10 rad/s"),
+    }};
+
+const Section mechanism_section{
+    "mechanism",
+    "Bodies, joints, force elements and the solver settings of the multibody model.",
+    {
+        prop("gravity", vec(3, dims::acceleration), "gravity, world axes").defaults("(0, 0, -9.81) m/s^2"),
+        prop("integrator", one_of({"rk4", "trapezoidal"}), "time integrator").defaults("rk4"),
+        prop("loop_closure", one_of({"penalty", "ali3p"}), "loop-closure method").defaults("penalty"),
+        prop("step", number(dims::time).at_least(1e-7), "integration step").defaults("1.3 ms"),
+        prop("newton_iterations", integer(), "maximum Newton iterations (trapezoidal)").defaults("20"),
+        block("penalty", {}, penalty_section, "loop-closure parameters"),
+        block("body", {label("name", name(), "body name")}, body_section, "a rigid body").many(),
+        block("joint",
+              {label("name", name(), "joint name"),
+               label("type", one_of({"revolute", "prismatic", "cylindrical", "universal", "spherical", "planar",
+                                     "fixed", "floating"}),
+                     "joint type")},
+              joint_section, "a joint")
+            .many(),
+        block("spring", {label("name", name(), "spring name")}, spring_section, "a spring-damper").many(),
+        block("torque", {label("name", name(), "name")}, torque_section, "a joint torque or force").many(),
+        block("load", {label("name", name(), "name")}, load_section, "a point force / torque").many(),
+    }};
+
+Vec3d vec3(const std::vector<double>& v) { return {v.size() > 0 ? v[0] : 0, v.size() > 1 ? v[1] : 0, v.size() > 2 ? v[2] : 0}; }
+
+SourceRef where(const Block& b) {
+  SourceRef r;
+  const SourceFile& f = b.session().sources.file(b.range().file);
+  r.file = f.path;
+  f.line_col(b.range().begin, r.line, r.column);
+  return r;
+}
+
+std::vector<double> numbers(const Block& b, std::string_view key) {
+  std::vector<double> out;
+  const Expr* x = b.expr(key);
+  if (x && (x->kind == ExprKind::List || x->kind == ExprKind::Tuple))
+    for (const Expr& a : x->args) out.push_back(a.kind == ExprKind::Neg && !a.args.empty() ? -a.args[0].number : a.number);
+  return out;
+}
+
+// Frame orientation: z along `axis`, x along `ref` projected (any perpendicular when ref is zero).
+bool frame(const Block& b, std::string_view at, std::string_view axis, std::string_view ref, FrameDesc& f) {
+  f.position = vec3(b.vector(at));
+  const auto z3 = b.vector(axis), x3 = b.vector(ref);
+  Eigen::Vector3d z(z3[0], z3[1], z3[2]), x(x3[0], x3[1], x3[2]);
+  if (z.norm() < 1e-12) {
+    b.error(b.where(axis), "the joint axis must not be zero");
+    return false;
+  }
+  z.normalize();
+  Eigen::Matrix3d R = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), z).toRotationMatrix();
+  x -= z * z.dot(x);
+  if (x.norm() > 1e-9) {
+    x.normalize();
+    R.col(0) = x;
+    R.col(1) = z.cross(x);
+    R.col(2) = z;
+  }
+  const Eigen::Quaterniond q(R);
+  f.orientation = {q.w(), q.x(), q.y(), q.z()};
+  return true;
+}
+
+void lower_mechanism(Block& root, MachineDesc& machine) {
+  Block mech = root.child("mechanism");
+  if (!mech.present()) return;
+  MechanismDesc& d = machine.mechanism;
+  d.name = machine.name;
+  d.gravity = vec3(mech.vector("gravity"));
+  d.integrator = mech.text("integrator") == "trapezoidal" ? IntegratorType::kTrapezoidal : IntegratorType::kRk4;
+  d.loop_method = mech.text("loop_closure") == "ali3p" ? LoopMethod::kAli3p : LoopMethod::kPenalty;
+  d.step = mech.number("step");
+  d.max_newton_iterations = mech.integer("newton_iterations");
+  Block pen = mech.child("penalty");
+  if (pen.present()) {
+    d.penalty_alpha = pen.number("alpha");
+    d.penalty_xi = pen.number("xi");
+    d.penalty_omega = pen.number("omega");
+  }
+  for (Block b : mech.all("body")) {
+    BodyDesc bd;
+    bd.name = b.label_text(0);
+    bd.mass = b.number("mass");
+    bd.com = vec3(b.vector("com"));
+    const auto I = b.vector("inertia"), P = b.vector("products");
+    bd.inertia = {I[0], P[0], P[1], P[0], I[1], P[2], P[1], P[2], I[2]};
+    bd.where = where(b);
+    if (!(bd.mass > 0)) b.error(b.where("mass"), fmt::format("body '{}' needs a positive mass", bd.name));
+    for (const auto& other : d.bodies)
+      if (other.name == bd.name) b.error(b.label(0)->range, fmt::format("body '{}' defined twice", bd.name), "E027");
+    d.bodies.push_back(bd);
+  }
+  auto known_body = [&](const Block& b, std::string_view key) {
+    const std::string n = b.text(key);
+    if (n == "ground" || n == "world") return;
+    for (const auto& bd : d.bodies)
+      if (bd.name == n) return;
+    b.error(b.where(key), fmt::format("unknown body '{}'", n));
+  };
+  for (Block j : mech.all("joint")) {
+    JointDesc jd;
+    jd.name = j.label_text(0);
+    const std::string t = j.label_text(1);
+    jd.type = t == "prismatic" ? JointType::kPrismatic
+            : t == "cylindrical" ? JointType::kCylindrical
+            : t == "universal" ? JointType::kUniversal
+            : t == "spherical" ? JointType::kSpherical
+            : t == "planar" ? JointType::kPlanar
+            : t == "fixed" ? JointType::kFixed
+            : t == "floating" ? JointType::kFloating
+            : JointType::kRevolute;
+    jd.parent = j.text("parent");
+    jd.child = j.text("child");
+    known_body(j, "parent");
+    known_body(j, "child");
+    frame(j, "parent_at", "parent_axis", "parent_ref", jd.frame_on_parent);
+    frame(j, "child_at", "child_axis", "child_ref", jd.frame_on_child);
+    jd.initial_position = numbers(j, "position");
+    jd.initial_velocity = numbers(j, "velocity");
+    jd.cut = j.boolean("cut");
+    jd.locked_for_assembly = j.boolean("locked");
+    jd.where = where(j);
+    for (const auto& other : d.joints)
+      if (other.name == jd.name) j.error(j.label(0)->range, fmt::format("joint '{}' defined twice", jd.name), "E027");
+    d.joints.push_back(jd);
+  }
+  for (Block s : mech.all("spring")) {
+    SpringDesc sd;
+    sd.name = s.label_text(0);
+    sd.body_a = s.text("a");
+    sd.body_b = s.text("b");
+    known_body(s, "a");
+    known_body(s, "b");
+    sd.point_a = vec3(s.vector("a_at"));
+    sd.point_b = vec3(s.vector("b_at"));
+    sd.stiffness = s.number("stiffness");
+    sd.damping = s.number("damping");
+    sd.rest_length = s.number("rest_length");
+    sd.where = where(s);
+    d.springs.push_back(sd);
+  }
+  for (Block t : mech.all("torque")) {
+    JointForceDesc f;
+    f.name = t.label_text(0);
+    f.joint = t.text("joint");
+    f.coordinate = t.integer("coordinate");
+    f.value = t.number("value");
+    f.where = where(t);
+    bool found = false;
+    for (const auto& jd : d.joints) found = found || (jd.name == f.joint && !jd.cut);
+    if (!found) t.error(t.where("joint"), fmt::format("unknown tree joint '{}'", f.joint));
+    d.joint_forces.push_back(f);
+  }
+  for (Block l : mech.all("load")) {
+    PointLoadDesc p;
+    p.name = l.label_text(0);
+    p.body = l.text("body");
+    known_body(l, "body");
+    p.point = vec3(l.vector("at"));
+    p.force = vec3(l.vector("force"));
+    p.torque = vec3(l.vector("torque"));
+    p.where = where(l);
+    d.point_loads.push_back(p);
+  }
+}
+
+const bool registered = register_schema<MachineDesc>(
+    "mechanism", "The multibody model: bodies, joints, cut joints, force elements, solver settings.",
+    {block("mechanism", {}, mechanism_section, "the machine's multibody model")}, &lower_mechanism);
+
+}  // namespace
+}  // namespace hudsim::dsl

@@ -1,0 +1,96 @@
+// hudsim simulate MODEL --duration T [--step H] [--integrator rk4|trapezoidal] [--loop penalty|ali3p]
+//                 [--csv FILE] [--every N]
+// Simulates a mechanism-only machine file and writes a CSV: t, every joint coordinate (by joint
+// name; name.0, name.1, ... for multi-coordinate joints), energy, closure_error (norm of Phi).
+// Exit 0 on success, 2 on bad input, 3 on a numerical failure.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "tools/cmd_mechanism.h"
+#include "tools/hudsim_commands.h"
+
+namespace hudsim::tools {
+namespace {
+
+struct Options {
+  std::string model, csv, integrator, loop;
+  double duration = 0.0, step = 0.0;
+  int every = 1;
+};
+
+int run_simulate(const Options& o) {
+  auto desc = load_mechanism_desc(o.model);
+  if (!desc) return 2;
+  dsl::MechanismDesc& d = desc->mechanism;
+  if (o.step > 0) d.step = o.step;
+  if (o.integrator == "rk4") d.integrator = dsl::IntegratorType::kRk4;
+  if (o.integrator == "trapezoidal") d.integrator = dsl::IntegratorType::kTrapezoidal;
+  if (o.loop == "penalty") d.loop_method = dsl::LoopMethod::kPenalty;
+  if (o.loop == "ali3p") d.loop_method = dsl::LoopMethod::kAli3p;
+  auto model = build_mechanism(o.model, d);
+  if (!model) return 2;
+  const physics::Model& m = *model;
+  physics::State s = physics::make_state(m);
+  physics::Workspace ws = physics::make_workspace(m);
+  const physics::AssemblyResult asmb = physics::assemble(m, s, ws);
+  if (!asmb.ok) {
+    std::fprintf(stderr, "%s: error: %s\n", o.model.c_str(), asmb.message.c_str());
+    return 2;
+  }
+  std::FILE* out = stdout;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(nullptr, &std::fclose);
+  if (!o.csv.empty()) {
+    file.reset(std::fopen(o.csv.c_str(), "w"));
+    if (!file) {
+      std::fprintf(stderr, "hudsim simulate: error: cannot write '%s'\n", o.csv.c_str());
+      return 2;
+    }
+    out = file.get();
+  }
+  std::fputs("t", out);
+  for (const auto& n : m.coordinate_names()) std::fprintf(out, ",%s", n.c_str());
+  std::fputs(",energy,closure_error\n", out);
+  auto row = [&] {
+    const double E = physics::mechanical_energy(m, s, ws);
+    double err = 0.0;
+    if (!m.rows.empty()) {
+      physics::closure_terms(m, ws);  // kinematics are current after mechanical_energy
+      err = physics::closure_norm(m, ws);
+    }
+    std::fprintf(out, "%.9g", s.t);
+    for (double q : s.q) std::fprintf(out, ",%.12g", q);
+    std::fprintf(out, ",%.12g,%.6g\n", E, err);
+  };
+  row();
+  const long steps = std::lround(o.duration / m.h);
+  for (long i = 1; i <= steps; ++i) {
+    const physics::Status st = physics::step(m, s, ws);
+    if (!st.ok()) {
+      std::fflush(out);
+      std::fprintf(stderr, "%s: numerical failure: %s\n", o.model.c_str(), physics::describe(m, st).c_str());
+      return 3;
+    }
+    if (i % o.every == 0 || i == steps) row();
+  }
+  return 0;
+}
+
+const bool registered = register_command([](CLI::App& app) {
+  auto* sub = app.add_subcommand("simulate", "Simulate a mechanism file and write a CSV of its coordinates");
+  auto opts = std::make_shared<Options>();
+  sub->add_option("MODEL", opts->model, "machine file with a mechanism")->required();
+  sub->add_option("--duration", opts->duration, "simulated time (s)")->required()->check(CLI::NonNegativeNumber);
+  sub->add_option("--step", opts->step, "integration step (s), default from the file")->check(CLI::PositiveNumber);
+  sub->add_option("--integrator", opts->integrator, "rk4 or trapezoidal")->check(CLI::IsMember({"rk4", "trapezoidal"}));
+  sub->add_option("--loop", opts->loop, "penalty or ali3p")->check(CLI::IsMember({"penalty", "ali3p"}));
+  sub->add_option("--csv", opts->csv, "output CSV file (default: standard output)");
+  sub->add_option("--every", opts->every, "write every N-th step")->check(CLI::PositiveNumber);
+  return [sub, opts]() -> std::optional<int> {
+    if (!sub->parsed()) return std::nullopt;
+    return run_simulate(*opts);
+  };
+});
+
+}  // namespace
+}  // namespace hudsim::tools
