@@ -1,6 +1,6 @@
 // In-place LDL^T of a small dense symmetric positive definite matrix (row-major). Only the upper
-// triangle is read; on return it holds L^T (unit diagonal implied) above the diagonal and D on the
-// diagonal. Right-looking: every update is a contiguous row operation (no reduction chains), so the
+// triangle is read; on return it holds L^T (unit diagonal implied) above the diagonal and 1/D on
+// the diagonal (so the solve multiplies). Right-looking: every update is a contiguous row operation (no reduction chains), so the
 // compiler vectorises it. No allocation.
 #pragma once
 
@@ -21,6 +21,7 @@ inline int ldlt_factor(double* A, int n, double* /*scratch, unused*/ = nullptr) 
       for (int k = i; k < n; ++k) Ai[k] -= f * Ajr[k];
     }
     for (int i = j + 1; i < n; ++i) Aj[i] *= inv;
+    Aj[j] = inv;
   }
   return -1;
 }
@@ -32,7 +33,7 @@ inline void ldlt_solve(const double* A, int n, double* x) {
     const double* Ak = A + k * n;
     for (int i = k + 1; i < n; ++i) x[i] -= Ak[i] * xk;
   }
-  for (int i = 0; i < n; ++i) x[i] /= A[i * n + i];
+  for (int i = 0; i < n; ++i) x[i] *= A[i * n + i];
   for (int i = n - 1; i >= 0; --i) {
     const double* Ai = A + i * n;
     double s = x[i];
