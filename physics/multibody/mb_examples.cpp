@@ -40,7 +40,7 @@ Model four_bar(Integrator integrator, LoopMethod loop, double h) {
   return b.build();
 }
 
-Model chain(int bodies, Integrator integrator, double h) {
+Model chain(int bodies, Integrator integrator, double h, double joint_rate) {
   using S = ChainSpec;
   if (bodies < 1) throw std::invalid_argument("chain: at least one body");
   ModelBuilder b("chain" + std::to_string(bodies));
@@ -52,7 +52,7 @@ Model chain(int bodies, Integrator integrator, double h) {
   for (int i = 1; i < bodies; ++i) {
     const int rod = add_rod(b, "rod" + std::to_string(i), S::rod_length, S::rod_mass);
     b.add_joint("hinge" + std::to_string(i), JointType::kRevolute, parent, at(attach), rod, at(0), {S::joint_angle0},
-                {S::joint_rate0});
+                {joint_rate});
     parent = rod;
     attach = S::rod_length;
   }

@@ -31,7 +31,10 @@ struct ChainSpec {
   static constexpr double base_mass = 1.0, base_side = 0.2, rod_length = 0.3, rod_mass = 1.0;
   static constexpr double joint_angle0 = 0.2, joint_rate0 = 1.0, g = 9.81;
 };
-Model chain(int bodies, Integrator integrator = Integrator::kRk4, double h = 1.3e-3);
+// joint_rate overrides the initial revolute rate (the light base whips the long chains of the spec
+// into instability at h = 1.3 ms; the growth benchmark uses 0.1 rad/s).
+Model chain(int bodies, Integrator integrator = Integrator::kRk4, double h = 1.3e-3,
+            double joint_rate = ChainSpec::joint_rate0);
 // The 13-body chain of issue 3 (18 DOF): chain(13).
 Model chain13(Integrator integrator = Integrator::kRk4, double h = 1.3e-3);
 

@@ -64,7 +64,11 @@ void BM_FourBar_Trapezoidal_Ali3p(benchmark::State& s) {
 }
 void BM_Chain13_Rk4(benchmark::State& s) { run(s, examples::chain13(Integrator::kRk4)); }
 void BM_Chain13_Trapezoidal(benchmark::State& s) { run(s, examples::chain13(Integrator::kTrapezoidal)); }
-void BM_Chain_Rk4(benchmark::State& s) { run(s, examples::chain(static_cast<int>(s.range(0)), Integrator::kRk4)); }
+// Growth with N: the same chains started at 0.1 rad/s per joint (at 1 rad/s the light base whips
+// the chains of 32 and more bodies into instability at h = 1.3 ms).
+void BM_Chain_Rk4(benchmark::State& s) {
+  run(s, examples::chain(static_cast<int>(s.range(0)), Integrator::kRk4, 1.3e-3, 0.1));
+}
 void BM_Tree13Loops_Rk4_Penalty(benchmark::State& s) {
   run(s, examples::tree13_three_loops(Integrator::kRk4, LoopMethod::kPenalty));
 }
