@@ -20,6 +20,7 @@ bool evaluate_terms(const Model& m, double t, const double* q, const double* v, 
 }
 
 void add_constraint_stiffness(const Model& m, double s, const double* Pz, double* A) {
+  // upper triangle only: that is what ldlt_factor reads
   const int nv = m.nv, nc = m.constraint_count();
   for (int r = 0; r < nc; ++r) {
     const double* row = Pz + r * nv;
@@ -27,11 +28,9 @@ void add_constraint_stiffness(const Model& m, double s, const double* Pz, double
       const double ri = s * row[i];
       if (ri == 0.0) continue;  // sparse rows: most columns are off the loop
       double* Ai = A + i * nv;
-      for (int k = 0; k <= i; ++k) Ai[k] += ri * row[k];
+      for (int k = i; k < nv; ++k) Ai[k] += ri * row[k];
     }
   }
-  for (int i = 0; i < nv; ++i)
-    for (int k = 0; k < i; ++k) A[k * nv + i] = A[i * nv + k];
 }
 
 void add_constraint_force(const Model& m, double s, const double* Pz, const double* c, double* y) {
