@@ -3,3 +3,4 @@
 #pragma once
 
 #include "physics/physics_element.h"
+#include "physics/contact/contact.h"

@@ -1,0 +1,59 @@
+// Broadphase with ODE's collision spaces only (no ODE dynamics anywhere): each collision box has
+// an axis-aligned proxy box geom (dCreateBox, identity rotation, sized to the box's world AABB) in
+// an ODE space (dHashSpace by default, or dSweepAndPruneSpace); dSpaceCollide yields the pairs of
+// proxies whose AABBs overlap. Static proxies never pair with each other (category/collide bits).
+// The pairs are returned sorted, so the result does not depend on the space kind or its order.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <span>
+#include <utility>
+#include <vector>
+
+struct dxSpace;
+struct dxGeom;
+
+namespace hudsim::physics::contact {
+
+// ODE initialised once per process while any user holds it: dInitODE2 on the first acquire,
+// dCloseODE when the last holder goes away. Throws if the ODE library is not double precision.
+class OdeLibrary {
+ public:
+  static std::shared_ptr<OdeLibrary> acquire();
+  ~OdeLibrary();
+  OdeLibrary(const OdeLibrary&) = delete;
+  OdeLibrary& operator=(const OdeLibrary&) = delete;
+  // Allocates ODE's per-thread collision data for the calling thread (once per thread).
+  static void attach_thread();
+
+ private:
+  OdeLibrary();
+};
+
+using ProxyPair = std::pair<int, int>;  // first < second
+
+class Broadphase {
+ public:
+  enum class Kind { kHash, kSweepAndPrune };
+  // One proxy per entry of is_static (true = world geometry that never moves with a body).
+  Broadphase(std::span<const bool> is_static, Kind kind = Kind::kHash);
+  ~Broadphase();
+  Broadphase(const Broadphase&) = delete;
+  Broadphase& operator=(const Broadphase&) = delete;
+
+  std::size_t size() const { return geoms_.size(); }
+  // Places proxy i as the AABB centre +- half.
+  void set_aabb(std::size_t i, const Eigen::Vector3d& centre, const Eigen::Vector3d& half);
+  // Clears out and fills it with the overlapping proxy pairs (sorted). Does not allocate while
+  // out has the capacity (reserve it); grows it otherwise.
+  void collide(std::vector<ProxyPair>& out);
+
+ private:
+  static void near_callback(void* data, dxGeom* a, dxGeom* b);
+  std::shared_ptr<OdeLibrary> ode_;
+  dxSpace* space_ = nullptr;
+  std::vector<dxGeom*> geoms_;
+};
+
+}  // namespace hudsim::physics::contact
