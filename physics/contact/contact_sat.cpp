@@ -1,5 +1,6 @@
 #include "physics/contact/contact_sat.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
