@@ -83,6 +83,7 @@ Mesh load_mesh(const std::filesystem::path& file, const MeshImport& import) {
   if (scene == nullptr) {
     std::string reason = importer.GetErrorString();
     if (reason.empty()) reason = "assimp could not read it";
+    if (reason.find("No meshes remaining") != std::string::npos) throw MeshError(name, "contains no triangles (only points or lines)");
     throw MeshError(name, "corrupt or unreadable mesh: " + reason);
   }
   if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 || scene->mRootNode == nullptr)
