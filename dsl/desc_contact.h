@@ -21,8 +21,8 @@ namespace hudsim::dsl {
 enum class MeshUpAxis { kZ, kY, kX };
 
 struct MeshDesc {
-  std::string name;                           // referenced by boxes and visuals
-  std::string file;                           // path as written in content (relative to base_dir)
+  std::string name{};                           // referenced by boxes and visuals
+  std::string file{};                           // path as written in content (relative to base_dir)
   std::array<double, 3> scale{1.0, 1.0, 1.0}; // file units -> m, per axis of the file
   MeshUpAxis up_axis = MeshUpAxis::kZ;
 };
@@ -35,8 +35,8 @@ enum class ObbFitMethod {
 };
 
 struct ContactBoxDesc {
-  std::string body;                              // body name ("ground" / empty = static world)
-  std::string name;                              // for messages
+  std::string body{};                              // body name ("ground" / empty = static world)
+  std::string name{};                              // for messages
   std::string material = "default";
   // Authored: the box frame C in the body frame B.
   std::array<double, 3> p_BC{0.0, 0.0, 0.0};     // centre, m
@@ -45,15 +45,15 @@ struct ContactBoxDesc {
   // Fitted: if mesh is not empty, the box is fitted to the mesh (expressed in the body frame,
   // the mesh's vertices after scale/up-axis are body-frame points) and the authored pose is
   // ignored; half_extents are grown by margin.
-  std::string mesh;
+  std::string mesh{};
   ObbFitMethod fit = ObbFitMethod::kMinVolume;
   double margin = 0.0;                           // m
   bool terrain_contact = true;                   // its corners are tested against the height field
 };
 
 struct ForcePointDesc {
-  std::string body;
-  std::string name;
+  std::string body{};
+  std::string name{};
   std::string material = "default";
   std::array<double, 3> p_BP{0.0, 0.0, 0.0};     // m, in the body frame
 };
@@ -67,16 +67,16 @@ struct ContactPairParams {
 };
 
 struct MaterialPairDesc {
-  std::string a;
-  std::string b;
+  std::string a{};
+  std::string b{};
   ContactPairParams params;
 };
 
 // Enables (collide = true) or disables contact between two bodies; later rules override
 // earlier ones and the defaults.
 struct PairRuleDesc {
-  std::string body_a;
-  std::string body_b;
+  std::string body_a{};
+  std::string body_b{};
   bool collide = false;
 };
 
