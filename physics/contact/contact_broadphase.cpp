@@ -68,6 +68,10 @@ Broadphase::~Broadphase() {
   if (space_ != nullptr) dSpaceDestroy(space_);
 }
 
+void Broadphase::set_hash_levels(int min_level, int max_level) {
+  if (dSpaceGetClass(space_) == dHashSpaceClass) dHashSpaceSetLevels(space_, min_level, max_level);
+}
+
 void Broadphase::set_aabb(std::size_t i, const Eigen::Vector3d& centre, const Eigen::Vector3d& half) {
   dGeomID g = geoms_[i];
   // ODE wants positive lengths; a degenerate (flat) box keeps a tiny thickness.

@@ -1,8 +1,12 @@
 // Broadphase with ODE's collision spaces only (no ODE dynamics anywhere): each collision box has
 // an axis-aligned proxy box geom (dCreateBox, identity rotation, sized to the box's world AABB) in
-// an ODE space (dHashSpace by default, or dSweepAndPruneSpace); dSpaceCollide yields the pairs of
+// an ODE space (dSweepAndPruneSpace by default, or dHashSpace); dSpaceCollide yields the pairs of
 // proxies whose AABBs overlap. Static proxies never pair with each other (category/collide bits).
 // The pairs are returned sorted, so the result does not depend on the space kind or its order.
+// Why sweep-and-prune by default (tests/bench/contact_bench.cpp, 1,000 boxes, 2,842 pairs): ODE's
+// SAP space took 0.37-0.40 ms and 13 heap allocations per dSpaceCollide, its hash space
+// 0.87-1.05 ms and about 4,300 allocations (per-geom cell nodes) whatever the levels. The
+// allocations are ODE's own; this code allocates nothing per call.
 #pragma once
 
 #include <Eigen/Core>
@@ -37,12 +41,15 @@ class Broadphase {
  public:
   enum class Kind { kHash, kSweepAndPrune };
   // One proxy per entry of is_static (true = world geometry that never moves with a body).
-  Broadphase(std::span<const bool> is_static, Kind kind = Kind::kHash);
+  Broadphase(std::span<const bool> is_static, Kind kind = Kind::kSweepAndPrune);
   ~Broadphase();
   Broadphase(const Broadphase&) = delete;
   Broadphase& operator=(const Broadphase&) = delete;
 
   std::size_t size() const { return geoms_.size(); }
+  // Hash space only: cell sizes 2^min .. 2^max m (ODE's default is -3 .. 10). No effect on
+  // sweep-and-prune.
+  void set_hash_levels(int min_level, int max_level);
   // Places proxy i as the AABB centre +- half.
   void set_aabb(std::size_t i, const Eigen::Vector3d& centre, const Eigen::Vector3d& half);
   // Clears out and fills it with the overlapping proxy pairs (sorted). Does not allocate while

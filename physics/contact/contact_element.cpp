@@ -88,7 +88,10 @@ void ContactElement::evaluate(const ElementContext& ctx, std::span<const double>
     const BoxShape& sa = model_.boxes[static_cast<std::size_t>(i)];
     const BoxShape& sb = model_.boxes[static_cast<std::size_t>(j)];
     if (!model_.collides(sa.body, sb.body)) continue;
-    const BoxContact c = sat_collide(world_[static_cast<std::size_t>(i)], world_[static_cast<std::size_t>(j)]);
+    const Obb& a = world_[static_cast<std::size_t>(i)];
+    const Obb& b = world_[static_cast<std::size_t>(j)];
+    if (!sat_overlap(a, b)) continue;  // cheap early-out verdict first
+    const BoxContact c = sat_collide(a, b);
     if (!c.overlap) continue;
     if (!std::isfinite(c.depth) || !c.p.allFinite())
       throw ContactError("contact: non-finite contact between boxes '" + sa.name + "' and '" + sb.name + "'");

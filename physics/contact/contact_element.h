@@ -12,8 +12,10 @@
 // surface is a collision point of its own with depth (h(x, y) - z) n_z (exact for a plane), K per
 // point (a box resting on flat terrain on 4 corners sinks m g / (4 K)).
 //
-// No heap allocation in evaluate() once the pair buffer has reached its working size (reserved
-// for 16 pairs per box; it grows, and counts the growth, if a scene needs more).
+// No heap allocation in this code during evaluate() once the pair buffer has reached its working
+// size (reserved for 16 pairs per box; it grows, and counts the growth, if a scene needs more).
+// ODE's dSpaceCollide itself allocates (13 times per call for sweep-and-prune, measured in
+// tests/bench/contact_bench.cpp).
 #pragma once
 
 #include "physics/contact/contact_broadphase.h"
@@ -36,7 +38,7 @@ class ContactElement final : public ForceElement {
   // terrain may be null (no height field). The model's static boxes are placed in the
   // broadphase once here.
   ContactElement(ContactModel model, std::shared_ptr<const HeightField> terrain,
-                 Broadphase::Kind kind = Broadphase::Kind::kHash);
+                 Broadphase::Kind kind = Broadphase::Kind::kSweepAndPrune);
 
   std::string_view name() const override { return "contact"; }
   void evaluate(const ElementContext& ctx, std::span<const double> x, std::span<double> xdot, Loads& loads) override;
