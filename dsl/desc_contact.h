@@ -58,6 +58,14 @@ struct ForcePointDesc {
   std::array<double, 3> p_BP{0.0, 0.0, 0.0};     // m, in the body frame
 };
 
+// A mesh drawn with a body (not used for contact).
+struct VisualDesc {
+  std::string body{};
+  std::string mesh{};
+  std::array<double, 3> p_BV{0.0, 0.0, 0.0};      // mesh frame origin in the body frame, m
+  std::array<double, 4> q_BV{1.0, 0.0, 0.0, 0.0}; // mesh frame orientation (w, x, y, z)
+};
+
 // Penalty and friction parameters of a material pair (Eqs 17-19 + regularised Coulomb).
 struct ContactPairParams {
   double stiffness = 1.0e6;   // K, N/m (box-box: per contact; height field: per contact point)
@@ -84,6 +92,7 @@ struct ContactDesc {
   std::vector<MeshDesc> meshes;
   std::vector<ContactBoxDesc> boxes;        // body boxes and static world boxes
   std::vector<ForcePointDesc> force_points;
+  std::vector<VisualDesc> visuals;
   std::vector<std::string> materials;       // "default" is always defined
   ContactPairParams default_pair;           // for material pairs not listed
   std::vector<MaterialPairDesc> material_pairs;

@@ -1,7 +1,5 @@
 #include "physics/contact/contact_model.h"
 
-#include "physics/contact/contact_mesh.h"
-
 #include <Eigen/Geometry>
 #include <cmath>
 #include <map>
@@ -66,14 +64,15 @@ ContactModel compile_contact(const dsl::ContactDesc& desc, const ContactBodies& 
   m.terrain_material = find_material(desc.terrain_material, m.materials, "terrain");
 
   // Meshes used by fitted boxes, loaded once each.
-  std::map<std::string, Mesh> meshes;
-  auto mesh_named = [&](const std::string& name, const std::string& what) -> const Mesh& {
+  std::map<std::string, std::shared_ptr<const Mesh>> meshes;
+  auto mesh_named = [&](const std::string& name, const std::string& what) -> std::shared_ptr<const Mesh> {
     if (auto it = meshes.find(name); it != meshes.end()) return it->second;
     for (const dsl::MeshDesc& md : desc.meshes)
       if (md.name == name) {
         std::filesystem::path p = md.file;
         if (p.is_relative() && !base_dir.empty()) p = base_dir / p;
-        return meshes.emplace(name, load_mesh(p, MeshImport{md.scale, md.up_axis})).first->second;
+        auto mesh = std::make_shared<const Mesh>(load_mesh(p, MeshImport{md.scale, md.up_axis}));
+        return meshes.emplace(name, std::move(mesh)).first->second;
       }
     throw ContactModelError(what + ": unknown mesh '" + name + "'");
   };
@@ -89,7 +88,7 @@ ContactModel compile_contact(const dsl::ContactDesc& desc, const ContactBodies& 
     s.terrain = bd.terrain_contact;
     if (!(std::isfinite(bd.margin) && bd.margin >= 0.0)) throw ContactModelError(what + ": margin must be finite and >= 0");
     if (!bd.mesh.empty()) {
-      const Mesh& mesh = mesh_named(bd.mesh, what);
+      const Mesh& mesh = *mesh_named(bd.mesh, what);
       s.box_B = fit_obb(mesh.vertices, mesh.triangles, bd.fit == dsl::ObbFitMethod::kPca ? ObbFit::kPca : ObbFit::kMinVolume);
       s.box_B.h.array() += bd.margin;
     } else {
@@ -116,6 +115,20 @@ ContactModel compile_contact(const dsl::ContactDesc& desc, const ContactBodies& 
     f.p_BP = to_vec(fd.p_BP);
     if (!f.p_BP.allFinite()) throw ContactModelError(what + ": position is not finite");
     m.points.push_back(std::move(f));
+  }
+
+  // Visuals.
+  for (std::size_t k = 0; k < desc.visuals.size(); ++k) {
+    const dsl::VisualDesc& vd = desc.visuals[k];
+    const std::string what = "visual #" + std::to_string(k + 1) + " (mesh '" + vd.mesh + "')";
+    VisualShape v;
+    v.body = find_body(vd.body, bodies, what);
+    v.mesh = mesh_named(vd.mesh, what);
+    const Eigen::Quaterniond q(vd.q_BV[0], vd.q_BV[1], vd.q_BV[2], vd.q_BV[3]);
+    if (!(std::abs(q.norm() - 1.0) < 1e-6)) throw ContactModelError(what + ": orientation quaternion is not of unit length");
+    v.p_BV = to_vec(vd.p_BV);
+    v.R_BV = q.normalized().toRotationMatrix();
+    m.visuals.push_back(std::move(v));
   }
 
   // Filter table.

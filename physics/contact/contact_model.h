@@ -5,11 +5,13 @@
 #pragma once
 
 #include "dsl/desc_contact.h"
+#include "physics/contact/contact_mesh.h"
 #include "physics/contact/contact_obb.h"
 #include "physics/physics_element.h"
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -39,6 +41,14 @@ struct ForcePoint {
   int material = 0;
 };
 
+// A mesh drawn with a body: vertices in the body frame are R_BV v + p_BV.
+struct VisualShape {
+  BodyIndex body = kGround;
+  std::shared_ptr<const Mesh> mesh;
+  Vec3 p_BV = Vec3::Zero();
+  Mat3 R_BV = Mat3::Identity();
+};
+
 // Bodies as the mechanism numbers them (0 = ground) and the pairs joined by a joint.
 struct ContactBodies {
   std::vector<std::string> names;                     // names[0] is the ground
@@ -49,6 +59,7 @@ struct ContactModel {
   std::vector<std::string> body_names;                // (nbody)
   std::vector<BoxShape> boxes;                        // (nbox)
   std::vector<ForcePoint> points;                     // (npoint)
+  std::vector<VisualShape> visuals;                   // (nvisual)
   std::vector<std::string> materials;                 // (nmat), materials[0] = "default"
   std::vector<ContactPairParams> pair_params;         // (nmat x nmat), symmetric
   std::vector<std::uint8_t> collide;                  // (nbody x nbody), symmetric, 1 = contact on

@@ -120,3 +120,33 @@ TEST(ContactModel, BoxFittedToAMeshFileWithScaleAndUpAxis) {
 
 }  // namespace
 }  // namespace hudsim::physics::contact
+
+namespace hudsim::physics::contact {
+namespace {
+
+TEST(ContactModel, VisualsShareTheLoadedMesh) {
+  const auto dir = std::filesystem::temp_directory_path() / ("hudsim_contact_visual_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto mesh = testing::box_mesh(Obb{});
+  {
+    std::ofstream f(dir / "cab.obj");
+    for (const Vec3& v : mesh.v) f << "v " << v.x() << ' ' << v.y() << ' ' << v.z() << '\n';
+    for (const auto& t : mesh.t) f << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+  }
+  dsl::ContactDesc d;
+  d.meshes.push_back({.name = "cab", .file = (dir / "cab.obj").string()});
+  d.visuals.push_back({.body = "chassis", .mesh = "cab", .p_BV = {0, 0, 1}});
+  d.boxes.push_back({.body = "chassis", .name = "cab box", .mesh = "cab"});
+  const ContactModel m = compile_contact(d, three_bodies());
+  ASSERT_EQ(m.visuals.size(), 1u);
+  EXPECT_EQ(m.visuals[0].body, BodyIndex{1});
+  EXPECT_EQ(m.visuals[0].mesh->triangles.size(), 12u);
+  EXPECT_EQ(m.visuals[0].p_BV, Vec3(0, 0, 1));
+  EXPECT_NEAR(m.boxes[0].box_B.volume(), 1.0, 1e-6);
+  d.visuals[0].body = "cabin";
+  EXPECT_EQ(error_of(d), "visual #1 (mesh 'cab'): unknown body 'cabin' (bodies: chassis, boom, crate)");
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace hudsim::physics::contact
