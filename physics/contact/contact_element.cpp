@@ -24,7 +24,8 @@ ContactElement::ContactElement(ContactModel model, std::shared_ptr<const HeightF
     : model_(std::move(model)),
       terrain_(std::move(terrain)),
       broadphase_(std::span<const bool>(to_array(static_flags(model_)).get(), model_.boxes.size()), kind),
-      world_(model_.boxes.size()) {
+      world_(model_.boxes.size()),
+      parked_(model_.boxes.size(), 0) {
   pairs_.reserve(16 * model_.boxes.size() + 64);
   for (std::size_t i = 0; i < model_.boxes.size(); ++i) {
     const BoxShape& s = model_.boxes[i];
@@ -37,11 +38,20 @@ ContactElement::ContactElement(ContactModel model, std::shared_ptr<const HeightF
   }
 }
 
-void ContactElement::check_body(const ElementContext& ctx, BodyIndex b) const {
+bool ContactElement::body_ok(const ElementContext& ctx, BodyIndex b) {
   const BodyKinematics& k = ctx.bodies[static_cast<std::size_t>(b.value)];
-  if (!k.p_WBcm.allFinite() || !k.R_WB.allFinite() || !k.v_WO.allFinite() || !k.w_WB.allFinite())
-    throw ContactError("contact: body '" + model_.body_names[static_cast<std::size_t>(b.value)] +
-                       "' has a non-finite position, rotation or velocity at t = " + std::to_string(ctx.t) + " s");
+  if (k.p_WBcm.allFinite() && k.R_WB.allFinite() && k.v_WO.allFinite() && k.w_WB.allFinite()) return true;
+  if (last_.bad_body < 0) {
+    last_.bad_body = b.value;
+    last_.bad_time = ctx.t;
+  }
+  return false;
+}
+
+std::string ContactElement::failure() const {
+  if (last_.bad_body < 0) return {};
+  return "contact: body '" + model_.body_names[static_cast<std::size_t>(last_.bad_body)] +
+         "' has a non-finite position, rotation or velocity at t = " + std::to_string(last_.bad_time) + " s";
 }
 
 void ContactElement::respond(const ElementContext& ctx, BodyIndex a, BodyIndex b, const Vec3& p, const Vec3& n,
@@ -61,18 +71,25 @@ void ContactElement::respond(const ElementContext& ctx, BodyIndex a, BodyIndex b
 }
 
 void ContactElement::evaluate(const ElementContext& ctx, std::span<const double>, std::span<double>, Loads& loads) {
-  if (ctx.bodies.size() < model_.body_count())
-    throw ContactError("contact: " + std::to_string(model_.body_count()) + " bodies in the contact model but " +
-                       std::to_string(ctx.bodies.size()) + " in the kinematics");
   const int growths = last_.pair_buffer_growths;
   last_ = Stats{};
   last_.pair_buffer_growths = growths;
+  if (ctx.bodies.size() < model_.body_count()) {  // a wiring error: report the first missing body
+    last_.bad_body = static_cast<int>(ctx.bodies.size());
+    last_.bad_time = ctx.t;
+    return;
+  }
 
   // 1. World boxes and their AABB proxies.
   for (std::size_t i = 0; i < model_.boxes.size(); ++i) {
     const BoxShape& s = model_.boxes[i];
     if (s.body == kGround) continue;
-    check_body(ctx, s.body);
+    parked_[i] = !body_ok(ctx, s.body);
+    if (parked_[i]) {  // park the proxy far away; the pairs of a bad body are skipped below
+      world_[i] = Obb{Vec3::Constant(1e30), Mat3::Identity(), s.box_B.h};
+      broadphase_.set_aabb(i, world_[i].p, Vec3::Zero());
+      continue;
+    }
     const BodyKinematics& k = ctx.bodies[static_cast<std::size_t>(s.body.value)];
     world_[i] = transform(s.box_B, k.p_WBcm, k.R_WB);
     broadphase_.set_aabb(i, world_[i].p, world_[i].aabb_half());
@@ -88,13 +105,12 @@ void ContactElement::evaluate(const ElementContext& ctx, std::span<const double>
     const BoxShape& sa = model_.boxes[static_cast<std::size_t>(i)];
     const BoxShape& sb = model_.boxes[static_cast<std::size_t>(j)];
     if (!model_.collides(sa.body, sb.body)) continue;
+    if (parked_[static_cast<std::size_t>(i)] || parked_[static_cast<std::size_t>(j)]) continue;
     const Obb& a = world_[static_cast<std::size_t>(i)];
     const Obb& b = world_[static_cast<std::size_t>(j)];
     if (!sat_overlap(a, b)) continue;  // cheap early-out verdict first
     const BoxContact c = sat_collide(a, b);
-    if (!c.overlap) continue;
-    if (!std::isfinite(c.depth) || !c.p.allFinite())
-      throw ContactError("contact: non-finite contact between boxes '" + sa.name + "' and '" + sb.name + "'");
+    if (!c.overlap || !std::isfinite(c.depth) || !c.p.allFinite()) continue;
     ++last_.box_contacts;
     respond(ctx, sa.body, sb.body, c.p, c.n, c.depth, model_.params(sa.material, sb.material), loads);
   }
@@ -111,11 +127,11 @@ void ContactElement::evaluate(const ElementContext& ctx, std::span<const double>
   };
   for (std::size_t i = 0; i < model_.boxes.size(); ++i) {
     const BoxShape& s = model_.boxes[i];
-    if (s.body == kGround || !s.terrain) continue;
+    if (s.body == kGround || !s.terrain || parked_[i]) continue;
     for (int k = 0; k < 8; ++k) terrain_point(s.body, world_[i].corner(k), s.material);
   }
   for (const ForcePoint& f : model_.points) {
-    check_body(ctx, f.body);
+    if (!body_ok(ctx, f.body)) continue;
     terrain_point(f.body, ctx.bodies[static_cast<std::size_t>(f.body.value)].point_position(f.p_BP), f.material);
   }
 }

@@ -33,6 +33,9 @@ class ContactError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// evaluate() never throws (the multibody step must not): a body with a non-finite pose or
+// velocity gets no contact forces and is recorded in Stats::bad_body; failure() names it.
+
 class ContactElement final : public ForceElement {
  public:
   // terrain may be null (no height field). The model's static boxes are placed in the
@@ -58,11 +61,16 @@ class ContactElement final : public ForceElement {
     double max_depth = 0.0;   // m
     double energy = 0.0;      // J
     int pair_buffer_growths = 0;
+    int bad_body = -1;        // first body with a non-finite pose or velocity (-1: none)
+    double bad_time = 0.0;    // s
   };
   const Stats& stats() const { return last_; }
+  // Empty, or a message naming the body whose kinematics were not finite at the last evaluate().
+  // Formats (allocates): call outside the step.
+  std::string failure() const;
 
  private:
-  void check_body(const ElementContext& ctx, BodyIndex b) const;
+  bool body_ok(const ElementContext& ctx, BodyIndex b);
   void respond(const ElementContext& ctx, BodyIndex a, BodyIndex b, const Vec3& p, const Vec3& n, double depth,
                const ContactPairParams& k, Loads& loads);
 
@@ -71,6 +79,7 @@ class ContactElement final : public ForceElement {
   Broadphase broadphase_;
   // Workspace (allocated once).
   std::vector<Obb> world_;         // (nbox)
+  std::vector<std::uint8_t> parked_;  // (nbox) 1 = its body's kinematics were not finite
   std::vector<ProxyPair> pairs_;   // candidate pairs
   Stats last_;
 };

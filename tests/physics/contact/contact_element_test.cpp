@@ -271,12 +271,15 @@ TEST(ContactElement, NonFiniteBodyIsReportedByName) {
   ctx.bodies = kin;
   Loads loads;
   loads.resize(2, 0);
-  try {
-    e.evaluate(ctx, {}, {}, loads);
-    ADD_FAILURE() << "no error";
-  } catch (const ContactError& err) {
-    EXPECT_EQ(std::string(err.what()), "contact: body 'box' has a non-finite position, rotation or velocity at t = 1.500000 s");
-  }
+  EXPECT_EQ(e.failure(), "");
+  e.evaluate(ctx, {}, {}, loads);  // never throws inside the step
+  EXPECT_EQ(e.stats().bad_body, 1);
+  EXPECT_EQ(e.failure(), "contact: body 'box' has a non-finite position, rotation or velocity at t = 1.500000 s");
+  EXPECT_TRUE(loads.wrenches()[1].allFinite());
+  EXPECT_EQ(loads.wrenches()[1].norm(), 0.0);
+  kin[1].p_WBcm = Vec3(0, 0, 0.4);  // recovers at the next evaluation
+  e.evaluate(ctx, {}, {}, loads);
+  EXPECT_EQ(e.failure(), "");
 }
 
 }  // namespace
