@@ -38,7 +38,8 @@ struct ContactBoxDesc {
   std::string body{};                              // body name ("ground" / empty = static world)
   std::string name{};                              // for messages
   std::string material = "default";
-  // Authored: the box frame C in the body frame B.
+  // Authored: the box frame C in the body frame B (the author's body frame, as in the mechanism;
+  // the centre of mass need not be its origin).
   std::array<double, 3> p_BC{0.0, 0.0, 0.0};     // centre, m
   std::array<double, 4> q_BC{1.0, 0.0, 0.0, 0.0}; // orientation, unit quaternion (w, x, y, z)
   std::array<double, 3> half_extents{0.5, 0.5, 0.5};  // m
@@ -71,7 +72,10 @@ struct ContactPairParams {
   double stiffness = 1.0e6;   // K, N/m (box-box: per contact; height field: per contact point)
   double damping = 1.0e3;     // C, N s/m
   double friction = 0.5;      // Coulomb coefficient mu
-  double slip_velocity = 1.0e-3;  // regularisation velocity v_e, m/s: F_t = -mu F_n v_t / sqrt(|v_t|^2 + v_e^2)
+  // Regularisation velocity v_e, m/s: F_t = -mu F_n v_t / sqrt(|v_t|^2 + v_e^2). Below v_e friction
+  // is a viscous damper mu F_n / v_e: an explicit integrator needs h mu g / v_e well below its
+  // stability limit (RK4: 2.8), so at h = 1.3 ms keep v_e >= 0.01 m/s.
+  double slip_velocity = 1.0e-2;
 };
 
 struct MaterialPairDesc {

@@ -10,3 +10,4 @@
 #include "physics/contact/contact_model.h"
 #include "physics/contact/contact_obb.h"
 #include "physics/contact/contact_sat.h"
+#include "physics/contact/contact_mechanism.h"

@@ -62,7 +62,7 @@ void ContactElement::respond(const ElementContext& ctx, BodyIndex a, BodyIndex b
   const Vec3 v_rel = velocity(b) - velocity(a);  // of B's material point at p relative to A's
   const double vn = v_rel.dot(n);
   const double f_n = k.stiffness * depth - k.damping * vn;  // K d + C ddot, ddot = -vn
-  last_.max_depth = std::max(last_.max_depth, depth);
+  last_.max_depth = std::max(last_.max_depth, depth);  // (box-box: the penalty depth)
   last_.energy += 0.5 * k.stiffness * depth * depth;
   if (!(f_n > 0.0)) return;  // never pulls
   const Vec3 v_t = v_rel - vn * n;
@@ -112,7 +112,7 @@ void ContactElement::evaluate(const ElementContext& ctx, std::span<const double>
     const BoxContact c = sat_collide(a, b);
     if (!c.overlap || !std::isfinite(c.depth) || !c.p.allFinite()) continue;
     ++last_.box_contacts;
-    respond(ctx, sa.body, sb.body, c.p, c.n, c.depth, model_.params(sa.material, sb.material), loads);
+    respond(ctx, sa.body, sb.body, c.p, c.n, c.penalty_depth, model_.params(sa.material, sb.material), loads);
   }
 
   // 4. Terrain: box corners and force points against the height field.
@@ -132,7 +132,7 @@ void ContactElement::evaluate(const ElementContext& ctx, std::span<const double>
   }
   for (const ForcePoint& f : model_.points) {
     if (!body_ok(ctx, f.body)) continue;
-    terrain_point(f.body, ctx.bodies[static_cast<std::size_t>(f.body.value)].point_position(f.p_BP), f.material);
+    terrain_point(f.body, ctx.bodies[static_cast<std::size_t>(f.body.value)].point_position(f.p_BcmP_B), f.material);
   }
 }
 

@@ -8,7 +8,8 @@
 //                     v_B(p) - v_A(p) (regularised Coulomb: |F_t| -> mu F_n for |v_t| >> v_e)
 // The max(0, .) means the contact never pulls (a separating contact with large damping gives 0).
 // Box-box: one collision point per overlapping box pair (single collision point model), K per
-// contact. Height field: every corner of a terrain-enabled box and every force point below the
+// contact, d = the pair's penalty depth (contact_sat.h: the mean penetration of the clipped
+// contact polygon for face contacts, the SAT depth for edge-edge contacts). Height field: every corner of a terrain-enabled box and every force point below the
 // surface is a collision point of its own with depth (h(x, y) - z) n_z (exact for a plane), K per
 // point (a box resting on flat terrain on 4 corners sinks m g / (4 K)).
 //

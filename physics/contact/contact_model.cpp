@@ -28,6 +28,11 @@ int find_material(const std::string& name, const std::vector<std::string>& mater
 
 Vec3 to_vec(const std::array<double, 3>& a) { return Vec3(a[0], a[1], a[2]); }
 
+Vec3 body_com(BodyIndex b, const ContactBodies& bodies) {
+  const auto i = static_cast<std::size_t>(b.value);
+  return i < bodies.p_BoBcm_B.size() ? bodies.p_BoBcm_B[i] : Vec3::Zero();
+}
+
 }  // namespace
 
 std::string check_params(const ContactPairParams& p) {
@@ -42,6 +47,9 @@ ContactModel compile_contact(const dsl::ContactDesc& desc, const ContactBodies& 
   ContactModel m;
   m.body_names = bodies.names.empty() ? std::vector<std::string>{"ground"} : bodies.names;
   const std::size_t nb = m.body_names.size();
+  if (!bodies.p_BoBcm_B.empty() && bodies.p_BoBcm_B.size() != nb)
+    throw ContactModelError("contact bodies: " + std::to_string(bodies.p_BoBcm_B.size()) + " centres of mass for " +
+                            std::to_string(nb) + " bodies");
 
   // Materials and pair parameters.
   m.materials.push_back("default");
@@ -87,6 +95,7 @@ ContactModel compile_contact(const dsl::ContactDesc& desc, const ContactBodies& 
     s.material = find_material(bd.material, m.materials, what);
     s.terrain = bd.terrain_contact;
     if (!(std::isfinite(bd.margin) && bd.margin >= 0.0)) throw ContactModelError(what + ": margin must be finite and >= 0");
+    const Vec3 com = body_com(s.body, bodies);
     if (!bd.mesh.empty()) {
       const Mesh& mesh = *mesh_named(bd.mesh, what);
       s.box_B = fit_obb(mesh.vertices, mesh.triangles, bd.fit == dsl::ObbFitMethod::kPca ? ObbFit::kPca : ObbFit::kMinVolume);
@@ -98,6 +107,7 @@ ContactModel compile_contact(const dsl::ContactDesc& desc, const ContactBodies& 
       s.box_B.R = q.normalized().toRotationMatrix();
       s.box_B.h = to_vec(bd.half_extents).array() + bd.margin;
     }
+    if (s.body != kGround) s.box_B.p -= com;  // body frame -> centre-of-mass frame
     if (!s.box_B.p.allFinite() || !s.box_B.h.allFinite() || !(s.box_B.h.minCoeff() > 0.0))
       throw ContactModelError(what + ": half extents must be finite and > 0, centre finite");
     m.boxes.push_back(std::move(s));
@@ -112,8 +122,8 @@ ContactModel compile_contact(const dsl::ContactDesc& desc, const ContactBodies& 
     f.body = find_body(fd.body, bodies, what);
     if (f.body == kGround) throw ContactModelError(what + ": must belong to a moving body");
     f.material = find_material(fd.material, m.materials, what);
-    f.p_BP = to_vec(fd.p_BP);
-    if (!f.p_BP.allFinite()) throw ContactModelError(what + ": position is not finite");
+    f.p_BcmP_B = to_vec(fd.p_BP) - body_com(f.body, bodies);
+    if (!f.p_BcmP_B.allFinite()) throw ContactModelError(what + ": position is not finite");
     m.points.push_back(std::move(f));
   }
 
@@ -126,7 +136,7 @@ ContactModel compile_contact(const dsl::ContactDesc& desc, const ContactBodies& 
     v.mesh = mesh_named(vd.mesh, what);
     const Eigen::Quaterniond q(vd.q_BV[0], vd.q_BV[1], vd.q_BV[2], vd.q_BV[3]);
     if (!(std::abs(q.norm() - 1.0) < 1e-6)) throw ContactModelError(what + ": orientation quaternion is not of unit length");
-    v.p_BV = to_vec(vd.p_BV);
+    v.p_BV = to_vec(vd.p_BV);  // the drawing keeps the author's body frame
     v.R_BV = q.normalized().toRotationMatrix();
     m.visuals.push_back(std::move(v));
   }

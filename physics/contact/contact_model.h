@@ -29,7 +29,7 @@ class ContactModelError : public std::runtime_error {
 struct BoxShape {
   std::string name;
   BodyIndex body = kGround;  // kGround: static world box, box_B is in the world frame
-  Obb box_B;                 // box in the body frame (centre relative to the body's centre of mass)
+  Obb box_B;                 // box in the centre-of-mass frame Bcm of the body (axes = body axes)
   int material = 0;
   bool terrain = true;       // corners tested against the height field (ignored for static boxes)
 };
@@ -37,11 +37,11 @@ struct BoxShape {
 struct ForcePoint {
   std::string name;
   BodyIndex body = kGround;
-  Vec3 p_BP = Vec3::Zero();
+  Vec3 p_BcmP_B = Vec3::Zero();  // from the centre of mass, body axes
   int material = 0;
 };
 
-// A mesh drawn with a body: vertices in the body frame are R_BV v + p_BV.
+// A mesh drawn with a body: vertices in the author's body frame are R_BV v + p_BV.
 struct VisualShape {
   BodyIndex body = kGround;
   std::shared_ptr<const Mesh> mesh;
@@ -49,9 +49,11 @@ struct VisualShape {
   Mat3 R_BV = Mat3::Identity();
 };
 
-// Bodies as the mechanism numbers them (0 = ground) and the pairs joined by a joint.
+// Bodies as the mechanism numbers them (0 = ground), where their centres of mass sit in the
+// author's body frames, and the pairs joined by a joint (a floating joint joins nothing).
 struct ContactBodies {
   std::vector<std::string> names;                     // names[0] is the ground
+  std::vector<Vec3> p_BoBcm_B;                        // (nbody) or empty (= all zero)
   std::vector<std::pair<BodyIndex, BodyIndex>> joined;
 };
 

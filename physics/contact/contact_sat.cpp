@@ -57,7 +57,8 @@ int clip(const Vec3* in, int n_in, const Vec3& axis, double limit, Vec3* out) {
 }
 
 // Contact point for a face axis: reference box ref with face normal n_ref (pointing at inc).
-Vec3 face_contact_point(const Obb& ref, int face_axis, const Vec3& n_ref, const Obb& inc, double depth) {
+Vec3 face_contact_point(const Obb& ref, int face_axis, const Vec3& n_ref, const Obb& inc, double depth,
+                        double& penalty_depth) {
   // Incident face: the face of inc whose outward normal is most anti-parallel to n_ref.
   int k = 0;
   double best = -1.0;
@@ -92,11 +93,19 @@ Vec3 face_contact_point(const Obb& ref, int face_axis, const Vec3& n_ref, const 
       wsum += d;
     }
   }
+  penalty_depth = n > 0 ? wsum / n : 0.0;
   if (wsum > 0.0) return sum / wsum;
-  // Degenerate (a face axis won by a hair over an edge configuration): deepest corner of inc.
-  Vec3 deepest = inc.p;
-  for (int m = 0; m < 3; ++m) deepest -= (inc.R.col(m).dot(n_ref) > 0.0 ? 1.0 : -1.0) * inc.h[m] * inc.R.col(m);
-  return deepest + 0.5 * depth * n_ref;
+  // Touching (depth 0) or no clipped point behind the face by rounding: the centroid of the
+  // clipped polygon, or, if clipping left nothing, inc's centre projected onto the reference face.
+  if (n > 0) {
+    Vec3 mean = Vec3::Zero();
+    for (int m = 0; m < n; ++m) mean += poly[m];
+    return mean / n + 0.5 * depth * n_ref;
+  }
+  Vec3 l = ref.R.transpose() * (inc.p - ref.p);
+  l = l.cwiseMax(-ref.h).cwiseMin(ref.h);
+  l[face_axis] = (n_ref.dot(ref.R.col(face_axis)) > 0.0 ? 1.0 : -1.0) * (ref.h[face_axis] - 0.5 * depth);
+  return ref.p + ref.R * l;
 }
 
 Vec3 edge_contact_point(const Obb& a, int i, const Obb& b, int j, const Vec3& n) {
@@ -146,26 +155,34 @@ BoxContact sat_collide(const Obb& a, const Obb& b) {
     const double o = a.h.dot(r.absR.col(j)) + b.h[j] - std::abs(dist);
     if (o < best) best = o, c.axis = 3 + j, n_A = (dist >= 0.0 ? 1.0 : -1.0) * r.R.col(j);
   }
-  // Edge-edge axes; strictly smaller by a relative 1e-12 to prefer face axes on ties.
+  // Edge-edge axes. An edge axis along a face normal (perpendicular edges of aligned boxes) is that
+  // face axis and is skipped; otherwise it must be smaller than the best face axis by more than
+  // rounding (1e-9 relative, 1e-12 of the boxes' size absolute): at a tie between a face and an edge
+  // axis the face axis gives the contact point, rounding must not hand it to an edge far away.
+  const double face_best = best;
+  const double tie = 1e-9 * std::abs(face_best) + 1e-12 * (a.h.sum() + b.h.sum());
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
       const EdgeAxis e = edge_axis(a, b, r, i, j);
       if (e.len2 < kParallel2) continue;
       const double len = std::sqrt(e.len2);
+      const Vec3 u = e.L / len;  // A frame
+      if (u.cwiseAbs().maxCoeff() > 1.0 - 1e-12 || (r.R.transpose() * u).cwiseAbs().maxCoeff() > 1.0 - 1e-12) continue;
       const double o = (e.rA + e.rB - std::abs(e.dist)) / len;
-      if (o < best - 1e-12 * std::abs(best)) best = o, c.axis = 6 + 3 * i + j, n_A = (e.dist >= 0.0 ? 1.0 : -1.0) / len * e.L;
+      if (o < best && o < face_best - tie) best = o, c.axis = 6 + 3 * i + j, n_A = (e.dist >= 0.0 ? 1.0 : -1.0) * u;
     }
   c.depth = best;
   c.n = a.R * n_A;
   c.overlap = best >= 0.0;
   if (!c.overlap) return c;
   if (c.axis < 3) {
-    c.p = face_contact_point(a, c.axis, c.n, b, best);
+    c.p = face_contact_point(a, c.axis, c.n, b, best, c.penalty_depth);
   } else if (c.axis < 6) {
-    c.p = face_contact_point(b, c.axis - 3, -c.n, a, best);
+    c.p = face_contact_point(b, c.axis - 3, -c.n, a, best, c.penalty_depth);
   } else {
     const int i = (c.axis - 6) / 3, j = (c.axis - 6) % 3;
     c.p = edge_contact_point(a, i, b, j, c.n);
+    c.penalty_depth = best;
   }
   return c;
 }

@@ -13,10 +13,16 @@
 // Edge-edge axes whose edges are parallel (|E_i x F_j| < 1e-6) are skipped: the face axes cover them.
 //
 // Single collision point: for a face axis the incident face of the other box is clipped against
-// the side planes of the reference face (Sutherland-Hodgman); the contact point is the
-// penetration-weighted mean of the clipped points that lie behind the reference face, each moved
-// half its penetration toward the reference face (mid-way between the surfaces). For an edge-edge
-// axis it is the midpoint of the closest points of the two supporting edges.
+// the side planes of the reference face (Sutherland-Hodgman), giving N <= 8 points with
+// penetrations d_k (positive behind the reference face). The contact point is the mean of the
+// clipped points weighted by max(d_k, 0), each moved half its penetration toward the reference
+// face (mid-way between the surfaces), and the penalty depth is mean_k max(d_k, 0). A force
+// K * penalty_depth at that point equals N springs of K / N at the clipped points: the single-point
+// force stays conservative (a box resting on a face: rotational stiffness K h^2, static
+// penetration m g / K). Using the SAT depth at the weighted point instead is not conservative and
+// makes a resting box flutter (found with the multibody solver, see contact_multibody_test.cpp).
+// For an edge-edge axis the point is the midpoint of the closest points of the two supporting
+// edges and the penalty depth is the SAT depth.
 #pragma once
 
 #include "physics/contact/contact_obb.h"
@@ -29,6 +35,7 @@ struct BoxContact {
   double depth = 0.0;     // overlap >= 0 along n; if separated: minus the largest gap over the axes
   Vec3 n = Vec3::Zero();  // unit contact normal, from A towards B (moving B by depth n separates them)
   Vec3 p = Vec3::Zero();  // contact point, world (mid-way between the surfaces)
+  double penalty_depth = 0.0;  // effective depth of the single collision point (see above), <= depth
 };
 
 // Overlap verdict only (returns at the first separating axis).

@@ -150,3 +150,24 @@ TEST(ContactModel, VisualsShareTheLoadedMesh) {
 
 }  // namespace
 }  // namespace hudsim::physics::contact
+
+namespace hudsim::physics::contact {
+namespace {
+
+TEST(ContactModel, BoxesAndForcePointsAreMovedToTheCentreOfMassFrame) {
+  ContactBodies b = three_bodies();
+  b.p_BoBcm_B = {Vec3::Zero(), Vec3(0.1, 0.2, 0.3), Vec3::Zero(), Vec3::Zero()};
+  dsl::ContactDesc d;
+  d.boxes.push_back({.body = "chassis", .name = "hull", .p_BC = {1, 0, 0}});
+  d.boxes.push_back({.body = "ground", .name = "wall", .p_BC = {1, 0, 0}});
+  d.force_points.push_back({.body = "chassis", .name = "tip", .p_BP = {0, 0, 1}});
+  const ContactModel m = compile_contact(d, b);
+  EXPECT_EQ(m.boxes[0].box_B.p, Vec3(0.9, -0.2, -0.3));
+  EXPECT_EQ(m.boxes[1].box_B.p, Vec3(1, 0, 0));  // static boxes are in the world frame
+  EXPECT_EQ(m.points[0].p_BcmP_B, Vec3(-0.1, -0.2, 0.7));
+  b.p_BoBcm_B.pop_back();
+  EXPECT_THROW(compile_contact(d, b), ContactModelError);
+}
+
+}  // namespace
+}  // namespace hudsim::physics::contact
