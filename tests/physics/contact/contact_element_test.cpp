@@ -2,10 +2,11 @@
 // the filter, blow-up reports; and dynamics against closed forms: a box resting on the ground
 // settles at m g / K, on a slope it creeps or slides according to the friction angle.
 //
-// The multibody solver (branch multibody) had no committed floating joint when this was written,
-// so the dynamics tests integrate one free rigid body with a small semi-implicit Euler integrator
+// These dynamics tests integrate one free rigid body with a small semi-implicit Euler integrator
 // below (Newton-Euler in the world frame, quaternion attitude), driven through the ForceElement
-// interface exactly as the solver will drive it (BodyKinematics in, Loads out).
+// interface as the solver drives it (BodyKinematics in, Loads out). They were written before the
+// multibody solver had a floating joint; contact_multibody_test.cpp repeats the rest and slope
+// cases through the solver (merged branch multibody), so the two integrations cross-check.
 #include "physics/contact/contact_element.h"
 
 #include <gtest/gtest.h>
