@@ -6,22 +6,11 @@
 #include <new>
 #include <set>
 
+#include "../alloc_counter.h"
 #include "hydraulics_circuits.h"
 #include "hydraulics_harness.h"
 #include "physics/hydraulics/hydraulic_circuit.h"
 
-// Counting replacement of the global allocation functions (weak, so that another test file of the
-// same program may provide its own; the test below checks that the counter is live and skips otherwise).
-namespace {
-std::atomic<long> g_allocations{0};
-}
-__attribute__((weak)) void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-__attribute__((weak)) void operator delete(void* p) noexcept { std::free(p); }
-__attribute__((weak)) void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace hudsim::test {
 namespace {
@@ -63,22 +52,18 @@ TEST(HydraulicSignals, NamesAreUniqueAndTheWriteFillsExactlyTheDescribedCount) {
 }
 
 TEST(HydraulicSignals, StepDoesNotAllocate) {
-  const long before_probe = g_allocations.load();
-  void* volatile probe = ::operator new(16);
-  ::operator delete(probe);
-  if (g_allocations.load() == before_probe) GTEST_SKIP() << "allocation counter not active in this program";
   LoaderGeometry g;
   HydraulicCircuit c(compile_hydraulics(tractor_loader_desc(g), body_by_name));
   Harness hs({g.boom, g.bucket}, c);
   hs.inputs.loader_lift = 1.0;
   hs.inputs.loader_tilt = -0.5;
   hs.step(1.3e-3);  // the harness sizes its own buffers on the first step
-  const long before = g_allocations.load();
+  const long before = hudsim::test::allocation_count();
   for (int n = 0; n < 500; ++n) {
     hs.inputs.loader_lift = n < 250 ? 1.0 : -1.0;
     hs.step(1.3e-3);
   }
-  EXPECT_EQ(g_allocations.load(), before);
+  EXPECT_EQ(hudsim::test::allocation_count(), before);
 }
 
 }  // namespace

@@ -7,24 +7,9 @@
 #include <cstdlib>
 #include <new>
 
+#include "../alloc_counter.h"
 #include "physics/physics.h"
 
-// Counting allocator for this test program.
-static std::atomic<long> g_allocations{0};
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace hudsim::physics {
 namespace {
@@ -74,16 +59,16 @@ TEST(Step, NoHeapAllocationInsideTheStep) {
   models.push_back(slider_with_element(std::make_shared<DecayPush>()));
   models.push_back(slider_with_element(std::make_shared<DecayPush>(), Integrator::kTrapezoidal));
   {  // the counter works: building a workspace allocates
-    const long c0 = g_allocations.load();
+    const long c0 = hudsim::test::allocation_count();
     const Workspace ws = make_workspace(models[0]);
-    EXPECT_GT(g_allocations.load() - c0, 0);
+    EXPECT_GT(hudsim::test::allocation_count() - c0, 0);
   }
   for (const Model& m : models) {
     examples::Simulation sim(m);
     ASSERT_TRUE(sim.step().ok());  // warm-up
-    const long before = g_allocations.load();
+    const long before = hudsim::test::allocation_count();
     for (int i = 0; i < 200; ++i) ASSERT_TRUE(sim.step().ok());
-    EXPECT_EQ(g_allocations.load() - before, 0) << m.name;
+    EXPECT_EQ(hudsim::test::allocation_count() - before, 0) << m.name;
   }
 }
 
