@@ -46,3 +46,31 @@ foreach(bad "run --duration -1" "run --bogus" "run --input /nonexistent.csv" "re
   add_test(NAME hudsim.bad_args.${name} COMMAND sh -c "$<TARGET_FILE:hudsim> ${bad}; test $? -eq 2")
   set_tests_properties(hudsim.bad_args.${name} PROPERTIES LABELS tools)
 endforeach()
+
+# hudsim simulate / model-info on the shipped mechanisms: exit 0 on success, 2 on bad input,
+# 3 on a numerical failure (with a message naming the joint).
+set(mech ${HUDSIM_SOURCE_DIR}/content/mechanisms)
+add_test(NAME hudsim.simulate.four_bar COMMAND sh -c
+  "$<TARGET_FILE:hudsim> simulate ${mech}/four_bar.machine --duration 1 --csv simulate_four_bar.csv --every 100 && head -n 1 simulate_four_bar.csv"
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(hudsim.simulate.four_bar PROPERTIES LABELS tools
+  PASS_REGULAR_EXPRESSION "^t,crank_pivot,crank_coupler,rocker_pivot,energy,closure_error")
+add_test(NAME hudsim.simulate.numerical_failure COMMAND sh -c
+  "$<TARGET_FILE:hudsim> simulate ${mech}/spring_mass.machine --duration 1000 --step 0.9 > /dev/null; test $? -eq 3")
+set_tests_properties(hudsim.simulate.numerical_failure PROPERTIES LABELS tools)
+add_test(NAME hudsim.simulate.failure_message COMMAND sh -c
+  "$<TARGET_FILE:hudsim> simulate ${mech}/spring_mass.machine --duration 1000 --step 0.9 2>&1 >/dev/null")
+set_tests_properties(hudsim.simulate.failure_message PROPERTIES LABELS tools WILL_FAIL FALSE
+  PASS_REGULAR_EXPRESSION "numerical failure: t = [0-9.]+ s: divergence .* at joint 'rail' \\(body 'block'\\)")
+add_test(NAME hudsim.model_info.json COMMAND hudsim model-info ${mech}/four_bar.machine --json)
+set_tests_properties(hudsim.model_info.json PROPERTIES LABELS tools
+  PASS_REGULAR_EXPRESSION "\"dof\": *1")
+foreach(bad "simulate /nonexistent.machine --duration 1" "simulate ${mech}/four_bar.machine --duration -1"
+            "simulate ${mech}/four_bar.machine --duration 1 --integrator euler"
+            "simulate ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --duration 1" "model-info /nonexistent.machine")
+  string(REPLACE "${mech}/" "" name "${bad}")
+  string(REPLACE "${CMAKE_CURRENT_SOURCE_DIR}/" "" name "${name}")
+  string(MAKE_C_IDENTIFIER "${name}" name)
+  add_test(NAME hudsim.bad_input.${name} COMMAND sh -c "$<TARGET_FILE:hudsim> ${bad}; test $? -eq 2")
+  set_tests_properties(hudsim.bad_input.${name} PROPERTIES LABELS tools)
+endforeach()

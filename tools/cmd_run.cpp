@@ -12,8 +12,7 @@ const bool registered = hudsim::tools::register_command([](CLI::App& app) -> hud
                                         "the timing summary and the final state hash");
   auto job = std::make_shared<hudsim::tools::EngineJob>();
   sub->add_option("--duration", job->duration, "Simulated time in s")
-      ->check(CLI::Number)
-      ->check(CLI::Range(1e-3, 86400.0))
+      ->check(hudsim::tools::number_in(1e-3, 86400.0))
       ->capture_default_str();
   sub->add_flag("--realtime", job->realtime, "Pace every step to real time (default: as fast as possible)");
   sub->add_option("--input", job->input,
@@ -22,8 +21,7 @@ const bool registered = hudsim::tools::register_command([](CLI::App& app) -> hud
   sub->add_option("--record", job->record, "Write the controls of every step to this recording file");
   sub->add_option("--signals", job->signals, "Write every signal as CSV to this file");
   sub->add_option("--signal-rate", job->signal_rate, "Sampling rate of --signals in Hz")
-      ->check(CLI::Number)
-      ->check(CLI::Range(0.01, 1000.0))
+      ->check(hudsim::tools::number_in(0.01, 1000.0))
       ->capture_default_str();
   return [sub, job]() -> std::optional<int> {
     if (!sub->parsed()) return std::nullopt;

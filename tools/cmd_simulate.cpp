@@ -80,12 +80,12 @@ const bool registered = register_command([](CLI::App& app) {
   auto* sub = app.add_subcommand("simulate", "Simulate a mechanism file and write a CSV of its coordinates");
   auto opts = std::make_shared<Options>();
   sub->add_option("MODEL", opts->model, "machine file with a mechanism")->required();
-  sub->add_option("--duration", opts->duration, "simulated time (s)")->required()->check(CLI::NonNegativeNumber);
-  sub->add_option("--step", opts->step, "integration step (s), default from the file")->check(CLI::PositiveNumber);
+  sub->add_option("--duration", opts->duration, "simulated time (s)")->required()->check(number_in(0.0, 1e7));
+  sub->add_option("--step", opts->step, "integration step (s), default from the file")->check(number_in(0.0, 1.0, true));
   sub->add_option("--integrator", opts->integrator, "rk4 or trapezoidal")->check(CLI::IsMember({"rk4", "trapezoidal"}));
   sub->add_option("--loop", opts->loop, "penalty or ali3p")->check(CLI::IsMember({"penalty", "ali3p"}));
   sub->add_option("--csv", opts->csv, "output CSV file (default: standard output)");
-  sub->add_option("--every", opts->every, "write every N-th step")->check(CLI::PositiveNumber);
+  sub->add_option("--every", opts->every, "write every N-th step")->check(number_in(1, 1e9));
   return [sub, opts]() -> std::optional<int> {
     if (!sub->parsed()) return std::nullopt;
     return run_simulate(*opts);

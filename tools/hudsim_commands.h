@@ -13,7 +13,10 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdlib>
 #include <functional>
+#include <string>
 #include <optional>
 #include <vector>
 
@@ -30,6 +33,21 @@ inline std::vector<CommandSetup>& command_setups() {
 inline bool register_command(CommandSetup setup) {
   command_setups().push_back(std::move(setup));
   return true;
+}
+
+// A command-line number in [lo, hi] (or (lo, hi] when lo_open), with a message a user can read.
+inline CLI::Validator number_in(double lo, double hi, bool lo_open = false) {
+  const std::string range = (lo_open ? "(" : "[") + CLI::detail::to_string(lo) + ", " + CLI::detail::to_string(hi) + "]";
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || end == text.c_str() || *end != '\0' || !std::isfinite(v))
+          return "'" + text + "' is not a number";
+        if (v < lo || (lo_open && v == lo) || v > hi) return "'" + text + "' is outside " + range;
+        return {};
+      },
+      "NUMBER in " + range);
 }
 
 }  // namespace hudsim::tools
