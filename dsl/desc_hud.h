@@ -104,6 +104,8 @@ struct HudViewing {
   double area_height = 0.62;        // m, physical height of the HUD area
   double pixels_per_degree = 20.0;  // angular resolution of the target display at the eye
   double reference_aspect = 16.0 / 9.0;  // aspect (w/h) at which layouts are checked for overlaps
+  double clutter_limit = 0.30;      // share of the HUD area gauges may cover before hudlint warns
+  int max_visible_gauges = 12;      // gauges visible at once before hudlint warns
   HudRect area_in_view{0.0, 0.0, 1.0, 1.0};  // the HUD area inside the view image (fractions)
   // Worst-case backgrounds the HUD must stay legible over (bright sky, dark soil, ...).
   std::vector<HudColor> worst_backgrounds{{214, 230, 245}, {58, 46, 36}};

@@ -41,6 +41,10 @@ const Section viewing_section{
             .defaults("(0, 0, 1, 1)"),
         prop("backgrounds", list_of(colour()), "worst-case backgrounds (bright sky, dark soil)")
             .defaults("[#d6e6f5, #3a2e24]"),
+        prop("clutter_limit", number().between(0.01, 1.0), "share of the HUD area gauges may cover before hudlint warns")
+            .defaults("0.30"),
+        prop("max_visible_gauges", number().between(1, 100), "gauges visible at once before hudlint warns (clutter)")
+            .defaults("12"),
     }};
 
 const Section palette_section{
@@ -424,6 +428,8 @@ void lower_hud(Block& root, HudLayout& L) {
     if (area.size() == 2) L.viewing.area_width = area[0], L.viewing.area_height = area[1];
     L.viewing.pixels_per_degree = v.number("pixels_per_degree");
     L.viewing.reference_aspect = v.number("aspect");
+    L.viewing.clutter_limit = v.number("clutter_limit");
+    L.viewing.max_visible_gauges = static_cast<int>(v.number("max_visible_gauges"));
     auto in_view = v.vector("area_in_view");
     if (in_view.size() == 4) L.viewing.area_in_view = {in_view[0], in_view[1], in_view[2], in_view[3]};
     L.viewing.worst_backgrounds.clear();
@@ -482,7 +488,10 @@ void lower_hud(Block& root, HudLayout& L) {
   // Layout and legibility checks, on a layout that lowered without errors, reported at the gauge
   // they concern. Codes the lowering already reports itself (missing source, duplicates) are left out.
   if (root.session().diags.error_count() > errors_before) return;
-  for (const HudFinding& f : lint_hud(L)) {
+  HudLintLimits limits;
+  limits.max_coverage = L.viewing.clutter_limit;
+  limits.max_visible_gauges = L.viewing.max_visible_gauges;
+  for (const HudFinding& f : lint_hud(L, limits)) {
     if (f.code == "E013" || f.code == "E027") continue;
     SourceRange at = root.range();
     int i = f.gauge.empty() ? -1 : L.index_of(f.gauge);
