@@ -15,7 +15,9 @@
 //     rule chassis boom { collide = on }
 //   }
 // Body names are checked against the bodies of the same machine's mechanism section (when it has
-// one); "ground" and "world" name the static world, "all" in a rule every body.
+// one); "ground" and "world" name the static world, "all" in a rule every body. Mesh files are
+// checked to exist and be readable (not parsed: dsl does not depend on assimp/physics); MeshDesc::file
+// is stored resolved against this file's folder, so compile_contact needs no base_dir.
 #include <Eigen/Geometry>
 #include <cmath>
 #include <set>
