@@ -13,12 +13,25 @@ inline int ldlt_factor(double* A, int n, double* /*scratch, unused*/ = nullptr) 
     const double d = Aj[j];
     if (!(d > 0.0) || !(d < 1e300)) return j;
     const double inv = 1.0 / d;
-    for (int i = j + 1; i < n; ++i) {
-      const double f = Aj[i] * inv;
-      if (f == 0.0) continue;  // tree sparsity: no coupling between branches
-      double* __restrict Ai = A + i * n;
+    // Rows i and i + 1 together: one pass over row j feeds both (half the loop overhead and loads
+    // for the short rows of these small matrices). A zero factor leaves its row unchanged.
+    int i = j + 1;
+    for (; i + 1 < n; i += 2) {
+      const double f0 = Aj[i] * inv, f1 = Aj[i + 1] * inv;
+      if (f0 == 0.0 && f1 == 0.0) continue;  // tree sparsity: no coupling between branches
+      double* __restrict A0 = A + i * n;
+      double* __restrict A1 = A0 + n;
       const double* __restrict Ajr = Aj;
-      for (int k = i; k < n; ++k) Ai[k] -= f * Ajr[k];
+      A0[i] -= f0 * Ajr[i];
+      for (int k = i + 1; k < n; ++k) {
+        const double a = Ajr[k];
+        A0[k] -= f0 * a;
+        A1[k] -= f1 * a;
+      }
+    }
+    if (i < n) {
+      const double f = Aj[i] * inv;
+      if (f != 0.0) A[i * n + i] -= f * Aj[i];
     }
     for (int i = j + 1; i < n; ++i) Aj[i] *= inv;
     Aj[j] = inv;
