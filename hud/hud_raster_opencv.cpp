@@ -43,6 +43,13 @@ std::vector<Vec2> arc_points(const Primitive& p, double scale) {
   return pts;
 }
 
+// The primitive's outline in fixed-point pixels: an arc sampled by arc_points, otherwise its points.
+std::vector<cv::Point> fixed_points(const Primitive& p, double scale) {
+  std::vector<cv::Point> pts;
+  for (Vec2 v : p.kind == PrimKind::arc ? arc_points(p, scale) : p.points) pts.push_back(fixp(v, scale));
+  return pts;
+}
+
 // Blends a coverage mask (CV_8UC1) of colour c with opacity alpha into the canvas at (x, y).
 void blend_mask(cv::Mat& canvas, const cv::Mat& mask, int x, int y, dsl::HudColor c, double alpha) {
   cv::Rect dst(x, y, mask.cols, mask.rows);
@@ -229,14 +236,12 @@ struct Rasterizer::Impl {
         break;
       case PrimKind::polyline:
       case PrimKind::arc: {
-        std::vector<cv::Point> pts;
-        for (Vec2 v : p.kind == PrimKind::arc ? arc_points(p, scale) : p.points) pts.push_back(fixp(v, scale));
+        const std::vector<cv::Point> pts = fixed_points(p, scale);
         cv::polylines(c, pts, p.closed, col, w, cv::LINE_AA, kShift);
         break;
       }
       case PrimKind::polygon: {
-        std::vector<cv::Point> pts;
-        for (Vec2 v : p.points) pts.push_back(fixp(v, scale));
+        const std::vector<cv::Point> pts = fixed_points(p, scale);
         cv::fillPoly(c, std::vector<std::vector<cv::Point>>{pts}, col, cv::LINE_AA, kShift);
         cv::polylines(c, pts, true, col, 2 * hw, cv::LINE_AA, kShift);
         break;
@@ -276,14 +281,12 @@ struct Rasterizer::Impl {
         break;
       case PrimKind::polyline:
       case PrimKind::arc: {
-        std::vector<cv::Point> pts;
-        for (Vec2 v : p.kind == PrimKind::arc ? arc_points(p, scale) : p.points) pts.push_back(fixp(v, scale));
+        const std::vector<cv::Point> pts = fixed_points(p, scale);
         cv::polylines(c, pts, p.closed, col, w, cv::LINE_AA, kShift);
         break;
       }
       case PrimKind::polygon: {
-        std::vector<cv::Point> pts;
-        for (Vec2 v : p.points) pts.push_back(fixp(v, scale));
+        const std::vector<cv::Point> pts = fixed_points(p, scale);
         cv::fillPoly(c, std::vector<std::vector<cv::Point>>{pts}, col, cv::LINE_AA, kShift);
         break;
       }
