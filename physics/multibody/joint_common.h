@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "physics/multibody/mb_sincos.h"
 #include "physics/physics_element.h"
 
 namespace hudsim::physics::joint {
@@ -24,7 +25,8 @@ inline Vec6 rotation_column(const Vec3& u_W, const Vec3& p_WO) {
 }
 // R_WM = R_WF Rz(theta), by combining F's first two columns (12 multiplications instead of 27).
 inline void rotate_about_z(double theta, const Mat3& R_WF, Mat3& R_WM) {
-  const double c = std::cos(theta), s = std::sin(theta);
+  double s, c;
+  angle_sincos(theta, s, c);
   R_WM.col(0) = c * R_WF.col(0) + s * R_WF.col(1);
   R_WM.col(1) = c * R_WF.col(1) - s * R_WF.col(0);
   R_WM.col(2) = R_WF.col(2);
@@ -42,7 +44,8 @@ inline Mat3 rot_y(double a) {
   return R;
 }
 inline Mat3 rot_z(double a) {
-  const double c = std::cos(a), s = std::sin(a);
+  double s, c;
+  angle_sincos(a, s, c);
   Mat3 R;
   R << c, -s, 0, s, c, 0, 0, 0, 1;
   return R;

@@ -15,13 +15,13 @@ bool evaluate_terms(const Model& m, double t, const double* q, const double* v, 
   fwd_velocity_base_to_tip(m, v, ws);
   if (!applied_loads(m, t, q, v, x, ws)) return false;
   mass_matrix_tip_to_base(m, ws);
-  if (!m.rows.empty()) closure_terms(m, ws);
+  if (!m.dynamic_rows.empty()) closure_terms(m, ws, ClosureRows::kDynamic);
   return true;
 }
 
 void add_constraint_stiffness(const Model& m, double s, const double* Pz, double* A) {
   // upper triangle only: that is what ldlt_factor reads
-  const int nv = m.nv, nc = m.constraint_count();
+  const int nv = m.nv, nc = m.dynamic_row_count();
   for (int r = 0; r < nc; ++r) {
     const double* row = Pz + r * nv;
     for (int i = 0; i < nv; ++i) {
@@ -34,7 +34,7 @@ void add_constraint_stiffness(const Model& m, double s, const double* Pz, double
 }
 
 void add_constraint_force(const Model& m, double s, const double* Pz, const double* c, double* y) {
-  const int nv = m.nv, nc = m.constraint_count();
+  const int nv = m.nv, nc = m.dynamic_row_count();
   for (int r = 0; r < nc; ++r) {
     const double sc = s * c[r];
     const double* row = Pz + r * nv;
@@ -56,7 +56,7 @@ bool penalty_dynamics(const Model& m, double* a, Workspace& ws) {
   const int nv = m.nv;
   std::copy(ws.Mz.begin(), ws.Mz.end(), ws.A.begin());
   for (int i = 0; i < nv; ++i) a[i] = ws.Qz[i];
-  const int nc = m.constraint_count();
+  const int nc = m.dynamic_row_count();
   if (nc > 0) {
     const double alpha = m.loop.alpha, xi = m.loop.xi, om = m.loop.omega;
     add_constraint_stiffness(m, alpha, ws.Phi_z.data(), ws.A.data());

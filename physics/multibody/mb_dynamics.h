@@ -19,6 +19,7 @@ bool forward_dynamics(const Model& m, double t, const double* q, const double* v
 double mechanical_energy(const Model& m, double t, const double* q, const double* v, const double* x, Workspace& ws);
 double mechanical_energy(const Model& m, const State& s, Workspace& ws);
 
+// Over the dynamic rows (Model::dynamic_rows):
 // A += s * Phi_z^T Phi_z (row-major nv x nv; the upper triangle only, which the LDL^T reads).
 void add_constraint_stiffness(const Model& m, double s, const double* Phi_z, double* A);
 // y += s * Phi_z^T c

@@ -49,7 +49,7 @@ double max_abs_diff(int n, const double* a, const double* b) {
 }  // namespace
 
 bool integrate_trapezoidal(const Model& m, State& s, Workspace& ws, double h) {
-  const int nv = m.nv, nc = m.constraint_count();
+  const int nv = m.nv, nc = m.dynamic_row_count();
   if (!s.derivatives_valid && !refresh_derivatives(m, s, ws)) return false;
   std::copy(s.q.begin(), s.q.end(), ws.q_prev.begin());
   std::copy(s.v.begin(), s.v.end(), ws.v_prev.begin());
@@ -119,7 +119,7 @@ bool integrate_trapezoidal(const Model& m, State& s, Workspace& ws, double h) {
     // Mass-orthogonal projections at the converged positions.
     fwd_position_base_to_tip(m, s.q.data(), ws);
     fwd_velocity_base_to_tip(m, s.v.data(), ws);
-    closure_terms(m, ws);
+    closure_terms(m, ws, ClosureRows::kDynamic);
     std::copy(ws.Mz.begin(), ws.Mz.end(), ws.A.begin());
     add_constraint_stiffness(m, h2_4 * alpha, ws.Phi_z.data(), ws.A.data());
     const int bad = ldlt_factor(ws.A.data(), nv, ws.tmp.data());
@@ -136,7 +136,7 @@ bool integrate_trapezoidal(const Model& m, State& s, Workspace& ws, double h) {
     ldlt_solve(ws.A.data(), nv, ws.rhs.data());
     std::copy(ws.rhs.begin(), ws.rhs.end(), s.v.begin());
     fwd_velocity_base_to_tip(m, s.v.data(), ws);
-    closure_terms(m, ws);
+    closure_terms(m, ws, ClosureRows::kDynamic);
     for (int i = 0; i < nv; ++i) {
       double r = 0.0;
       const double* Mi = ws.Mz.data() + i * nv;

@@ -10,12 +10,36 @@ void fwd_position_base_to_tip(const Model& m, const double* q, Workspace& ws) {
   for (int j = 0; j < nj; ++j) {
     const Joint& J = m.joints[j];
     const BodyKinematics& P = ws.body[J.parent];
+    BodyKinematics& C = ws.body[J.child];
     Mat3& R_WF = ws.R_WF[j];
     if (J.R_PF_identity) R_WF = P.R_WB;
     else R_WF.noalias() = P.R_WB * J.R_PF;
     const Vec3 p_WFo = P.p_WBcm + P.R_WB * J.p_PcmF_P;
     const double* qj = q + J.q_start;
-    BodyKinematics& C = ws.body[J.child];
+    if (J.type == JointType::kRevolute) {
+      // The most common joint, written out: M's origin stays at F's, R_WM = R_WF Rz(theta),
+      // b = [o x u; u] with u = F's z axis in W.
+      double s, c;
+      angle_sincos(qj[0], s, c);
+      const Vec3 u = R_WF.col(2);
+      const Vec3 x = c * R_WF.col(0) + s * R_WF.col(1);
+      const Vec3 y = c * R_WF.col(1) - s * R_WF.col(0);
+      if (J.R_CM_identity) {
+        C.R_WB.col(0) = x;
+        C.R_WB.col(1) = y;
+        C.R_WB.col(2) = u;
+      } else {
+        Mat3 R_WM;
+        R_WM << x, y, u;
+        C.R_WB.noalias() = R_WM * J.R_MC;
+      }
+      C.p_WBcm = p_WFo - C.R_WB * J.p_CcmM_C;
+      ws.p_WFo[j] = p_WFo;
+      Vec6& b = ws.b[J.v_start];
+      b.head<3>() = p_WFo.cross(u);
+      b.tail<3>() = u;
+      continue;
+    }
     joint::dispatch(J.type, [&](auto jt) {
       Vec3 p_FMo_W;
       if (J.R_CM_identity) {
@@ -39,21 +63,38 @@ void fwd_velocity_base_to_tip(const Model& m, const double* v, Workspace& ws) {
   const int nj = static_cast<int>(m.joints.size());
   for (int j = 0; j < nj; ++j) {
     const Joint& J = m.joints[j];
-    const Vec6& Zi = ws.Z[J.parent];
     const Vec6* b = ws.b.data() + J.v_start;
     const double* vj = v + J.v_start;
     const Vec3 o = ws.p_WFo[j];
+    if (J.type == JointType::kRevolute) {
+      // b = [o x u; u]: w_rel = u thetadot, bias = [odot x w_rel + o x (w_i x w_rel); w_i x w_rel].
+      // Written on locals: the parent's and child's entries share arrays, so stores through one
+      // would force reloads of the other.
+      const BodyKinematics& P = ws.body[J.parent];
+      const Vec3 v_i = P.v_WO, w_i = P.w_WB;
+      const double qd = vj[0];
+      const Vec3 w_rel = b[0].tail<3>() * qd;
+      const Vec3 v_rel = b[0].head<3>() * qd;
+      const Vec3 odot = v_i + w_i.cross(o);
+      const Vec3 bias_w = w_i.cross(w_rel);
+      const Vec3 bias_s = odot.cross(w_rel) + o.cross(bias_w);
+      const Vec6 D_i = ws.D[J.parent];
+      BodyKinematics& C = ws.body[J.child];
+      C.v_WO = v_i + v_rel;
+      C.w_WB = w_i + w_rel;
+      Vec6& Zc = ws.Z[J.child];
+      Zc.head<3>() = C.v_WO;
+      Zc.tail<3>() = C.w_WB;
+      Vec6& Dc = ws.D[J.child];
+      Dc.head<3>() = D_i.head<3>() + bias_s;
+      Dc.tail<3>() = D_i.tail<3>() + bias_w;
+      continue;
+    }
+    const Vec6& Zi = ws.Z[J.parent];
     const Vec3 w_i = Zi.tail<3>();
     Vec6 dZ;
     Vec3 bias_w, bias_s;
-    if (J.type == JointType::kRevolute) {
-      // b = [o x u; u]: w_rel = u thetadot, bias = [odot x w_rel + o x (w_i x w_rel); w_i x w_rel]
-      dZ = b[0] * vj[0];
-      const Vec3 w_rel = dZ.tail<3>();
-      const Vec3 odot = Zi.head<3>() + w_i.cross(o);
-      bias_w = w_i.cross(w_rel);
-      bias_s = odot.cross(w_rel) + o.cross(bias_w);
-    } else {
+    {
       dZ.setZero();
       for (int k = 0; k < J.nv; ++k) dZ += b[k] * vj[k];
       const Vec3 w_rel = dZ.tail<3>();

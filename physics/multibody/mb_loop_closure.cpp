@@ -1,6 +1,9 @@
 #include "physics/multibody/mb_loop_closure.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "physics/multibody/mb_kinematics.h"
 
 namespace hudsim::physics {
 
@@ -38,6 +41,18 @@ inline void add_point_path(const Model& m, const Workspace& ws, int body, const 
     }
   }
 }
+// The same for a subset of the axes (rows r0, r0 + nv, ... hold axes axis[0..n)).
+inline void add_point_path_axes(const Model& m, const Workspace& ws, int body, const Vec3& p, double sign,
+                                const int* axis, int n, double* r0, int nv) {
+  for (int b = body; b > 0; b = m.joints[b - 1].parent) {
+    const Joint& J = m.joints[b - 1];
+    for (int c = J.v_start; c < J.v_start + J.nv; ++c) {
+      const Vec6& bc = ws.b[c];
+      const Vec3 v = bc.head<3>() + bc.tail<3>().cross(p);
+      for (int k = 0; k < n; ++k) r0[k * nv + c] += sign * v[axis[k]];
+    }
+  }
+}
 // Dot rows: column c gets +-(c_vec . b_w).
 inline void add_rotation_path(const Model& m, const Workspace& ws, int body, const Vec3& cv, double* row) {
   for (int b = body; b > 0; b = m.joints[b - 1].parent) {
@@ -46,32 +61,42 @@ inline void add_rotation_path(const Model& m, const Workspace& ws, int body, con
   }
 }
 
-void closure_terms(const Model& m, Workspace& ws) {
-  const int nc = m.constraint_count();
+void closure_terms(const Model& m, Workspace& ws, ClosureRows which) {
+  const std::vector<ClosureRow>& rows = which == ClosureRows::kAll ? m.rows : m.dynamic_rows;
+  const int nc = static_cast<int>(rows.size());
   const int nv = m.nv;
   double* Pz = ws.Phi_z.data();
-  for (int i = 0; i < nc * nv; ++i) Pz[i] = 0.0;
+  std::fill(Pz, Pz + nc * nv, 0.0);
   for (int r = 0; r < nc; ++r) {
-    const ClosureRow& row = m.rows[r];
+    const ClosureRow& row = rows[r];
     const BodyKinematics& A = ws.body[row.body_a];
     const BodyKinematics& B = ws.body[row.body_b];
     switch (row.kind) {
       case ClosureRow::kPoint: {
-        // Point rows come in threes (axes 0, 1, 2): evaluate them together.
+        // A cut's point rows (up to three world axes, consecutive) are evaluated together.
+        int n = 1;
+        while (n < 3 && r + n < nc && rows[r + n].kind == ClosureRow::kPoint && rows[r + n].cut == row.cut) ++n;
         const Vec3 pF = A.point_position(row.p_AcmF_A);
         const Vec3 pM = B.point_position(row.p_BcmM_B);
         const Vec3 dp = pF - pM;
         const Vec3 dv = A.point_velocity(pF) - B.point_velocity(pM);
         const Vec3 da = accel_bias(ws, row.body_a, pF) - accel_bias(ws, row.body_b, pM);
-        for (int k = 0; k < 3; ++k) {
-          ws.phi[r + k] = dp[k];
-          ws.phidot[r + k] = dv[k];
-          ws.bias[r + k] = da[k];
+        int axis[3] = {0, 1, 2};
+        for (int k = 0; k < n; ++k) {
+          axis[k] = rows[r + k].axis;
+          ws.phi[r + k] = dp[axis[k]];
+          ws.phidot[r + k] = dv[axis[k]];
+          ws.bias[r + k] = da[axis[k]];
         }
         double* r0 = Pz + r * nv;
-        add_point_path(m, ws, row.body_a, pF, 1.0, r0, r0 + nv, r0 + 2 * nv);
-        add_point_path(m, ws, row.body_b, pM, -1.0, r0, r0 + nv, r0 + 2 * nv);
-        r += 2;
+        if (n == 3) {
+          add_point_path(m, ws, row.body_a, pF, 1.0, r0, r0 + nv, r0 + 2 * nv);
+          add_point_path(m, ws, row.body_b, pM, -1.0, r0, r0 + nv, r0 + 2 * nv);
+        } else {
+          add_point_path_axes(m, ws, row.body_a, pF, 1.0, axis, n, r0, nv);
+          add_point_path_axes(m, ws, row.body_b, pM, -1.0, axis, n, r0, nv);
+        }
+        r += n - 1;
         break;
       }
       case ClosureRow::kDot: {
@@ -105,6 +130,78 @@ void closure_terms(const Model& m, Workspace& ws) {
         break;
       }
     }
+  }
+}
+
+namespace {
+// How the joints let a body move relative to the ground (world directions).
+struct Motion {
+  enum Kind { kFixed, kLine, kPlanar, kSpatial } kind = kFixed;
+  Vec3 n = Vec3::Zero();  // kLine: the direction of translation; kPlanar: the plane normal
+};
+constexpr double kAlign = 1e-12;
+bool parallel(const Vec3& a, const Vec3& b) { return a.cross(b).norm() < kAlign; }
+bool normal_to(const Vec3& a, const Vec3& b) { return std::abs(a.dot(b)) < kAlign; }
+Motion planar(const Vec3& n) { return Motion{Motion::kPlanar, n}; }
+const Motion kSpatialMotion{Motion::kSpatial, Vec3::Zero()};
+
+// Motion of a body reached from a parent moving as P through a joint whose F z axis is z (W).
+Motion child_motion(const Motion& P, JointType type, const Vec3& z) {
+  switch (type) {
+    case JointType::kFixed: return P;
+    case JointType::kRevolute:
+    case JointType::kPlanar:  // rotation about z and translations normal to it
+      if (P.kind == Motion::kFixed) return planar(z);
+      if (P.kind == Motion::kLine && normal_to(P.n, z)) return planar(z);
+      if (P.kind == Motion::kPlanar && parallel(P.n, z)) return P;
+      return kSpatialMotion;
+    case JointType::kPrismatic:
+      if (P.kind == Motion::kFixed) return Motion{Motion::kLine, z};
+      if (P.kind == Motion::kLine) return parallel(P.n, z) ? P : planar(P.n.cross(z).normalized());
+      if (P.kind == Motion::kPlanar && normal_to(P.n, z)) return P;
+      return kSpatialMotion;
+    default: return kSpatialMotion;
+  }
+}
+// A plane normal n that both motions keep (false when there is none or it is not unique).
+bool common_plane(const Motion& a, const Motion& b, Vec3& n) {
+  if (a.kind == Motion::kSpatial || b.kind == Motion::kSpatial) return false;
+  const Motion& p = a.kind == Motion::kPlanar ? a : b;
+  const Motion& o = a.kind == Motion::kPlanar ? b : a;
+  if (p.kind != Motion::kPlanar) return false;
+  n = p.n;
+  if (o.kind == Motion::kPlanar) return parallel(o.n, n);
+  if (o.kind == Motion::kLine) return normal_to(o.n, n);
+  return true;  // fixed
+}
+}  // namespace
+
+void select_dynamic_rows(Model& m) {
+  m.dynamic_rows.clear();
+  if (m.rows.empty()) return;
+  // Joint axes at the initial coordinates: under planar motion they stay parallel to (or normal
+  // to) the plane normal at every configuration, so one evaluation decides.
+  Workspace ws = make_workspace(m);
+  fwd_position_base_to_tip(m, m.q0.data(), ws);
+  std::vector<Motion> motion(m.bodies.size());
+  for (std::size_t j = 0; j < m.joints.size(); ++j) {
+    const Joint& J = m.joints[j];
+    motion[J.child] = child_motion(motion[J.parent], J.type, ws.R_WF[j].col(2));
+  }
+  for (const ClosureRow& row : m.rows) {
+    Vec3 n;
+    bool constant = false;
+    if (common_plane(motion[row.body_a], motion[row.body_b], n)) {
+      const Vec3 ua = ws.body[row.body_a].R_WB * row.u_A, ub = ws.body[row.body_b].R_WB * row.u_B;
+      switch (row.kind) {
+        case ClosureRow::kPoint: constant = parallel(Vec3::Unit(row.axis), n); break;
+        case ClosureRow::kDot:
+          constant = (parallel(ua, n) && normal_to(ub, n)) || (normal_to(ua, n) && parallel(ub, n));
+          break;
+        case ClosureRow::kLine: constant = parallel(ua, n); break;
+      }
+    }
+    if (!constant) m.dynamic_rows.push_back(row);
   }
 }
 

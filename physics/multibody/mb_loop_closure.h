@@ -7,7 +7,16 @@
 
 namespace hudsim::physics {
 
-void closure_terms(const Model& m, Workspace& ws);
+enum class ClosureRows { kAll, kDynamic };
+// kAll: every row of m.rows, in order (assembly, reporting). kDynamic: m.dynamic_rows, into the
+// first dynamic_row_count() entries of phi, phidot, bias and Phi_z (the equations of motion).
+void closure_terms(const Model& m, Workspace& ws, ClosureRows which = ClosureRows::kAll);
+// Fills m.dynamic_rows from m.rows: drops the rows whose value the joints keep constant. Bodies
+// reached from the ground only through revolutes about one world direction n (and prismatics
+// perpendicular to it, fixed and planar joints normal to it) move in planes normal to n; a cut
+// between two such bodies keeps its point row along n (when n is a world axis), its axis rows
+// with one vector along n and the other normal to it, and its line rows normal to n constant.
+void select_dynamic_rows(Model& m);
 // Largest |Phi| component (after closure_terms).
 double closure_error(const Model& m, const Workspace& ws);
 // Norm of Phi (after closure_terms).

@@ -1,5 +1,7 @@
 #include "physics/multibody/mb_model.h"
 
+#include "physics/multibody/mb_loop_closure.h"
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -385,6 +387,7 @@ Model ModelBuilder::build() const {
   else if (m.loop.method == LoopMethod::kAli3p) m.loop.alpha = 4e4 * mmax / (m.h * m.h);
   else m.loop.alpha = 1e7 * mmax;
   if (!(m.loop.xi >= 0) || !(m.loop.omega >= 0)) throw std::invalid_argument("loop closure: xi and omega must be >= 0");
+  select_dynamic_rows(m);
   return m;
 }
 

@@ -112,6 +112,11 @@ class Model {
   std::vector<Joint> joints;       // (nbody - 1); joints[j].child == j + 1
   std::vector<CutJoint> cuts;      // (ncut)
   std::vector<ClosureRow> rows;    // (nconstraint)
+  // The rows the equations of motion use: `rows` without those that the structure of the tree
+  // keeps constant (a planar loop's out-of-plane point and axis rows), whose Jacobian is
+  // identically zero so that they add nothing to the dynamics. Assembly, closure errors and the
+  // rank keep all rows. Set by build() (select_dynamic_rows in mb_loop_closure.cpp).
+  std::vector<ClosureRow> dynamic_rows;
   std::vector<Spring> springs;
   std::vector<JointForce> joint_forces;
   std::vector<PointLoad> point_loads;
@@ -135,6 +140,7 @@ class Model {
 
   int body_count() const { return static_cast<int>(bodies.size()); }
   int constraint_count() const { return static_cast<int>(rows.size()); }
+  int dynamic_row_count() const { return static_cast<int>(dynamic_rows.size()); }
   int find_body(std::string_view n) const;
   int find_joint(std::string_view n) const;
   double total_mass() const;
