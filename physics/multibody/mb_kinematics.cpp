@@ -14,32 +14,35 @@ void fwd_position_base_to_tip(const Model& m, const double* q, Workspace& ws) {
     Mat3& R_WF = ws.R_WF[j];
     if (J.R_PF_identity) R_WF = P.R_WB;
     else R_WF.noalias() = P.R_WB * J.R_PF;
-    const Vec3 p_WFo = P.p_WBcm + P.R_WB * J.p_PcmF_P;
     const double* qj = q + J.q_start;
-    if (J.type == JointType::kRevolute) {
-      // The most common joint, written out: M's origin stays at F's, R_WM = R_WF Rz(theta),
-      // b = [o x u; u] with u = F's z axis in W.
+    if (J.type == JointType::kRevolute && J.R_CM_identity) {
+      // The most common joint, written out on locals: M's origin stays at F's,
+      // R_WB = R_WF Rz(theta), b = [o x u; u] with u = F's z axis in W.
+      const Mat3& RP = P.R_WB;
+      const Vec3& f = J.p_PcmF_P;
+      const double ox = P.p_WBcm.x() + RP(0, 0) * f.x() + RP(0, 1) * f.y() + RP(0, 2) * f.z();
+      const double oy = P.p_WBcm.y() + RP(1, 0) * f.x() + RP(1, 1) * f.y() + RP(1, 2) * f.z();
+      const double oz = P.p_WBcm.z() + RP(2, 0) * f.x() + RP(2, 1) * f.y() + RP(2, 2) * f.z();
       double s, c;
       angle_sincos(qj[0], s, c);
-      const Vec3 u = R_WF.col(2);
-      const Vec3 x = c * R_WF.col(0) + s * R_WF.col(1);
-      const Vec3 y = c * R_WF.col(1) - s * R_WF.col(0);
-      if (J.R_CM_identity) {
-        C.R_WB.col(0) = x;
-        C.R_WB.col(1) = y;
-        C.R_WB.col(2) = u;
-      } else {
-        Mat3 R_WM;
-        R_WM << x, y, u;
-        C.R_WB.noalias() = R_WM * J.R_MC;
-      }
-      C.p_WBcm = p_WFo - C.R_WB * J.p_CcmM_C;
-      ws.p_WFo[j] = p_WFo;
+      const Mat3& F = R_WF;
+      const double x0 = c * F(0, 0) + s * F(0, 1), x1 = c * F(1, 0) + s * F(1, 1), x2 = c * F(2, 0) + s * F(2, 1);
+      const double y0 = c * F(0, 1) - s * F(0, 0), y1 = c * F(1, 1) - s * F(1, 0), y2 = c * F(2, 1) - s * F(2, 0);
+      const double u0 = F(0, 2), u1 = F(1, 2), u2 = F(2, 2);
+      Mat3& R = C.R_WB;
+      R(0, 0) = x0, R(1, 0) = x1, R(2, 0) = x2;
+      R(0, 1) = y0, R(1, 1) = y1, R(2, 1) = y2;
+      R(0, 2) = u0, R(1, 2) = u1, R(2, 2) = u2;
+      const Vec3& g = J.p_CcmM_C;
+      C.p_WBcm = Vec3(ox - (x0 * g.x() + y0 * g.y() + u0 * g.z()), oy - (x1 * g.x() + y1 * g.y() + u1 * g.z()),
+                      oz - (x2 * g.x() + y2 * g.y() + u2 * g.z()));
+      ws.p_WFo[j] = Vec3(ox, oy, oz);
       Vec6& b = ws.b[J.v_start];
-      b.head<3>() = p_WFo.cross(u);
-      b.tail<3>() = u;
+      b(0) = oy * u2 - oz * u1, b(1) = oz * u0 - ox * u2, b(2) = ox * u1 - oy * u0;
+      b(3) = u0, b(4) = u1, b(5) = u2;
       continue;
     }
+    const Vec3 p_WFo = P.p_WBcm + P.R_WB * J.p_PcmF_P;
     joint::dispatch(J.type, [&](auto jt) {
       Vec3 p_FMo_W;
       if (J.R_CM_identity) {
@@ -68,26 +71,32 @@ void fwd_velocity_base_to_tip(const Model& m, const double* v, Workspace& ws) {
     const Vec3 o = ws.p_WFo[j];
     if (J.type == JointType::kRevolute) {
       // b = [o x u; u]: w_rel = u thetadot, bias = [odot x w_rel + o x (w_i x w_rel); w_i x w_rel].
-      // Written on locals: the parent's and child's entries share arrays, so stores through one
-      // would force reloads of the other.
+      // Scalar code on locals: the parent's and child's entries share arrays, so stores through
+      // one would force reloads of the other, and the Eigen expressions cost twice as much.
       const BodyKinematics& P = ws.body[J.parent];
-      const Vec3 v_i = P.v_WO, w_i = P.w_WB;
+      const double vix = P.v_WO.x(), viy = P.v_WO.y(), viz = P.v_WO.z();
+      const double wix = P.w_WB.x(), wiy = P.w_WB.y(), wiz = P.w_WB.z();
+      const double ox = o.x(), oy = o.y(), oz = o.z();
+      const Vec6& bj = b[0];
       const double qd = vj[0];
-      const Vec3 w_rel = b[0].tail<3>() * qd;
-      const Vec3 v_rel = b[0].head<3>() * qd;
-      const Vec3 odot = v_i + w_i.cross(o);
-      const Vec3 bias_w = w_i.cross(w_rel);
-      const Vec3 bias_s = odot.cross(w_rel) + o.cross(bias_w);
-      const Vec6 D_i = ws.D[J.parent];
+      const double rx = bj(3) * qd, ry = bj(4) * qd, rz = bj(5) * qd;  // w_rel
+      const double odx = vix + wiy * oz - wiz * oy, ody = viy + wiz * ox - wix * oz, odz = viz + wix * oy - wiy * ox;
+      const double bwx = wiy * rz - wiz * ry, bwy = wiz * rx - wix * rz, bwz = wix * ry - wiy * rx;
+      const double bsx = ody * rz - odz * ry + (oy * bwz - oz * bwy);
+      const double bsy = odz * rx - odx * rz + (oz * bwx - ox * bwz);
+      const double bsz = odx * ry - ody * rx + (ox * bwy - oy * bwx);
+      const Vec6& Di = ws.D[J.parent];
+      const double d0 = Di(0) + bsx, d1 = Di(1) + bsy, d2 = Di(2) + bsz, d3 = Di(3) + bwx, d4 = Di(4) + bwy,
+                   d5 = Di(5) + bwz;
+      const double cvx = vix + bj(0) * qd, cvy = viy + bj(1) * qd, cvz = viz + bj(2) * qd;
+      const double cwx = wix + rx, cwy = wiy + ry, cwz = wiz + rz;
       BodyKinematics& C = ws.body[J.child];
-      C.v_WO = v_i + v_rel;
-      C.w_WB = w_i + w_rel;
+      C.v_WO = Vec3(cvx, cvy, cvz);
+      C.w_WB = Vec3(cwx, cwy, cwz);
       Vec6& Zc = ws.Z[J.child];
-      Zc.head<3>() = C.v_WO;
-      Zc.tail<3>() = C.w_WB;
+      Zc(0) = cvx, Zc(1) = cvy, Zc(2) = cvz, Zc(3) = cwx, Zc(4) = cwy, Zc(5) = cwz;
       Vec6& Dc = ws.D[J.child];
-      Dc.head<3>() = D_i.head<3>() + bias_s;
-      Dc.tail<3>() = D_i.tail<3>() + bias_w;
+      Dc(0) = d0, Dc(1) = d1, Dc(2) = d2, Dc(3) = d3, Dc(4) = d4, Dc(5) = d5;
       continue;
     }
     const Vec6& Zi = ws.Z[J.parent];

@@ -29,8 +29,7 @@ Workspace make_workspace(const Model& m) {
   ws.b.assign(nv, Vec6::Zero());
   ws.Z.assign(nb, Vec6::Zero());
   ws.D.assign(nb, Vec6::Zero());
-  ws.MA.assign(nb, Workspace::Composite{0.0, Vec3::Zero(), Mat3::Zero()});
-  ws.QA.assign(nb, Vec6::Zero());
+  ws.MA.assign(nb, Workspace::Composite{});
   ws.Mz.assign(nv * nv, 0.0);
   ws.Qz.assign(nv, 0.0);
   ws.Qjoint.assign(nv, 0.0);

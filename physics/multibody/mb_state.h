@@ -46,13 +46,14 @@ struct Workspace {
   std::vector<Vec6> Z;               // (nbody) [v_WO; w_WB]
   std::vector<Vec6> D;               // (nbody) body accelerations with zddot = 0
   // ---- composite inertias and forces (mass_matrix_tip_to_base)
+  // Composite (accumulated) inertia and residual wrench of a subtree, about the world origin:
+  // mass, first moment h = sum m p_WBcm, inertia J_O (symmetric: xx yy zz xy xz yz) and the
+  // residual wrench (force, moment). One flat block of 16 so that adding a child is 8 vector adds.
   struct Composite {
-    double m;
-    Vec3 h;     // first moment about the world origin (sum m p_WBcm)
-    Mat3 J_O;   // inertia about the world origin
+    enum { kM = 0, kH = 1, kJ = 4, kF = 10, kN = 13, kSize = 16 };
+    alignas(16) double a[kSize];
   };
   std::vector<Composite> MA;  // (nbody)
-  std::vector<Vec6> QA;       // (nbody) accumulated residual wrenches about the world origin
   std::vector<double> Mz;     // (nv*nv) row-major reduced mass matrix
   std::vector<double> Qz;     // (nv)
   std::vector<double> Qjoint; // (nv) joint forces
