@@ -6,6 +6,15 @@
 // lambda <- lambda + alpha Phi per iteration; then mass-orthogonal projections
 //   T zdot* = Mz zdot,   T zddot* = Mz zddot - h^2/4 alpha Phi_z^T (Phidot_z zdot*)
 // (T = Mz + h^2/4 alpha Phi_z^T Phi_z is positive definite even for redundant constraints).
+// The multiplier update contracts the error of lambda along each constraint direction by
+// 1 / (1 + h^2/4 alpha mu), mu a generalised eigenvalue of (Phi_z^T Phi_z, Mz). Near a singular
+// position mu -> 0 for the directions that degenerate (N-four-bar: mu ~ 3e-6, rate 0.97), and the
+// iteration stalls (the missing geometric stiffness h^2/4 d(Phi_z^T lambda)/dz ~ 1e-4 Mz is not
+// the cause). The converged solution (Phi = 0) does not depend on alpha, so when an increment
+// is not below a quarter of the previous one the step raises alpha tenfold (method of multipliers
+// with an increasing penalty; at most 1e4 alpha). It costs nothing per iteration (T is refactored
+// anyway); away from singular positions it acts only in the first step, where lambda starts at 0.
+// The projections keep the model's alpha.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -61,6 +70,9 @@ bool integrate_trapezoidal(const Model& m, State& s, Workspace& ws, double h) {
   const double h2_4 = 0.25 * h * h;
   const bool ali3p = m.loop.method == LoopMethod::kAli3p && nc > 0;
   const double alpha = m.loop.alpha;
+  double alpha_it = alpha;      // penalty of this iteration (raised when the iteration stalls)
+  double alpha_solved = alpha;  // penalty of the previous iteration's solve (its lambda update)
+  double prev_step = 0.0;
   const double tol = m.newton_tolerance;
   bool converged = false;
   int it = 0;
@@ -76,7 +88,8 @@ bool integrate_trapezoidal(const Model& m, State& s, Workspace& ws, double h) {
     } else {
       // lambda_{i+1} = lambda_i + alpha Phi_{i+1} (Phi after the previous Newton correction)
       if (it > 0)
-        for (int c = 0; c < nc; ++c) s.lambda[c] += alpha * ws.phi[c];
+        for (int c = 0; c < nc; ++c) s.lambda[c] += alpha_solved * ws.phi[c];
+      alpha_solved = alpha_it;
       // residual r = Mz a - Qz + Phi_z^T (alpha Phi + lambda);  T da = -r
       for (int i = 0; i < nv; ++i) {
         double r = -ws.Qz[i];
@@ -84,10 +97,10 @@ bool integrate_trapezoidal(const Model& m, State& s, Workspace& ws, double h) {
         for (int k = 0; k < nv; ++k) r += Mi[k] * a[k];
         ws.rhs[i] = -r;
       }
-      for (int c = 0; c < nc; ++c) ws.tmp_c[c] = alpha * ws.phi[c] + s.lambda[c];
+      for (int c = 0; c < nc; ++c) ws.tmp_c[c] = alpha_it * ws.phi[c] + s.lambda[c];
       add_constraint_force(m, -1.0, ws.Phi_z.data(), ws.tmp_c.data(), ws.rhs.data());
       std::copy(ws.Mz.begin(), ws.Mz.end(), ws.A.begin());
-      add_constraint_stiffness(m, h2_4 * alpha, ws.Phi_z.data(), ws.A.data());
+      add_constraint_stiffness(m, h2_4 * alpha_it, ws.Phi_z.data(), ws.A.data());
       const int bad = ldlt_factor(ws.A.data(), nv, ws.tmp.data());
       if (bad >= 0) {
         ws.status = Status{Status::kSingular, m.v_body[bad], m.v_body[bad] - 1, -1, t1};
@@ -100,6 +113,9 @@ bool integrate_trapezoidal(const Model& m, State& s, Workspace& ws, double h) {
         dmax = std::max(dmax, std::abs(ws.rhs[i]));
       }
       step_size = h2_4 * dmax;
+      // linear convergence slower than 1/4: the multiplier update stalls (see the header)
+      if (it > 0 && step_size > 0.25 * prev_step) alpha_it = std::min(10.0 * alpha_it, 1e4 * alpha);
+      prev_step = step_size;
     }
     if (!std::isfinite(step_size)) break;
     if (step_size <= tol) {

@@ -218,10 +218,12 @@ TEST(Validation, SpatialFourBarHasTwoDofAndConservesEnergy) {
 // motion is the 1-DOF  (11/3 + 10) thetaddot = -15.5 g cos(theta)  (theta of every rocker from x).
 // It passes the singular positions (all links on the ground line) twice per turn.
 TEST(Validation, NFourBarPassesSingularPositionsLikeItsOneDofReference) {
-  // Penalty only: ALI3-P's Newton iteration (tangent without the geometric stiffness of the
-  // constraint forces) does not converge at the first singular crossing and stops the run cleanly.
+  // Near the singular positions 10 singular values of Phi_z drop to ~1e-3: ALI3-P's multiplier
+  // iteration then stalls unless its penalty is raised within the step (see the trapezoidal
+  // integrator); the penalty method loses closure along those directions and must restore it
+  // within the few ms the crossing lasts.
   const int N = 10;
-  for (LoopMethod loop : {LoopMethod::kPenalty}) {
+  for (LoopMethod loop : {LoopMethod::kPenalty, LoopMethod::kAli3p}) {
     ModelBuilder b("n_four_bar");
     std::vector<int> rockers;
     for (int i = 0; i <= N; ++i) rockers.push_back(rod(b, "rocker" + std::to_string(i), Vec3(i, 0, 0), Vec3(i, 1, 0), 1.0));
@@ -236,9 +238,10 @@ TEST(Validation, NFourBarPassesSingularPositionsLikeItsOneDofReference) {
     }
     b.set_gravity(Vec3(0, -9.81, 0));
     b.set_integrator(loop == LoopMethod::kAli3p ? Integrator::kTrapezoidal : Integrator::kRk4);
-    // Crossing the singular positions needs a stiffer penalty than the default (1e7, 10 rad/s):
-    // with it the crank tip passing the other ground pivot lets the loops switch branch.
-    if (loop == LoopMethod::kPenalty) b.set_loop(loop, 1e9, 1.0, 100.0);
+    // Penalty: the default alpha (1e7 mmax) with omega = 500 rad/s (omega h = 0.65). With the
+    // default 10 rad/s (time constant 0.1 s) the closure error of the first crossing (1e-5) is
+    // still there at the next one, where the run diverges.
+    if (loop == LoopMethod::kPenalty) b.set_loop(loop, 0.0, 1.0, 500.0);
     else b.set_loop(loop);
     examples::Simulation sim(b.build());
     // reference: 1-DOF RK4 at h/20
