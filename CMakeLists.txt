@@ -14,6 +14,7 @@ option(HUDSIM_PEERS "Build the side-by-side peer benchmark (MuJoCo, ODE dynamics
 option(HUDSIM_FUZZ "Build the libFuzzer targets (needs clang-14 and libclang-rt-14-dev)" OFF)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+include(cmake/arch.cmake)
 
 # Every dependency is a Debian package found by CMake; nothing is downloaded.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

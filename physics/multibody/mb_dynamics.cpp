@@ -52,8 +52,43 @@ static bool factor_and_solve(const Model& m, Workspace& ws, double* a) {
   return true;
 }
 
+namespace {
+// Penalty solve with the size known at compile time (mechanisms of up to 8 coordinates): the
+// matrix assembly, factorisation and solve unroll completely; same arithmetic, same order.
+template <int N>
+bool penalty_fixed(const Model& m, double* a, Workspace& ws) {
+  double* A = ws.A.data();
+  const double* Mz = ws.Mz.data();
+  for (int i = 0; i < N; ++i)
+    for (int k = i; k < N; ++k) A[i * N + k] = Mz[i * N + k];
+  double y[N];
+  for (int i = 0; i < N; ++i) y[i] = ws.Qz[i];
+  const int nc = m.dynamic_row_count();
+  const double alpha = m.loop.alpha, c1 = 2.0 * m.loop.xi * m.loop.omega, c0 = m.loop.omega * m.loop.omega;
+  for (int r = 0; r < nc; ++r) {
+    const double* row = ws.Phi_z.data() + r * N;
+    const double tr = alpha * (ws.bias[r] + c1 * ws.phidot[r] + c0 * ws.phi[r]);
+    for (int i = 0; i < N; ++i) {
+      const double ri = alpha * row[i];
+      y[i] -= tr * row[i];
+      for (int k = i; k < N; ++k) A[i * N + k] += ri * row[k];
+    }
+  }
+  const int bad = detail::ldlt_factor_fixed<N>(A);
+  if (bad >= 0) {
+    ws.status = Status{Status::kSingular, m.v_body[bad], m.v_body[bad] - 1, -1, 0.0};
+    return false;
+  }
+  detail::ldlt_solve_fixed<N>(A, y);
+  for (int i = 0; i < N; ++i) a[i] = y[i];
+  return true;
+}
+}  // namespace
+
 bool penalty_dynamics(const Model& m, double* a, Workspace& ws) {
   const int nv = m.nv;
+  if (nv >= 1 && nv <= detail::kFixedMax)
+    return detail::with_fixed_size(nv, [&](auto N) { return penalty_fixed<decltype(N)::value>(m, a, ws); });
   std::copy(ws.Mz.begin(), ws.Mz.end(), ws.A.begin());
   for (int i = 0; i < nv; ++i) a[i] = ws.Qz[i];
   const int nc = m.dynamic_row_count();

@@ -62,6 +62,7 @@ Workspace make_workspace(const Model& m) {
   ws.v_save.assign(nv, 0.0);
   ws.a_save.assign(nv, 0.0);
   ws.x_save.assign(nx, 0.0);
+  ws.lambda_save.assign(nc, 0.0);
   ws.xd_prev.assign(nx, 0.0);
   return ws;
 }

@@ -77,7 +77,7 @@ struct Workspace {
   std::vector<double> q_stage, v_stage, x_stage;  // (nq), (nv), (nx)
   std::array<std::vector<double>, 4> kq, kv, kx;  // stage derivatives
   std::vector<double> q_prev, v_prev, a_prev, x_prev, a_iter, xd_prev;
-  std::vector<double> q_save, v_save, a_save, x_save;  // last good state (step())
+  std::vector<double> q_save, v_save, a_save, x_save, lambda_save;  // last good state (step())
   // Last evaluation's failure (inside dynamics).
   Status status;
   int newton_iterations = 0;   // of the last implicit step

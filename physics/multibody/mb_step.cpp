@@ -55,6 +55,7 @@ Status step(const Model& m, State& s, Workspace& ws) {
   std::copy(s.v.begin(), s.v.end(), ws.v_save.begin());
   std::copy(s.x.begin(), s.x.end(), ws.x_save.begin());
   std::copy(s.a.begin(), s.a.end(), ws.a_save.begin());
+  std::copy(s.lambda.begin(), s.lambda.end(), ws.lambda_save.begin());
   if (!m.elements.empty()) {
     element_hooks(m, s, ws, true);
     s.derivatives_valid = false;
@@ -71,6 +72,7 @@ Status step(const Model& m, State& s, Workspace& ws) {
       std::copy(ws.v_save.begin(), ws.v_save.end(), s.v.begin());
       std::copy(ws.x_save.begin(), ws.x_save.end(), s.x.begin());
       std::copy(ws.a_save.begin(), ws.a_save.end(), s.a.begin());
+      std::copy(ws.lambda_save.begin(), ws.lambda_save.end(), s.lambda.begin());
       s.derivatives_valid = false;
       ws.status = Status{};
       ok = true;
@@ -101,6 +103,7 @@ Status step(const Model& m, State& s, Workspace& ws) {
   std::copy(ws.v_save.begin(), ws.v_save.end(), s.v.begin());
   std::copy(ws.x_save.begin(), ws.x_save.end(), s.x.begin());
   std::copy(ws.a_save.begin(), ws.a_save.end(), s.a.begin());
+  std::copy(ws.lambda_save.begin(), ws.lambda_save.end(), s.lambda.begin());
   s.derivatives_valid = false;
   return st;
 }

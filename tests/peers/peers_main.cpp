@@ -1,12 +1,15 @@
 // hudsim_peers: the side-by-side benchmark of issue 3, item 9. One run builds the four-bar and the
 // 13-body chain in every engine column (hudsim, MuJoCo, ODE, Simbody), measures us/step, energy drift and
-// closure error at h = 1.3 ms over 10 s, sweeps each column's step (h, h/2, h/4, h/10) and states the
-// Pareto comparison of the issue's Targets.
+// closure error at h = 1.3 ms over 10 s, sweeps each column's step (h, h/2, h/4, h/10; our columns
+// also 2h, 4h, 8h) and states the Pareto comparison of the issue's Targets.
 //
 //   build/bin/hudsim_peers [--quick] [--repeats N]
 //     --quick      only h = 1.3 ms, 3 timing repeats (a smoke run)
 //     --repeats N  timing repeats per point (default 5)
 //     --divisors L the step sweep h/k for k in L (default 1,2,4,10; 1 is always included)
+//     --coarse L   our columns also run at h*k for k in L (default 2,4,8; 'none' for none): a peer
+//                  that is less accurate than we are at h is compared with our cost at its error,
+//                  which needs our larger steps (otherwise only a bound '<=' can be stated)
 // Exit 0 when every model validates: every column's energy at t = 0 equals the model data's to 1e-9 J,
 // closure at t = 0 <= 1e-12 m, the two tight four-bar references agree to 1e-3 deg, and our RK4 column's
 // probe at t = 1 s is within 0.01 deg (four-bar) / 1e-4 m (chain) of the tight reference; 1 when a
@@ -351,6 +354,7 @@ int main(int argc, char** argv) {
   bool quick = false;
   int repeats = 5;
   std::vector<double> divisors{1, 2, 4, 10};
+  std::vector<double> coarse{2, 4, 8};
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) {
       quick = true;
@@ -379,8 +383,24 @@ int main(int argc, char** argv) {
         at = end + 1;
       }
       if (divisors.front() != 1.0) divisors.insert(divisors.begin(), 1.0);
+    } else if (std::strcmp(argv[i], "--coarse") == 0 && i + 1 < argc) {
+      coarse.clear();
+      const std::string list = argv[++i];
+      for (size_t at = 0; list != "none" && at <= list.size();) {
+        const size_t end = std::min(list.find(',', at), list.size());
+        char* stop = nullptr;
+        const std::string item = list.substr(at, end - at);
+        const double k = std::strtod(item.c_str(), &stop);
+        if (item.empty() || *stop != '\0' || !(k > 1.0 && k <= 20.0)) {
+          std::fprintf(stderr, "hudsim_peers: --coarse wants numbers in (1, 20] separated by commas, or none; got '%s'\n",
+                       list.c_str());
+          return 2;
+        }
+        coarse.push_back(k);
+        at = end + 1;
+      }
     } else {
-      std::fprintf(stderr, "usage: hudsim_peers [--quick] [--repeats N] [--divisors 1,2,4,10]\n");
+      std::fprintf(stderr, "usage: hudsim_peers [--quick] [--repeats N] [--divisors 1,2,4,10] [--coarse 2,4,8|none]\n");
       return 2;
     }
   }
@@ -390,7 +410,10 @@ int main(int argc, char** argv) {
   for (PeerList more : {make_mujoco_peers(), make_ode_peers(), make_simbody_peers()}) {
     peers.insert(peers.end(), more.begin(), more.end());
   }
-  if (quick) divisors = {1};
+  if (quick) {
+    divisors = {1};
+    coarse.clear();
+  }
 
   std::printf("hudsim_peers: us/step = median of %d timed repeats (thread CPU time) of the first min(N, %ld)\n"
               "steps from the initial state (fewer for slow columns: ~%.2f s of CPU, >= 1000 steps), after one\n"
@@ -406,8 +429,12 @@ int main(int argc, char** argv) {
     for (const Peer& peer : peers) {
       if (!peer.supports(kind)) continue;
       Series s{&peer, kind, {}};
-      for (double k : divisors) {
-        Point p = accuracy_run(peer, kind, kStep / k);
+      std::vector<double> steps;
+      for (double k : divisors) steps.push_back(kStep / k);  // h = 1.3 ms first: the compared point
+      if (peer.engine == "hudsim")
+        for (double k : coarse) steps.push_back(kStep * k);
+      for (double h : steps) {
+        Point p = accuracy_run(peer, kind, h);
         if (p.ok()) timing_run(peer, kind, p, repeats);
         s.points.push_back(p);
       }
