@@ -13,14 +13,19 @@
 
 namespace hudsim::physics::joint {
 
+// (Element-wise: Eigen's comma initializer of 3-vectors into a 6-vector trips a false
+// -Warray-bounds of GCC 12 under AVX.)
 inline Vec6 translation_column(const Vec3& u_W) {
   Vec6 b;
-  b << u_W, Vec3::Zero();
+  b(0) = u_W.x(), b(1) = u_W.y(), b(2) = u_W.z(), b(3) = 0.0, b(4) = 0.0, b(5) = 0.0;
   return b;
 }
 inline Vec6 rotation_column(const Vec3& u_W, const Vec3& p_WO) {
   Vec6 b;
-  b << p_WO.cross(u_W), u_W;
+  b(0) = p_WO.y() * u_W.z() - p_WO.z() * u_W.y();
+  b(1) = p_WO.z() * u_W.x() - p_WO.x() * u_W.z();
+  b(2) = p_WO.x() * u_W.y() - p_WO.y() * u_W.x();
+  b(3) = u_W.x(), b(4) = u_W.y(), b(5) = u_W.z();
   return b;
 }
 // R_WM = R_WF Rz(theta), by combining F's first two columns (12 multiplications instead of 27).

@@ -15,7 +15,7 @@ inline Vec3 accel_bias(const Workspace& ws, int b, const Vec3& p_WP) {
 }
 inline Vec6 wrench_dir(const Vec3& s, const Vec3& w) {
   Vec6 g;
-  g << s, w;
+  g(0) = s.x(), g(1) = s.y(), g(2) = s.z(), g(3) = w.x(), g(4) = w.y(), g(5) = w.z();
   return g;
 }
 }  // namespace
