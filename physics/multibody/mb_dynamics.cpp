@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "physics/multibody/mb_articulated.h"
 #include "physics/multibody/mb_forces.h"
 #include "physics/multibody/mb_kinematics.h"
 #include "physics/multibody/mb_ldlt.h"
@@ -68,6 +69,12 @@ bool penalty_dynamics(const Model& m, double* a, Workspace& ws) {
 
 bool forward_dynamics(const Model& m, double t, const double* q, const double* v, const double* x, double* a,
                       Workspace& ws) {
+  if (m.rows.empty()) {  // open tree: O(n) articulated-body recursion, no Mz
+    fwd_position_base_to_tip(m, q, ws);
+    fwd_velocity_base_to_tip(m, v, ws);
+    if (!applied_loads(m, t, q, v, x, ws)) return false;
+    return articulated_dynamics(m, a, ws);
+  }
   if (!evaluate_terms(m, t, q, v, x, ws)) return false;
   return penalty_dynamics(m, a, ws);
 }

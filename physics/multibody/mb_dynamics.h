@@ -1,7 +1,8 @@
 // One evaluation of the equations of motion at (t, q, v, x):
 //   evaluate_terms:      kinematics, applied loads, Mz and Qz (Eq 9), loop-closure terms
 //   penalty_dynamics:    (Mz + Phi_z^T a Phi_z) zddot = Qz - Phi_z^T a (Phidot_z zdot + 2 xi om Phidot + om^2 Phi)
-//   forward_dynamics:    the two above (open trees: Mz zddot = Qz)
+//   forward_dynamics:    the two above; open trees (no closure rows) take the O(n) articulated-body
+//                        recursion instead (mb_articulated.h), which gives the zddot of Mz zddot = Qz
 // and the mechanical energy.
 #pragma once
 

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "physics/multibody/mb_articulated.h"
+
 namespace hudsim::physics {
 
 State make_state(const Model& m) {
@@ -64,6 +66,7 @@ Workspace make_workspace(const Model& m) {
   ws.a_save.assign(nv, 0.0);
   ws.x_save.assign(nx, 0.0);
   ws.xd_prev.assign(nx, 0.0);
+  articulated_workspace(m, ws);
   return ws;
 }
 

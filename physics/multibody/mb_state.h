@@ -9,6 +9,8 @@
 
 namespace hudsim::physics {
 
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+
 // Outcome of a step. On failure the state is left at the last good step.
 struct Status {
   enum Code { kOk = 0, kNonFinite, kDiverged, kNewtonFailed, kSingular } code = kOk;
@@ -56,6 +58,13 @@ struct Workspace {
   std::vector<double> Mz;     // (nv*nv) row-major reduced mass matrix
   std::vector<double> Qz;     // (nv)
   std::vector<double> Qjoint; // (nv) joint forces
+  // ---- articulated-body dynamics (mb_articulated.cpp; trees without loop closure)
+  std::vector<Mat6> IA;        // (nbody) articulated inertia about O; after its joint, the part passed on
+  std::vector<Vec6> PA;        // (nbody) articulated residual wrench about O; likewise
+  std::vector<Vec6> Y;         // (nbody) Zdot - D (Y[0] = 0)
+  std::vector<Vec6> Ut;        // (nv) columns of U D^-1, U = IA B
+  std::vector<double> aw;      // (nv) D^-1 (tau + B^T PA)
+  std::vector<int> child_start, children;  // (nbody + 1), (njoint) children of each body
   // ---- loop closure
   std::vector<double> phi;     // (nc)
   std::vector<double> phidot;  // (nc)
