@@ -22,108 +22,153 @@ void articulated_workspace(const Model& m, Workspace& ws) {
 
 namespace {
 
+// Two doubles in one SSE register (GCC/Clang vector extension; any target). The 6 x 6 inertias
+// are column-major, so a column is three pairs and U = IA b, IA - U Ut^T are pair operations.
+typedef double Pair __attribute__((vector_size(16), __may_alias__));
+inline Pair splat(double x) { return Pair{x, x}; }
+inline Pair* pairs(Mat6& M) { return reinterpret_cast<Pair*>(M.data()); }
+inline const Pair* pairs(const Mat6& M) { return reinterpret_cast<const Pair*>(M.data()); }
+inline Pair* pairs(Vec6& v) { return reinterpret_cast<Pair*>(v.data()); }
+inline const Pair* pairs(const Vec6& v) { return reinterpret_cast<const Pair*>(v.data()); }
+inline double hsum(Pair a) { return a[0] + a[1]; }
+
+// Plain 3-vectors for the per-body terms: kept in registers (Eigen's Vec3 temporaries went through
+// the stack with mixed scalar and packet accesses, which stall store-to-load forwarding).
+struct V3 {
+  double x, y, z;
+};
+inline V3 v3(const double* a) { return V3{a[0], a[1], a[2]}; }
+inline V3 operator+(V3 a, V3 b) { return V3{a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline V3 operator-(V3 a, V3 b) { return V3{a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline V3 operator*(double s, V3 a) { return V3{s * a.x, s * a.y, s * a.z}; }
+inline V3 cross(V3 a, V3 b) { return V3{a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+// symmetric 3 x 3 (j00 j01 j02 j11 j12 j22) times a vector
+inline V3 sym3(const double* J, V3 a) {
+  return V3{J[0] * a.x + J[1] * a.y + J[2] * a.z, J[1] * a.x + J[3] * a.y + J[4] * a.z,
+            J[2] * a.x + J[4] * a.y + J[5] * a.z};
+}
+
+// The workspace arrays as raw pointers, read once: stores through Pair (which may alias
+// anything) would otherwise make the compiler reload every std::vector's data pointer.
+struct Arrays {
+  const Body* bodies;
+  const BodyKinematics* body;
+  const Vec6* D;
+  const Vec6* b;
+  const double* Qjoint;
+  const int* child_start;
+  const int* children;
+  Mat6* IA;
+  Vec6* PA;
+  Vec6* Ut;
+  double* aw;
+  V3 g;
+};
+
 Status singular(const Model& m, int k) { return Status{Status::kSingular, m.v_body[k], m.v_body[k] - 1, -1, 0.0}; }
 
-// IA_j = Mbar_j + sum_c Ia_c and P_j = Q~_j + sum_c Pa_c (the children's slots hold what they pass on).
-inline void body_terms(const Model& m, Workspace& ws, int j, const Vec6& W) {
-  const Body& B = m.bodies[j];
+// I = IA_j = Mbar_j + sum_c Ia_c and PA_j = Q~_j + sum_c Pa_c (the children's slots hold what
+// they pass on).
+inline void body_terms(const Arrays ws, int j, const Vec6& W, Mat6& I) {
+  const Body& B = ws.bodies[j];
   const BodyKinematics& K = ws.body[j];
   const double mass = B.mass;
-  const Vec3& p = K.p_WBcm;
-  // inertia about the centre of mass in world axes, J_W = R I R^T
-  Mat3 J_W;
+  const V3 p = v3(K.p_WBcm.data());
+  // inertia about the centre of mass in world axes, J_W = R I R^T (upper triangle)
+  double J[6];
   if (B.inertia_diagonal) {
-    const Mat3& R = K.R_WB;
+    const double* R = K.R_WB.data();  // column-major: R(r, k) = R[3 k + r]
     const double I0 = B.I_Bcm_B(0, 0), I1 = B.I_Bcm_B(1, 1), I2 = B.I_Bcm_B(2, 2);
+    int n = 0;
+#pragma GCC unroll 3
     for (int r = 0; r < 3; ++r) {
-      const double a = I0 * R(r, 0), b = I1 * R(r, 1), c = I2 * R(r, 2);
-      for (int k = r; k < 3; ++k) {
-        const double v = a * R(k, 0) + b * R(k, 1) + c * R(k, 2);
-        J_W(r, k) = v;
-        J_W(k, r) = v;
-      }
+      const double a = I0 * R[r], b = I1 * R[3 + r], c = I2 * R[6 + r];
+#pragma GCC unroll 3
+      for (int k = r; k < 3; ++k) J[n++] = a * R[k] + b * R[3 + k] + c * R[6 + k];
     }
   } else {
     const Mat3 RI = K.R_WB * B.I_Bcm_B;
-    J_W.noalias() = RI * K.R_WB.transpose();
+    const Mat3 JW = RI * K.R_WB.transpose();
+    J[0] = JW(0, 0), J[1] = JW(0, 1), J[2] = JW(0, 2), J[3] = JW(1, 1), J[4] = JW(1, 2), J[5] = JW(2, 2);
   }
   // residual wrench about O with Zdot = D (as mass_matrix_tip_to_base's QA terms)
-  const Vec6& D = ws.D[j];
-  const Vec3 w = K.w_WB;
-  const Vec3 v_G = K.v_WO + w.cross(p);
-  const Vec3 ma_G = mass * (D.head<3>() + D.tail<3>().cross(p) + w.cross(v_G));
-  const Vec3 f_G = mass * m.gravity_W - ma_G;
-  Vec6& P = ws.PA[j];
-  P.head<3>() = W.head<3>() + f_G;
-  P.tail<3>() = W.tail<3>() + p.cross(f_G) - J_W * D.tail<3>() - w.cross(J_W * w);
+  const double* D = ws.D[j].data();
+  const V3 Dl = v3(D), Da = v3(D + 3);
+  const V3 w = v3(K.w_WB.data());
+  const V3 v_G = v3(K.v_WO.data()) + cross(w, p);
+  const V3 a_G = Dl + cross(Da, p) + cross(w, v_G);
+  const V3 f_G = mass * (ws.g - a_G);
+  const V3 n = cross(p, f_G) - sym3(J, Da) - cross(w, sym3(J, w));
+  const Pair* Wp = pairs(W);
+  Pair P[3] = {Wp[0] + Pair{f_G.x, f_G.y}, Wp[1] + Pair{f_G.z, n.x}, Wp[2] + Pair{n.y, n.z}};
 
-  Mat6& I = ws.IA[j];
+  // Mbar_j = [m 1, -[h]x; [h]x, J_O], h = m p, J_O = J_W + m (|p|^2 1 - p p^T), as column pairs
+  const double hx = mass * p.x, hy = mass * p.y, hz = mass * p.z;
+  const double J00 = J[0] + hy * p.y + hz * p.z, J01 = J[1] - hx * p.y, J02 = J[2] - hx * p.z;
+  const double J11 = J[3] + hx * p.x + hz * p.z, J12 = J[4] - hy * p.z, J22 = J[5] + hx * p.x + hy * p.y;
+  Pair M[18] = {{mass, 0.0}, {0.0, 0.0}, {hz, -hy},  {0.0, mass}, {0.0, -hz}, {0.0, hx},
+                {0.0, 0.0},  {mass, hy}, {-hx, 0.0}, {0.0, -hz},  {hy, J00},  {J01, J02},
+                {hz, 0.0},   {-hx, J01}, {J11, J12}, {-hy, hx},   {0.0, J02}, {J12, J22}};
   const int c0 = ws.child_start[j], c1 = ws.child_start[j + 1];
-  if (c0 == c1) {
-    I.setZero();
-  } else {
-    I = ws.IA[ws.children[c0]];
-    P += ws.PA[ws.children[c0]];
-    for (int c = c0 + 1; c < c1; ++c) {
-      I += ws.IA[ws.children[c]];
-      P += ws.PA[ws.children[c]];
-    }
+  for (int c = c0; c < c1; ++c) {
+    const int ch = ws.children[c];
+    const Pair* C = pairs(ws.IA[ch]);
+#pragma GCC unroll 18
+    for (int k = 0; k < 18; ++k) M[k] += C[k];
+    const Pair* Pc = pairs(ws.PA[ch]);
+#pragma GCC unroll 3
+    for (int i = 0; i < 3; ++i) P[i] += Pc[i];
   }
-  // + Mbar_j = [m 1, -[h]x; [h]x, J_O], h = m p, J_O = J_W + m (|p|^2 1 - p p^T)
-  const double hx = mass * p.x(), hy = mass * p.y(), hz = mass * p.z();
-  I(0, 0) += mass;
-  I(1, 1) += mass;
-  I(2, 2) += mass;
-  I(0, 4) += hz;
-  I(0, 5) -= hy;
-  I(1, 3) -= hz;
-  I(1, 5) += hx;
-  I(2, 3) += hy;
-  I(2, 4) -= hx;
-  I(4, 0) += hz;
-  I(5, 0) -= hy;
-  I(3, 1) -= hz;
-  I(5, 1) += hx;
-  I(3, 2) += hy;
-  I(4, 2) -= hx;
-  const double px = p.x(), py = p.y(), pz = p.z();
-  const double J01 = J_W(0, 1) - hx * py, J02 = J_W(0, 2) - hx * pz, J12 = J_W(1, 2) - hy * pz;
-  I(3, 3) += J_W(0, 0) + hy * py + hz * pz;
-  I(4, 4) += J_W(1, 1) + hx * px + hz * pz;
-  I(5, 5) += J_W(2, 2) + hx * px + hy * py;
-  I(3, 4) += J01;
-  I(4, 3) += J01;
-  I(3, 5) += J02;
-  I(5, 3) += J02;
-  I(4, 5) += J12;
-  I(5, 4) += J12;
+  Pair* Ip = pairs(I);
+#pragma GCC unroll 18
+  for (int k = 0; k < 18; ++k) Ip[k] = M[k];
+  Pair* PA = pairs(ws.PA[j]);
+#pragma GCC unroll 3
+  for (int i = 0; i < 3; ++i) PA[i] = P[i];
 }
 
 // One velocity coordinate (revolute, prismatic): U = IA b, d = b.U.
-inline bool one_dof(const Model& m, const Joint& J, Workspace& ws, Mat6& I, Vec6& P) {
+inline bool one_dof(const Model& m, const Joint& J, Workspace& wsp, const Arrays ws, const Mat6& I, Mat6& out) {
   const int k = J.v_start;
-  const Vec6& b = ws.b[k];
-  const Vec6 U = I * b;
-  const double d = b.dot(U);
+  const double* b = ws.b[k].data();
+  const Pair* Ip = pairs(I);
+  const Pair* bp = pairs(ws.b[k]);
+  Pair U[3];
+#pragma GCC unroll 3
+  for (int i = 0; i < 3; ++i)
+    U[i] = ((Ip[i] * splat(b[0]) + Ip[3 + i] * splat(b[1])) + (Ip[6 + i] * splat(b[2]) + Ip[9 + i] * splat(b[3]))) +
+           (Ip[12 + i] * splat(b[4]) + Ip[15 + i] * splat(b[5]));
+  const double d = hsum((U[0] * bp[0] + U[1] * bp[1]) + U[2] * bp[2]);
   if (!(d > 0.0) || !(d < 1e300)) {
-    ws.status = singular(m, k);
+    wsp.status = singular(m, k);
     return false;
   }
   const double inv = 1.0 / d;
-  const double w = (ws.Qjoint[k] + b.dot(P)) * inv;
+  Pair* P = pairs(ws.PA[J.child]);
+  const double w = (ws.Qjoint[k] + hsum((P[0] * bp[0] + P[1] * bp[1]) + P[2] * bp[2])) * inv;
   ws.aw[k] = w;
   if (J.parent > 0) {
-    const Vec6 Ut = U * inv;
-    ws.Ut[k] = Ut;
-    I.noalias() -= U * Ut.transpose();
-    P.noalias() -= U * w;
+    const Pair vi = splat(inv), vw = splat(w);
+    Pair* Ut = pairs(ws.Ut[k]);
+#pragma GCC unroll 3
+    for (int i = 0; i < 3; ++i) {
+      Ut[i] = U[i] * vi;
+      P[i] -= U[i] * vw;
+    }
+    Pair* O = pairs(out);
+#pragma GCC unroll 6
+    for (int c = 0; c < 6; ++c) {
+      const Pair s = splat(Ut[c / 2][c % 2]);
+#pragma GCC unroll 3
+      for (int i = 0; i < 3; ++i) O[3 * c + i] = Ip[3 * c + i] - U[i] * s;
+    }
   }
   return true;
 }
 
 // Any number of coordinates: D = B^T IA B factorised (LDL^T, N x N).
 template <int N>
-bool multi_dof(const Model& m, const Joint& J, Workspace& ws, Mat6& I, Vec6& P) {
+bool multi_dof(const Model& m, const Joint& J, Workspace& ws, const Mat6& I, Mat6& out) {
   const int k0 = J.v_start;
   const Vec6* b = ws.b.data() + k0;
   Vec6 U[N];
@@ -136,22 +181,22 @@ bool multi_dof(const Model& m, const Joint& J, Workspace& ws, Mat6& I, Vec6& P) 
     ws.status = singular(m, k0 + bad);
     return false;
   }
+  Vec6& P = ws.PA[J.child];
   double w[N];
   for (int i = 0; i < N; ++i) w[i] = ws.Qjoint[k0 + i] + b[i].dot(P);
   detail::ldlt_solve_fixed<N>(Dm, w);
   for (int i = 0; i < N; ++i) ws.aw[k0 + i] = w[i];
   if (J.parent > 0) {
     // Ut = U D^-1: row r of Ut solves D x = (row r of U)
-    Vec6 Ut[N];
     for (int r = 0; r < 6; ++r) {
       double x[N];
       for (int i = 0; i < N; ++i) x[i] = U[i](r);
       detail::ldlt_solve_fixed<N>(Dm, x);
-      for (int i = 0; i < N; ++i) Ut[i](r) = x[i];
+      for (int i = 0; i < N; ++i) ws.Ut[k0 + i](r) = x[i];
     }
+    out = I;
     for (int i = 0; i < N; ++i) {
-      ws.Ut[k0 + i] = Ut[i];
-      I.noalias() -= U[i] * Ut[i].transpose();
+      out.noalias() -= U[i] * ws.Ut[k0 + i].transpose();
       P.noalias() -= U[i] * w[i];
     }
   }
@@ -161,7 +206,7 @@ bool multi_dof(const Model& m, const Joint& J, Workspace& ws, Mat6& I, Vec6& P) 
 // Floating joint, B = [R, [o]x R; 0, R] square and invertible: Ia = 0 exactly, the child's Y
 // solves IA Y = P + f with f = B^-T tau, and the parent receives Pa = -f. Factorises the 6 x 6
 // IA instead of B^T IA B.
-inline bool floating(const Model& m, int j, Workspace& ws, Mat6& I, Vec6& P) {
+inline bool floating(const Model& m, int j, Workspace& ws, const Mat6& I, Mat6& out) {
   const Joint& J = m.joints[j];
   const int k0 = J.v_start;
   const Mat3& R = ws.R_WF[j];
@@ -171,17 +216,18 @@ inline bool floating(const Model& m, int j, Workspace& ws, Mat6& I, Vec6& P) {
   f.head<3>() = R * Vec3(tau[0], tau[1], tau[2]);
   f.tail<3>() = R * Vec3(tau[3], tau[4], tau[5]) + o.cross(f.head<3>());
   double A[36];
-  for (int i = 0; i < 36; ++i) A[i] = I.data()[i];  // symmetric: column-major = row-major
+  for (int i = 0; i < 36; ++i) A[i] = I.data()[i];  // the upper triangle, read row-major, is the lower one
   const int bad = detail::ldlt_factor_fixed<6>(A);
   if (bad >= 0) {
     ws.status = singular(m, k0 + bad);
     return false;
   }
+  Vec6& P = ws.PA[J.child];
   double y[6];
   for (int i = 0; i < 6; ++i) y[i] = P(i) + f(i);
   detail::ldlt_solve_fixed<6>(A, y);
   ws.Y[J.child] = Eigen::Map<const Vec6>(y);
-  I.setZero();
+  out.setZero();
   P = -f;
   return true;
 }
@@ -190,22 +236,27 @@ inline bool floating(const Model& m, int j, Workspace& ws, Mat6& I, Vec6& P) {
 
 bool articulated_dynamics(const Model& m, double* a, Workspace& ws) {
   const int nb = m.body_count();
-  const auto wrenches = ws.loads.wrenches();
+  const Vec6* wrenches = ws.loads.wrenches().data();
+  const Arrays arr{m.bodies.data(), ws.body.data(), ws.D.data(),  ws.b.data(),  ws.Qjoint.data(),
+                   ws.child_start.data(), ws.children.data(), ws.IA.data(), ws.PA.data(), ws.Ut.data(),
+                   ws.aw.data(), v3(m.gravity_W.data())};
+  Mat6& I = ws.I_local;
   for (int j = nb - 1; j >= 1; --j) {
-    body_terms(m, ws, j, wrenches[static_cast<std::size_t>(j)]);
+    body_terms(arr, j, wrenches[j], I);
     const Joint& J = m.joints[j - 1];
-    Mat6& I = ws.IA[j];
-    Vec6& P = ws.PA[j];
+    Mat6& out = arr.IA[j];  // what body j passes to its parent
     bool ok = true;
     switch (J.type) {
       case JointType::kRevolute:
-      case JointType::kPrismatic: ok = one_dof(m, J, ws, I, P); break;
-      case JointType::kFloating: ok = floating(m, j - 1, ws, I, P); break;
-      case JointType::kFixed: break;
+      case JointType::kPrismatic: ok = one_dof(m, J, ws, arr, I, out); break;
+      case JointType::kFloating: ok = floating(m, j - 1, ws, I, out); break;
+      case JointType::kFixed:
+        out = I;
+        break;
       default:
         ok = joint::dispatch(J.type, [&](auto jt) {
           constexpr int N = decltype(jt)::nv;
-          if constexpr (N >= 1) return multi_dof<N>(m, J, ws, I, P);
+          if constexpr (N >= 1) return multi_dof<N>(m, J, ws, I, out);
           else return true;
         });
     }
