@@ -203,6 +203,41 @@ bool multi_dof(const Model& m, const Joint& J, Workspace& ws, const Mat6& I, Mat
   return true;
 }
 
+// Solves A y = r in place (y holds r) for the symmetric positive definite 6 x 6 A (column-major)
+// by LDL^T, unrolled. Returns -1, or the index of the first non-positive pivot.
+inline int ldlt6_solve(const Mat6& A, double* y) {
+  double L[36];
+#pragma GCC unroll 36
+  for (int i = 0; i < 36; ++i) L[i] = A.data()[i];
+  // right-looking on the lower triangle: L(r, c) at 6 c + r; D^-1 ends on the diagonal
+#pragma GCC unroll 6
+  for (int k = 0; k < 6; ++k) {
+    const double d = L[7 * k];
+    if (!(d > 0.0) || !(d < 1e300)) return k;
+    const double inv = 1.0 / d;
+#pragma GCC unroll 6
+    for (int i = k + 1; i < 6; ++i) {
+      const double f = L[6 * k + i] * inv;
+#pragma GCC unroll 6
+      for (int r = i; r < 6; ++r) L[6 * i + r] -= f * L[6 * k + r];
+    }
+#pragma GCC unroll 6
+    for (int i = k + 1; i < 6; ++i) L[6 * k + i] *= inv;
+    L[7 * k] = inv;
+  }
+#pragma GCC unroll 6
+  for (int k = 0; k < 6; ++k)
+#pragma GCC unroll 6
+    for (int i = k + 1; i < 6; ++i) y[i] -= L[6 * k + i] * y[k];
+#pragma GCC unroll 6
+  for (int k = 0; k < 6; ++k) y[k] *= L[7 * k];
+#pragma GCC unroll 6
+  for (int k = 4; k >= 0; --k)
+#pragma GCC unroll 6
+    for (int i = k + 1; i < 6; ++i) y[k] -= L[6 * k + i] * y[i];
+  return -1;
+}
+
 // Floating joint, B = [R, [o]x R; 0, R] square and invertible: Ia = 0 exactly, the child's Y
 // solves IA Y = P + f with f = B^-T tau, and the parent receives Pa = -f. Factorises the 6 x 6
 // IA instead of B^T IA B.
@@ -215,17 +250,14 @@ inline bool floating(const Model& m, int j, Workspace& ws, const Mat6& I, Mat6& 
   Vec6 f;
   f.head<3>() = R * Vec3(tau[0], tau[1], tau[2]);
   f.tail<3>() = R * Vec3(tau[3], tau[4], tau[5]) + o.cross(f.head<3>());
-  double A[36];
-  for (int i = 0; i < 36; ++i) A[i] = I.data()[i];  // the upper triangle, read row-major, is the lower one
-  const int bad = detail::ldlt_factor_fixed<6>(A);
+  Vec6& P = ws.PA[J.child];
+  double y[6];
+  for (int i = 0; i < 6; ++i) y[i] = P(i) + f(i);
+  const int bad = ldlt6_solve(I, y);
   if (bad >= 0) {
     ws.status = singular(m, k0 + bad);
     return false;
   }
-  Vec6& P = ws.PA[J.child];
-  double y[6];
-  for (int i = 0; i < 6; ++i) y[i] = P(i) + f(i);
-  detail::ldlt_solve_fixed<6>(A, y);
   ws.Y[J.child] = Eigen::Map<const Vec6>(y);
   out.setZero();
   P = -f;
