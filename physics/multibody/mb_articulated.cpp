@@ -2,6 +2,7 @@
 
 #include "physics/multibody/joint_dispatch.h"
 #include "physics/multibody/mb_ldlt.h"
+#include "physics/multibody/mb_v3.h"
 
 namespace hudsim::physics {
 
@@ -32,16 +33,8 @@ inline Pair* pairs(Vec6& v) { return reinterpret_cast<Pair*>(v.data()); }
 inline const Pair* pairs(const Vec6& v) { return reinterpret_cast<const Pair*>(v.data()); }
 inline double hsum(Pair a) { return a[0] + a[1]; }
 
-// Plain 3-vectors for the per-body terms: kept in registers (Eigen's Vec3 temporaries went through
-// the stack with mixed scalar and packet accesses, which stall store-to-load forwarding).
-struct V3 {
-  double x, y, z;
-};
-inline V3 v3(const double* a) { return V3{a[0], a[1], a[2]}; }
-inline V3 operator+(V3 a, V3 b) { return V3{a.x + b.x, a.y + b.y, a.z + b.z}; }
-inline V3 operator-(V3 a, V3 b) { return V3{a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline V3 operator*(double s, V3 a) { return V3{s * a.x, s * a.y, s * a.z}; }
-inline V3 cross(V3 a, V3 b) { return V3{a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+using v3::V3;
+using v3::cross;
 // symmetric 3 x 3 (j00 j01 j02 j11 j12 j22) times a vector
 inline V3 sym3(const double* J, V3 a) {
   return V3{J[0] * a.x + J[1] * a.y + J[2] * a.z, J[1] * a.x + J[3] * a.y + J[4] * a.z,
@@ -73,7 +66,7 @@ inline void body_terms(const Arrays ws, int j, const Vec6& W, Mat6& I) {
   const Body& B = ws.bodies[j];
   const BodyKinematics& K = ws.body[j];
   const double mass = B.mass;
-  const V3 p = v3(K.p_WBcm.data());
+  const V3 p = v3::load(K.p_WBcm.data());
   // inertia about the centre of mass in world axes, J_W = R I R^T (upper triangle)
   double J[6];
   if (B.inertia_diagonal) {
@@ -93,9 +86,9 @@ inline void body_terms(const Arrays ws, int j, const Vec6& W, Mat6& I) {
   }
   // residual wrench about O with Zdot = D (as mass_matrix_tip_to_base's QA terms)
   const double* D = ws.D[j].data();
-  const V3 Dl = v3(D), Da = v3(D + 3);
-  const V3 w = v3(K.w_WB.data());
-  const V3 v_G = v3(K.v_WO.data()) + cross(w, p);
+  const V3 Dl = v3::load(D), Da = v3::load(D + 3);
+  const V3 w = v3::load(K.w_WB.data());
+  const V3 v_G = v3::load(K.v_WO.data()) + cross(w, p);
   const V3 a_G = Dl + cross(Da, p) + cross(w, v_G);
   const V3 f_G = mass * (ws.g - a_G);
   const V3 n = cross(p, f_G) - sym3(J, Da) - cross(w, sym3(J, w));
@@ -271,7 +264,7 @@ bool articulated_dynamics(const Model& m, double* a, Workspace& ws) {
   const Vec6* wrenches = ws.loads.wrenches().data();
   const Arrays arr{m.bodies.data(), ws.body.data(), ws.D.data(),  ws.b.data(),  ws.Qjoint.data(),
                    ws.child_start.data(), ws.children.data(), ws.IA.data(), ws.PA.data(), ws.Ut.data(),
-                   ws.aw.data(), v3(m.gravity_W.data())};
+                   ws.aw.data(), v3::load(m.gravity_W.data())};
   Mat6& I = ws.I_local;
   for (int j = nb - 1; j >= 1; --j) {
     body_terms(arr, j, wrenches[j], I);

@@ -1,6 +1,7 @@
 #include "physics/multibody/mb_kinematics.h"
 
 #include "physics/multibody/joint_dispatch.h"
+#include "physics/multibody/mb_v3.h"
 
 namespace hudsim::physics {
 
@@ -70,24 +71,28 @@ void fwd_velocity_base_to_tip(const Model& m, const double* v, Workspace& ws) {
       // b = [o x u; u]: w_rel = u thetadot, bias = [odot x w_rel + o x (w_i x w_rel); w_i x w_rel].
       // Written on locals: the parent's and child's entries share arrays, so stores through one
       // would force reloads of the other.
+      // Plain scalars (mb_v3.h): Eigen's Vec3 temporaries here stalled store-to-load forwarding.
+      using v3::V3;
       const BodyKinematics& P = ws.body[J.parent];
-      const Vec3 v_i = P.v_WO, w_i = P.w_WB;
+      const V3 v_i = v3::load(P.v_WO.data()), w_i = v3::load(P.w_WB.data()), oo = v3::load(o.data());
       const double qd = vj[0];
-      const Vec3 w_rel = b[0].tail<3>() * qd;
-      const Vec3 v_rel = b[0].head<3>() * qd;
-      const Vec3 odot = v_i + w_i.cross(o);
-      const Vec3 bias_w = w_i.cross(w_rel);
-      const Vec3 bias_s = odot.cross(w_rel) + o.cross(bias_w);
-      const Vec6 D_i = ws.D[J.parent];
+      const V3 w_rel = qd * v3::load(b[0].data() + 3);
+      const V3 v_rel = qd * v3::load(b[0].data());
+      const V3 odot = v_i + v3::cross(w_i, oo);
+      const V3 bias_w = v3::cross(w_i, w_rel);
+      const V3 bias_s = v3::cross(odot, w_rel) + v3::cross(oo, bias_w);
+      const double* D_i = ws.D[J.parent].data();
+      const V3 vc = v_i + v_rel, wc = w_i + w_rel;
+      const V3 Ds = v3::load(D_i) + bias_s, Dw = v3::load(D_i + 3) + bias_w;
       BodyKinematics& C = ws.body[J.child];
-      C.v_WO = v_i + v_rel;
-      C.w_WB = w_i + w_rel;
-      Vec6& Zc = ws.Z[J.child];
-      Zc.head<3>() = C.v_WO;
-      Zc.tail<3>() = C.w_WB;
-      Vec6& Dc = ws.D[J.child];
-      Dc.head<3>() = D_i.head<3>() + bias_s;
-      Dc.tail<3>() = D_i.tail<3>() + bias_w;
+      v3::store(vc, C.v_WO.data());
+      v3::store(wc, C.w_WB.data());
+      double* Zc = ws.Z[J.child].data();
+      v3::store(vc, Zc);
+      v3::store(wc, Zc + 3);
+      double* Dc = ws.D[J.child].data();
+      v3::store(Ds, Dc);
+      v3::store(Dw, Dc + 3);
       continue;
     }
     const Vec6& Zi = ws.Z[J.parent];
