@@ -200,5 +200,16 @@ TEST(Articulated, Chain13Rk4EnergyOverTenSeconds) {
   EXPECT_GT(dE, 1e-4);  // RK4 does not conserve energy exactly: the run did happen
 }
 
+TEST(Articulated, StepIsDeterministic) {
+  auto run = [] {
+    examples::Simulation sim(examples::chain13());
+    for (int i = 0; i < 500; ++i) sim.step();
+    return sim.state().q;
+  };
+  const auto a = run(), b = run();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i], b[i]);  // bit-identical
+}
+
 }  // namespace
 }  // namespace hudsim::physics
