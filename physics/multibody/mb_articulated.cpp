@@ -55,14 +55,14 @@ struct Arrays {
   Vec6* PA;
   Vec6* Ut;
   double* aw;
+  const Vec6* W;  // applied wrenches about O
   V3 g;
 };
 
 Status singular(const Model& m, int k) { return Status{Status::kSingular, m.v_body[k], m.v_body[k] - 1, -1, 0.0}; }
 
-// I = IA_j = Mbar_j + sum_c Ia_c and PA_j = Q~_j + sum_c Pa_c (the children's slots hold what
-// they pass on).
-inline void body_terms(const Arrays ws, int j, const Vec6& W, Mat6& I) {
+// The body's own terms: Mbar_j (column pairs) and the residual wrench Q~_j (pairs).
+inline void body_terms(const Arrays ws, int j, Pair* M, Pair* P) {
   const Body& B = ws.bodies[j];
   const BodyKinematics& K = ws.body[j];
   const double mass = B.mass;
@@ -92,39 +92,45 @@ inline void body_terms(const Arrays ws, int j, const Vec6& W, Mat6& I) {
   const V3 a_G = Dl + cross(Da, p) + cross(w, v_G);
   const V3 f_G = mass * (ws.g - a_G);
   const V3 n = cross(p, f_G) - sym3(J, Da) - cross(w, sym3(J, w));
-  const Pair* Wp = pairs(W);
-  Pair P[3] = {Wp[0] + Pair{f_G.x, f_G.y}, Wp[1] + Pair{f_G.z, n.x}, Wp[2] + Pair{n.y, n.z}};
+  const Pair* Wp = pairs(ws.W[j]);
+  P[0] = Wp[0] + Pair{f_G.x, f_G.y};
+  P[1] = Wp[1] + Pair{f_G.z, n.x};
+  P[2] = Wp[2] + Pair{n.y, n.z};
 
   // Mbar_j = [m 1, -[h]x; [h]x, J_O], h = m p, J_O = J_W + m (|p|^2 1 - p p^T), as column pairs
   const double hx = mass * p.x, hy = mass * p.y, hz = mass * p.z;
   const double J00 = J[0] + hy * p.y + hz * p.z, J01 = J[1] - hx * p.y, J02 = J[2] - hx * p.z;
   const double J11 = J[3] + hx * p.x + hz * p.z, J12 = J[4] - hy * p.z, J22 = J[5] + hx * p.x + hy * p.y;
-  Pair M[18] = {{mass, 0.0}, {0.0, 0.0}, {hz, -hy},  {0.0, mass}, {0.0, -hz}, {0.0, hx},
-                {0.0, 0.0},  {mass, hy}, {-hx, 0.0}, {0.0, -hz},  {hy, J00},  {J01, J02},
-                {hz, 0.0},   {-hx, J01}, {J11, J12}, {-hy, hx},   {0.0, J02}, {J12, J22}};
-  const int c0 = ws.child_start[j], c1 = ws.child_start[j + 1];
-  for (int c = c0; c < c1; ++c) {
-    const int ch = ws.children[c];
-    const Pair* C = pairs(ws.IA[ch]);
+  const Pair Mb[18] = {{mass, 0.0}, {0.0, 0.0}, {hz, -hy},  {0.0, mass}, {0.0, -hz}, {0.0, hx},
+                       {0.0, 0.0},  {mass, hy}, {-hx, 0.0}, {0.0, -hz},  {hy, J00},  {J01, J02},
+                       {hz, 0.0},   {-hx, J01}, {J11, J12}, {-hy, hx},   {0.0, J02}, {J12, J22}};
 #pragma GCC unroll 18
-    for (int k = 0; k < 18; ++k) M[k] += C[k];
-    const Pair* Pc = pairs(ws.PA[ch]);
-#pragma GCC unroll 3
-    for (int i = 0; i < 3; ++i) P[i] += Pc[i];
-  }
-  Pair* Ip = pairs(I);
-#pragma GCC unroll 18
-  for (int k = 0; k < 18; ++k) Ip[k] = M[k];
-  Pair* PA = pairs(ws.PA[j]);
-#pragma GCC unroll 3
-  for (int i = 0; i < 3; ++i) PA[i] = P[i];
+  for (int k = 0; k < 18; ++k) M[k] = Mb[k];
 }
 
-// One velocity coordinate (revolute, prismatic): U = IA b, d = b.U.
-inline bool one_dof(const Model& m, const Joint& J, Workspace& wsp, const Arrays ws, const Mat6& I, Mat6& out) {
+// Tip to base, IA_j = Mbar_j + sum_c Ia_c and PA_j = Q~_j + sum_c Pa_c are accumulated in the
+// parent's slots: the first child to pass on (the highest-numbered one) writes the parent's own
+// terms with its contribution, the others add theirs. A leaf writes its own terms.
+inline bool is_leaf(const Arrays ws, int j) { return ws.child_start[j] == ws.child_start[j + 1]; }
+inline bool first_child(const Arrays ws, int p, int j) { return ws.children[ws.child_start[p + 1] - 1] == j; }
+
+// Passes O = Ia_j and Pa_j on to the parent p (> 0).
+inline void pass_on(const Arrays ws, int p, bool first, const Pair* O, const Pair* Pa) {
+  Pair* Ip = pairs(ws.IA[p]);
+  Pair* Pp = pairs(ws.PA[p]);
+  if (first) body_terms(ws, p, Ip, Pp);
+#pragma GCC unroll 18
+  for (int k = 0; k < 18; ++k) Ip[k] += O[k];
+#pragma GCC unroll 3
+  for (int i = 0; i < 3; ++i) Pp[i] += Pa[i];
+}
+
+// One velocity coordinate (revolute, prismatic): U = IA b, d = b.U; Ia = IA - U Ut^T written
+// straight into the parent's slot.
+inline bool one_dof(const Model& m, const Joint& J, Workspace& wsp, const Arrays ws) {
   const int k = J.v_start;
   const double* b = ws.b[k].data();
-  const Pair* Ip = pairs(I);
+  const Pair* Ip = pairs(ws.IA[J.child]);
   const Pair* bp = pairs(ws.b[k]);
   Pair U[3];
 #pragma GCC unroll 3
@@ -137,31 +143,48 @@ inline bool one_dof(const Model& m, const Joint& J, Workspace& wsp, const Arrays
     return false;
   }
   const double inv = 1.0 / d;
-  Pair* P = pairs(ws.PA[J.child]);
+  const Pair* P = pairs(ws.PA[J.child]);
   const double w = (ws.Qjoint[k] + hsum((P[0] * bp[0] + P[1] * bp[1]) + P[2] * bp[2])) * inv;
   ws.aw[k] = w;
-  if (J.parent > 0) {
-    const Pair vi = splat(inv), vw = splat(w);
-    Pair* Ut = pairs(ws.Ut[k]);
+  const int p = J.parent;
+  if (p == 0) return true;
+  const Pair vi = splat(inv), vw = splat(w);
+  Pair* Ut = pairs(ws.Ut[k]);
+  Pair Pa[3];
 #pragma GCC unroll 3
-    for (int i = 0; i < 3; ++i) {
-      Ut[i] = U[i] * vi;
-      P[i] -= U[i] * vw;
-    }
-    Pair* O = pairs(out);
+  for (int i = 0; i < 3; ++i) {
+    Ut[i] = U[i] * vi;
+    Pa[i] = P[i] - U[i] * vw;
+  }
+  Pair* O = pairs(ws.IA[p]);
+  Pair* Pp = pairs(ws.PA[p]);
+  if (first_child(ws, p, J.child)) {
+    Pair Mp[18], Qp[3];
+    body_terms(ws, p, Mp, Qp);
 #pragma GCC unroll 6
     for (int c = 0; c < 6; ++c) {
       const Pair s = splat(Ut[c / 2][c % 2]);
 #pragma GCC unroll 3
-      for (int i = 0; i < 3; ++i) O[3 * c + i] = Ip[3 * c + i] - U[i] * s;
+      for (int i = 0; i < 3; ++i) O[3 * c + i] = Mp[3 * c + i] + (Ip[3 * c + i] - U[i] * s);
     }
+#pragma GCC unroll 3
+    for (int i = 0; i < 3; ++i) Pp[i] = Qp[i] + Pa[i];
+  } else {
+#pragma GCC unroll 6
+    for (int c = 0; c < 6; ++c) {
+      const Pair s = splat(Ut[c / 2][c % 2]);
+#pragma GCC unroll 3
+      for (int i = 0; i < 3; ++i) O[3 * c + i] += Ip[3 * c + i] - U[i] * s;
+    }
+#pragma GCC unroll 3
+    for (int i = 0; i < 3; ++i) Pp[i] += Pa[i];
   }
   return true;
 }
 
 // Any number of coordinates: D = B^T IA B factorised (LDL^T, N x N).
 template <int N>
-bool multi_dof(const Model& m, const Joint& J, Workspace& ws, const Mat6& I, Mat6& out) {
+bool multi_dof(const Model& m, const Joint& J, Workspace& ws, const Mat6& I, Mat6& out, Vec6& P) {
   const int k0 = J.v_start;
   const Vec6* b = ws.b.data() + k0;
   Vec6 U[N];
@@ -174,7 +197,6 @@ bool multi_dof(const Model& m, const Joint& J, Workspace& ws, const Mat6& I, Mat
     ws.status = singular(m, k0 + bad);
     return false;
   }
-  Vec6& P = ws.PA[J.child];
   double w[N];
   for (int i = 0; i < N; ++i) w[i] = ws.Qjoint[k0 + i] + b[i].dot(P);
   detail::ldlt_solve_fixed<N>(Dm, w);
@@ -234,7 +256,7 @@ inline int ldlt6_solve(const Mat6& A, double* y) {
 // Floating joint, B = [R, [o]x R; 0, R] square and invertible: Ia = 0 exactly, the child's Y
 // solves IA Y = P + f with f = B^-T tau, and the parent receives Pa = -f. Factorises the 6 x 6
 // IA instead of B^T IA B.
-inline bool floating(const Model& m, int j, Workspace& ws, const Mat6& I, Mat6& out) {
+inline bool floating(const Model& m, int j, Workspace& ws, const Mat6& I, Mat6& out, Vec6& P) {
   const Joint& J = m.joints[j];
   const int k0 = J.v_start;
   const Mat3& R = ws.R_WF[j];
@@ -243,7 +265,6 @@ inline bool floating(const Model& m, int j, Workspace& ws, const Mat6& I, Mat6& 
   Vec6 f;
   f.head<3>() = R * Vec3(tau[0], tau[1], tau[2]);
   f.tail<3>() = R * Vec3(tau[3], tau[4], tau[5]) + o.cross(f.head<3>());
-  Vec6& P = ws.PA[J.child];
   double y[6];
   for (int i = 0; i < 6; ++i) y[i] = P(i) + f(i);
   const int bad = ldlt6_solve(I, y);
@@ -261,31 +282,33 @@ inline bool floating(const Model& m, int j, Workspace& ws, const Mat6& I, Mat6& 
 
 bool articulated_dynamics(const Model& m, double* a, Workspace& ws) {
   const int nb = m.body_count();
-  const Vec6* wrenches = ws.loads.wrenches().data();
   const Arrays arr{m.bodies.data(), ws.body.data(), ws.D.data(),  ws.b.data(),  ws.Qjoint.data(),
                    ws.child_start.data(), ws.children.data(), ws.IA.data(), ws.PA.data(), ws.Ut.data(),
-                   ws.aw.data(), v3::load(m.gravity_W.data())};
-  Mat6& I = ws.I_local;
+                   ws.aw.data(), ws.loads.wrenches().data(), v3::load(m.gravity_W.data())};
   for (int j = nb - 1; j >= 1; --j) {
-    body_terms(arr, j, wrenches[j], I);
+    if (is_leaf(arr, j)) body_terms(arr, j, pairs(arr.IA[j]), pairs(arr.PA[j]));
     const Joint& J = m.joints[j - 1];
-    Mat6& out = arr.IA[j];  // what body j passes to its parent
+    if (J.type == JointType::kRevolute || J.type == JointType::kPrismatic) {
+      if (!one_dof(m, J, ws, arr)) return false;
+      continue;
+    }
+    // the other joints: Ia and Pa into locals, then into the parent's slots
+    const Mat6& I = arr.IA[j];
+    Mat6 O;
+    Vec6 P = arr.PA[j];
     bool ok = true;
     switch (J.type) {
-      case JointType::kRevolute:
-      case JointType::kPrismatic: ok = one_dof(m, J, ws, arr, I, out); break;
-      case JointType::kFloating: ok = floating(m, j - 1, ws, I, out); break;
-      case JointType::kFixed:
-        out = I;
-        break;
+      case JointType::kFloating: ok = floating(m, j - 1, ws, I, O, P); break;
+      case JointType::kFixed: O = I; break;
       default:
         ok = joint::dispatch(J.type, [&](auto jt) {
           constexpr int N = decltype(jt)::nv;
-          if constexpr (N >= 1) return multi_dof<N>(m, J, ws, I, out);
+          if constexpr (N >= 1) return multi_dof<N>(m, J, ws, I, O, P);
           else return true;
         });
     }
     if (!ok) return false;
+    if (J.parent > 0) pass_on(arr, J.parent, first_child(arr, J.parent, j), pairs(O), pairs(P));
   }
   // base to tip: zddot_j = w - Ut^T Y_parent, Y_j = Y_parent + B_j zddot_j
   const int nj = static_cast<int>(m.joints.size());

@@ -59,9 +59,8 @@ struct Workspace {
   std::vector<double> Qz;     // (nv)
   std::vector<double> Qjoint; // (nv) joint forces
   // ---- articulated-body dynamics (mb_articulated.cpp; trees without loop closure)
-  std::vector<Mat6> IA;        // (nbody) articulated inertia about O; after its joint, the part passed on
-  std::vector<Vec6> PA;        // (nbody) articulated residual wrench about O; likewise
-  Mat6 I_local;                // the body's IA before its joint
+  std::vector<Mat6> IA;        // (nbody) articulated inertia of the subtree about O (before its joint)
+  std::vector<Vec6> PA;        // (nbody) articulated residual wrench of the subtree about O
   std::vector<Vec6> Y;         // (nbody) Zdot - D (Y[0] = 0)
   std::vector<Vec6> Ut;        // (nv) columns of U D^-1, U = IA B
   std::vector<double> aw;      // (nv) D^-1 (tau + B^T PA)
