@@ -1,6 +1,7 @@
 #include "physics/multibody/mb_kinematics.h"
 
 #include "physics/multibody/joint_dispatch.h"
+#include "physics/multibody/mb_v3.h"
 
 namespace hudsim::physics {
 
@@ -71,32 +72,30 @@ void fwd_velocity_base_to_tip(const Model& m, const double* v, Workspace& ws) {
     const Vec3 o = ws.p_WFo[j];
     if (J.type == JointType::kRevolute) {
       // b = [o x u; u]: w_rel = u thetadot, bias = [odot x w_rel + o x (w_i x w_rel); w_i x w_rel].
-      // Scalar code on locals: the parent's and child's entries share arrays, so stores through
-      // one would force reloads of the other, and the Eigen expressions cost twice as much.
+      // On locals (the parent's and child's entries share arrays, so stores through one would
+      // force reloads of the other) and plain scalars (mb_v3.h: Eigen's Vec3 temporaries here
+      // stalled store-to-load forwarding).
+      using v3::V3;
       const BodyKinematics& P = ws.body[J.parent];
-      const double vix = P.v_WO.x(), viy = P.v_WO.y(), viz = P.v_WO.z();
-      const double wix = P.w_WB.x(), wiy = P.w_WB.y(), wiz = P.w_WB.z();
-      const double ox = o.x(), oy = o.y(), oz = o.z();
-      const Vec6& bj = b[0];
+      const V3 v_i = v3::load(P.v_WO.data()), w_i = v3::load(P.w_WB.data()), oo = v3::load(o.data());
       const double qd = vj[0];
-      const double rx = bj(3) * qd, ry = bj(4) * qd, rz = bj(5) * qd;  // w_rel
-      const double odx = vix + wiy * oz - wiz * oy, ody = viy + wiz * ox - wix * oz, odz = viz + wix * oy - wiy * ox;
-      const double bwx = wiy * rz - wiz * ry, bwy = wiz * rx - wix * rz, bwz = wix * ry - wiy * rx;
-      const double bsx = ody * rz - odz * ry + (oy * bwz - oz * bwy);
-      const double bsy = odz * rx - odx * rz + (oz * bwx - ox * bwz);
-      const double bsz = odx * ry - ody * rx + (ox * bwy - oy * bwx);
-      const Vec6& Di = ws.D[J.parent];
-      const double d0 = Di(0) + bsx, d1 = Di(1) + bsy, d2 = Di(2) + bsz, d3 = Di(3) + bwx, d4 = Di(4) + bwy,
-                   d5 = Di(5) + bwz;
-      const double cvx = vix + bj(0) * qd, cvy = viy + bj(1) * qd, cvz = viz + bj(2) * qd;
-      const double cwx = wix + rx, cwy = wiy + ry, cwz = wiz + rz;
+      const V3 w_rel = qd * v3::load(b[0].data() + 3);
+      const V3 v_rel = qd * v3::load(b[0].data());
+      const V3 odot = v_i + v3::cross(w_i, oo);
+      const V3 bias_w = v3::cross(w_i, w_rel);
+      const V3 bias_s = v3::cross(odot, w_rel) + v3::cross(oo, bias_w);
+      const double* D_i = ws.D[J.parent].data();
+      const V3 vc = v_i + v_rel, wc = w_i + w_rel;
+      const V3 Ds = v3::load(D_i) + bias_s, Dw = v3::load(D_i + 3) + bias_w;
       BodyKinematics& C = ws.body[J.child];
-      C.v_WO = Vec3(cvx, cvy, cvz);
-      C.w_WB = Vec3(cwx, cwy, cwz);
-      Vec6& Zc = ws.Z[J.child];
-      Zc(0) = cvx, Zc(1) = cvy, Zc(2) = cvz, Zc(3) = cwx, Zc(4) = cwy, Zc(5) = cwz;
-      Vec6& Dc = ws.D[J.child];
-      Dc(0) = d0, Dc(1) = d1, Dc(2) = d2, Dc(3) = d3, Dc(4) = d4, Dc(5) = d5;
+      v3::store(vc, C.v_WO.data());
+      v3::store(wc, C.w_WB.data());
+      double* Zc = ws.Z[J.child].data();
+      v3::store(vc, Zc);
+      v3::store(wc, Zc + 3);
+      double* Dc = ws.D[J.child].data();
+      v3::store(Ds, Dc);
+      v3::store(Dw, Dc + 3);
       continue;
     }
     const Vec6& Zi = ws.Z[J.parent];
