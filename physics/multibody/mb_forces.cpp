@@ -16,6 +16,9 @@ ElementContext element_context(const Model& m, double t, const double* q, const 
 }
 
 bool applied_loads(const Model& m, double t, const double* q, const double* v, const double* x, Workspace& ws) {
+  // A model without applied loads (gravity is applied per body in the mass-matrix pass) keeps
+  // the zeros make_workspace() wrote: nothing here would change them.
+  if (m.springs.empty() && m.point_loads.empty() && m.joint_forces.empty() && m.elements.empty()) return true;
   ws.loads.clear();
   for (int i = 0; i < m.nv; ++i) ws.Qjoint[i] = 0.0;
   for (const Spring& s : m.springs) {

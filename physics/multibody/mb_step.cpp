@@ -89,8 +89,10 @@ Status step(const Model& m, State& s, Workspace& ws) {
   const double t0 = s.t;
   if (st.ok()) {
     s.t += m.h;
-    if (!m.elements.empty()) element_hooks(m, s, ws, false);
-    st = check_state(m, s);
+    if (!m.elements.empty()) {
+      element_hooks(m, s, ws, false);
+      st = check_state(m, s);
+    }
     if (st.ok()) {
       ++s.steps;
       return st;
