@@ -21,11 +21,13 @@ struct HudsimRun {
   int crank_q = 0;     // the crank's coordinate in State::q
   int last_body = 0;   // the chain's last rod
 
-  void build(ModelKind model_kind, double h, mb::Integrator integrator, mb::LoopMethod loop) {
+  void build(ModelKind model_kind, double h, mb::Integrator integrator, mb::LoopMethod loop, double omega) {
     kind = model_kind;
     sim.reset();
     if (kind == ModelKind::four_bar) {
-      sim.emplace(ex::four_bar(integrator, loop, h));
+      mb::Model m = ex::four_bar(integrator, loop, h);
+      if (omega > 0.0) m.loop.omega = omega;
+      sim.emplace(std::move(m));
       crank_q = sim->model().joints[sim->model().find_joint("crank_pivot")].q_start;
     } else {
       sim.emplace(ex::chain13(integrator, h));
@@ -69,15 +71,16 @@ struct HudsimRun {
   }
 };
 
+// omega > 0 replaces the model's penalty stabilisation frequency (four-bar only).
 Peer make_peer(const std::string& key, const std::string& settings_text, mb::Integrator integrator,
-               mb::LoopMethod loop, bool chain_too) {
+               mb::LoopMethod loop, bool chain_too, double omega = 0.0) {
   auto run = std::make_shared<HudsimRun>();
   Peer peer;
   peer.engine = "hudsim";
   peer.settings = settings_text;
   peer.key = key;
   peer.supports = [chain_too](ModelKind kind) { return kind == ModelKind::four_bar || chain_too; };
-  peer.build = [run, integrator, loop](ModelKind kind, double h) { run->build(kind, h, integrator, loop); };
+  peer.build = [run, integrator, loop, omega](ModelKind kind, double h) { run->build(kind, h, integrator, loop, omega); };
   peer.step = [run](int n) { run->step(n); };
   peer.energy = [run] { return run->energy(); };
   peer.closure = [run] { return run->closure(); };
@@ -93,6 +96,10 @@ PeerList make_hudsim_peers() {
   PeerList peers;
   peers.push_back(make_peer("hs-rk4-pen", "semi-recursive, RK4, penalty closure (alpha 1e7, xi 1, omega 10)",
                             mb::Integrator::kRk4, mb::LoopMethod::kPenalty, true));
+  // The accuracy setting: a ten times faster stabilisation (omega 100 rad/s) lowers the energy
+  // error's floor from ~2e-6 J to ~2e-8 J at smaller steps (same cost per step).
+  peers.push_back(make_peer("hs-rk4-pen100", "semi-recursive, RK4, penalty closure (alpha 1e7, xi 1, omega 100)",
+                            mb::Integrator::kRk4, mb::LoopMethod::kPenalty, false, 100.0));
   peers.push_back(make_peer("hs-trap-pen", "semi-recursive, trapezoidal (Newton), penalty closure",
                             mb::Integrator::kTrapezoidal, mb::LoopMethod::kPenalty, true));
   peers.push_back(make_peer("hs-trap-ali3p", "semi-recursive, trapezoidal (Newton), ALI3-P closure",
