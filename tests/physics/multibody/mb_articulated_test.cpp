@@ -8,22 +8,13 @@
 #include "physics/multibody/mb_articulated.h"
 #include "physics/multibody/mb_forces.h"
 #include "physics/physics.h"
+#include "tests/physics/multibody/mb_test_models.h"
 
 namespace hudsim::physics {
 namespace {
 
-Mat3 random_inertia(std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(0.8, 1.2);
-  Mat3 I = Mat3::Zero();
-  I.diagonal() << u(rng) * 0.1, u(rng) * 0.1, u(rng) * 0.1;
-  const Mat3 R = Quat(Eigen::Vector4d(u(rng) - 1.0, u(rng) - 0.9, u(rng) - 1.1, u(rng)).normalized()).toRotationMatrix();
-  return R * I * R.transpose();
-}
-ModelBuilder::Frame random_frame(std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(-0.5, 0.5);
-  return ModelBuilder::Frame{Vec3(u(rng), u(rng), u(rng)),
-                             Quat(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized()).toRotationMatrix()};
-}
+using testing::random_frame;
+using testing::random_inertia;
 
 // A joint force on one coordinate and a force at a body point, from an element (the Loads path).
 class PushElement : public ForceElement {

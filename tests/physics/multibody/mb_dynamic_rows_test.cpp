@@ -105,14 +105,7 @@ TEST(DynamicRows, SliderCrankWithPrismaticGuideIsPlanar) {
 
 TEST(DynamicRows, SpatialLoopKeepsEveryRow) {
   ModelBuilder b("rssr");
-  const Vec3 A(0, 0, 0), B(0.3, 0, 0), D(0.6, 0.8, 0.5), C = D + Vec3(0, 0, 0.5);
-  const int crank = rod(b, "crank", A, B, 1.0, 0.02);
-  const int coupler = rod(b, "coupler", B, C, 1.0, 0.02);
-  const int rocker = rod(b, "rocker", D, C, 1.0, 0.02);
-  joint_at(b, "crank_pivot", JointType::kRevolute, 0, crank, A, Vec3::UnitZ(), {}, {3.0});
-  joint_at(b, "ball_b", JointType::kSpherical, crank, coupler, B, Vec3::UnitZ());
-  joint_at(b, "rocker_pivot", JointType::kRevolute, 0, rocker, D, Vec3::UnitX());
-  cut_at(b, "ball_c", JointType::kSpherical, coupler, rocker, C, Vec3::UnitZ());
+  add_rssr(b);
   const Model m = b.build();
   EXPECT_EQ(m.dynamic_row_count(), m.constraint_count());
 }

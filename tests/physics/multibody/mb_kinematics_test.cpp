@@ -5,21 +5,13 @@
 #include <random>
 
 #include "physics/physics.h"
+#include "tests/physics/multibody/mb_test_models.h"
 
 namespace hudsim::physics {
 namespace {
 
-Mat3 random_inertia(std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(0.8, 1.2);
-  Mat3 I = Mat3::Zero();
-  I.diagonal() << u(rng) * 0.1, u(rng) * 0.1, u(rng) * 0.1;
-  const Mat3 R = Quat(Eigen::Vector4d::Random().normalized()).toRotationMatrix();
-  return R * I * R.transpose();
-}
-ModelBuilder::Frame random_frame(std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(-0.5, 0.5);
-  return ModelBuilder::Frame{Vec3(u(rng), u(rng), u(rng)), Quat(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized()).toRotationMatrix()};
-}
+using testing::random_frame;
+using testing::random_inertia;
 
 // A branched tree using all eight joint types.
 Model all_joints_tree(unsigned seed) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <random>
 #include <string>
 
 #include "physics/physics.h"
@@ -31,6 +32,36 @@ inline int joint_at(ModelBuilder& b, const std::string& name, JointType t, int p
 inline void cut_at(ModelBuilder& b, const std::string& name, JointType t, int a, int c, const Vec3& p, const Vec3& u) {
   const ModelBuilder::Frame f{p, z_to(u)};
   b.add_cut_joint(name, t, a, f, c, f);
+}
+
+// A random symmetric positive definite inertia (principal moments 0.08..0.12, random axes).
+inline Mat3 random_inertia(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0.8, 1.2);
+  Mat3 I = Mat3::Zero();
+  I.diagonal() << u(rng) * 0.1, u(rng) * 0.1, u(rng) * 0.1;
+  const Mat3 R = Quat(Eigen::Vector4d(u(rng) - 1.0, u(rng) - 0.9, u(rng) - 1.1, u(rng)).normalized()).toRotationMatrix();
+  return R * I * R.transpose();
+}
+// A random frame: position in a 1 m cube about the origin, random orientation.
+inline ModelBuilder::Frame random_frame(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  return ModelBuilder::Frame{Vec3(u(rng), u(rng), u(rng)),
+                             Quat(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized()).toRotationMatrix()};
+}
+
+// The spatial RSSR four-bar: crank A-B revolute about z (3 rad/s), a ball at B, the rocker D-C
+// revolute about x, the loop cut at the ball C; 0.02 m square rods of 1 kg; gravity -9.81 along y.
+inline void add_rssr(ModelBuilder& b) {
+  const Vec3 A(0, 0, 0), B(0.3, 0, 0), D(0.6, 0.8, 0.5);
+  const Vec3 C = D + Vec3(0, 0, 0.5);  // on the rocker circle about x through D, 1.0 m from B
+  const int crank = rod(b, "crank", A, B, 1.0, 0.02);
+  const int coupler = rod(b, "coupler", B, C, 1.0, 0.02);
+  const int rocker = rod(b, "rocker", D, C, 1.0, 0.02);
+  joint_at(b, "crank_pivot", JointType::kRevolute, 0, crank, A, Vec3::UnitZ(), {}, {3.0});
+  joint_at(b, "ball_b", JointType::kSpherical, crank, coupler, B, Vec3::UnitZ());
+  joint_at(b, "rocker_pivot", JointType::kRevolute, 0, rocker, D, Vec3::UnitX());
+  cut_at(b, "ball_c", JointType::kSpherical, coupler, rocker, C, Vec3::UnitZ());
+  b.set_gravity(Vec3(0, -9.81, 0));
 }
 
 // Total angular momentum about the world origin.

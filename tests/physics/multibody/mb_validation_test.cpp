@@ -11,6 +11,7 @@
 
 namespace hudsim::physics {
 namespace {
+using testing::add_rssr;
 using testing::angular_momentum;
 using testing::cut_at;
 using testing::joint_at;
@@ -186,18 +187,7 @@ TEST(Validation, TorqueFreeBodyConservesInvariantsAndFlips) {
 // of the coupler about its axis is the second DOF). DOF from the rank of Phi_z; energy conserved.
 TEST(Validation, SpatialFourBarHasTwoDofAndConservesEnergy) {
   ModelBuilder b("rssr");
-  const Vec3 A(0, 0, 0), B(0.3, 0, 0), D(0.6, 0.8, 0.5);
-  // C: on the rocker circle about x through D (radius 0.5), at distance 1.0 from B
-  const double ang = std::acos(0.0);
-  Vec3 C = D + 0.5 * Vec3(0, std::cos(ang), std::sin(ang));
-  const int crank = rod(b, "crank", A, B, 1.0, 0.02);
-  const int coupler = rod(b, "coupler", B, C, 1.0, 0.02);
-  const int rocker = rod(b, "rocker", D, C, 1.0, 0.02);
-  joint_at(b, "crank_pivot", JointType::kRevolute, 0, crank, A, Vec3::UnitZ(), {}, {3.0});
-  joint_at(b, "ball_b", JointType::kSpherical, crank, coupler, B, Vec3::UnitZ());
-  joint_at(b, "rocker_pivot", JointType::kRevolute, 0, rocker, D, Vec3::UnitX());
-  cut_at(b, "ball_c", JointType::kSpherical, coupler, rocker, C, Vec3::UnitZ());
-  b.set_gravity(Vec3(0, -9.81, 0));
+  add_rssr(b);
   examples::Simulation sim(b.build());
   EXPECT_EQ(degrees_of_freedom(sim.model(), sim.state(), sim.workspace()), 2);
   const double E0 = sim.energy();
