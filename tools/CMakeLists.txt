@@ -64,7 +64,7 @@ set_tests_properties(hudsim.simulate.failure_message PROPERTIES LABELS tools WIL
   PASS_REGULAR_EXPRESSION "numerical failure: t = [0-9.]+ s: divergence .* at joint 'rail' \\(body 'block'\\)")
 add_test(NAME hudsim.model_info.json COMMAND hudsim model-info ${mech}/four_bar.machine --json)
 set_tests_properties(hudsim.model_info.json PROPERTIES LABELS tools
-  PASS_REGULAR_EXPRESSION "\"dof\": *1")
+  PASS_REGULAR_EXPRESSION "\"constraints\": 5,[^}]*\"dynamic_constraints\": 2,[^}]*\"dof\": *1")
 foreach(bad "simulate /nonexistent.machine --duration 1" "simulate ${mech}/four_bar.machine --duration -1"
             "simulate ${mech}/four_bar.machine --duration 1 --integrator euler"
             "simulate ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --duration 1" "model-info /nonexistent.machine")

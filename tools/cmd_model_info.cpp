@@ -53,7 +53,8 @@ int run_model_info(const Options& o) {
     const auto names = m.coordinate_names();
     for (std::size_t i = 0; i < names.size(); ++i) j += (i ? ", " : "") + json_string(names[i]);
     j += "],\n  \"velocities\": " + std::to_string(m.nv) + ",\n  \"constraints\": " +
-         std::to_string(m.constraint_count()) + ",\n  \"constraint_rank\": " + std::to_string(rank) +
+         std::to_string(m.constraint_count()) + ",\n  \"dynamic_constraints\": " +
+         std::to_string(m.dynamic_row_count()) + ",\n  \"constraint_rank\": " + std::to_string(rank) +
          ",\n  \"dof\": " + std::to_string(dof) + "\n}\n";
     std::fputs(j.c_str(), stdout);
     return 0;
@@ -70,7 +71,10 @@ int run_model_info(const Options& o) {
     std::printf("  %-20s %-11s %s -- %s, %d equations\n", c.name.c_str(), physics::joint_type_name(c.type),
                 m.bodies[c.body_a].name.c_str(), m.bodies[c.body_b].name.c_str(), c.row_count);
   std::printf("coordinates: %d position, %d velocity\n", m.nq, m.nv);
-  std::printf("constraint equations: %d (rank %d)\n", m.constraint_count(), rank);
+  std::printf("constraint equations: %d (rank %d)", m.constraint_count(), rank);
+  if (m.dynamic_row_count() < m.constraint_count())
+    std::printf(", %d in the equations of motion (the others stay constant in a planar loop)", m.dynamic_row_count());
+  std::printf("\n");
   std::printf("degrees of freedom: %d\n", dof);
   return 0;
 }
