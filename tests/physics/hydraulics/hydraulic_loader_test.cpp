@@ -30,37 +30,9 @@ double static_pressure(const LoaderGeometry& g, double q, double area_a, double 
   return (-tau_g / arm + p_b_times_area_b) / area_a;
 }
 
-// One lift cylinder on the boom; closed-centre valve; the rod side vented to tank (laminar) so that
-// the static rod-side pressure is zero.
+// The boom circuit with the eye of the loader geometry.
 dsl::HydraulicsDesc boom_desc(const LoaderGeometry& g, double viscous, double p_a0) {
-  dsl::HydraulicsDesc d;
-  d.volumes = {volume("pump_line", 0.3 * kLitre), volume("lift_a", 0.4 * kLitre, p_a0),
-               volume("lift_b", 0.4 * kLitre)};
-  d.fixed_nodes = {tank()};
-  d.pumps = {pump("pump", "tank", "pump_line", 2000.0)};
-  d.relief_valves = {relief("relief", "pump_line", "tank")};
-  auto v = valve("lift_valve", "pump_line", "tank", "lift_a", "lift_b");
-  v.input = dsl::HydraulicDirectionalValveDesc::Input::kLoaderLift;
-  d.directional_valves = {v};
-  dsl::HydraulicOrificeDesc vent;
-  vent.name = "vent";
-  vent.a = "lift_b";
-  vent.b = "tank";
-  vent.laminar_conductance = 1e-11;
-  d.orifices = {vent};
-  auto c = cylinder("lift", 0.070, 0.040, 0.65);
-  c.body_a = "ground";
-  c.body_b = "b1";
-  c.point_a = {g.lift_base_W.x(), g.lift_base_W.y(), g.lift_base_W.z()};
-  c.point_b = {g.lift_eye_B.x(), g.lift_eye_B.y(), g.lift_eye_B.z()};
-  c.closed_length = g.lift_closed;
-  c.port_a = "lift_a";
-  c.port_b = "lift_b";
-  c.coulomb_friction = 0.0;
-  c.static_friction = 0.0;
-  c.viscous_friction = viscous;
-  d.cylinders = {c};
-  return d;
+  return boom_circuit(g, g.lift_eye_B, viscous, p_a0);
 }
 
 constexpr double kAreaLiftA = std::numbers::pi / 4 * 0.07 * 0.07;

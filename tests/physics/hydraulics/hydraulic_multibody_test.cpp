@@ -22,36 +22,6 @@ using physics::hydraulics::HydraulicCircuit;
 constexpr double kH = 1.3e-3;
 constexpr double kAreaA = std::numbers::pi / 4 * 0.07 * 0.07;
 
-// One lift cylinder on the boom; closed-centre valve; the rod side vented to tank.
-dsl::HydraulicsDesc boom_circuit(const LoaderGeometry& g, const Vec3& p_BoEye_B) {
-  dsl::HydraulicsDesc d;
-  d.volumes = {volume("pump_line", 0.3 * kLitre), volume("lift_a", 0.4 * kLitre), volume("lift_b", 0.4 * kLitre)};
-  d.fixed_nodes = {tank()};
-  d.pumps = {pump("pump", "tank", "pump_line", 2000.0)};
-  d.relief_valves = {relief("relief", "pump_line", "tank")};
-  auto v = valve("lift_valve", "pump_line", "tank", "lift_a", "lift_b");
-  v.input = dsl::HydraulicDirectionalValveDesc::Input::kLoaderLift;
-  d.directional_valves = {v};
-  dsl::HydraulicOrificeDesc vent;
-  vent.name = "vent";
-  vent.a = "lift_b";
-  vent.b = "tank";
-  vent.laminar_conductance = 1e-11;
-  d.orifices = {vent};
-  auto c = cylinder("lift", 0.070, 0.040, 0.65);
-  c.body_a = "ground";
-  c.body_b = "b1";
-  c.point_a = {g.lift_base_W.x(), g.lift_base_W.y(), g.lift_base_W.z()};
-  c.point_b = {p_BoEye_B.x(), p_BoEye_B.y(), p_BoEye_B.z()};
-  c.closed_length = g.lift_closed;
-  c.port_a = "lift_a";
-  c.port_b = "lift_b";
-  c.coulomb_friction = 0.0;
-  c.static_friction = 0.0;
-  c.viscous_friction = 2.0e4;
-  d.cylinders = {c};
-  return d;
-}
 
 TEST(HydraulicMultibody, BoomOnRevoluteJointReachesAnalyticStaticPressure) {
   LoaderGeometry g;
@@ -59,7 +29,7 @@ TEST(HydraulicMultibody, BoomOnRevoluteJointReachesAnalyticStaticPressure) {
   const Vec3 p_BoBcm_B = g.boom.p_JBcm_0;
   const Vec3 p_BoEye_B = p_BoBcm_B + g.lift_eye_B;
   auto circuit = std::make_shared<HydraulicCircuit>(compile_hydraulics(
-      boom_circuit(g, p_BoEye_B), body_by_name,
+      boom_circuit(g, p_BoEye_B, 2.0e4), body_by_name,
       [&](physics::BodyIndex b) { return b.value == 1 ? p_BoBcm_B : Vec3::Zero(); }));
   physics::ModelBuilder b("boom");
   physics::Mat3 inertia = physics::Mat3::Zero();
@@ -98,7 +68,7 @@ TEST(HydraulicMultibody, BoomOnRevoluteJointReachesAnalyticStaticPressure) {
   EXPECT_NEAR(p_a, p_static, 1e-4 * p_static);
 
   // The same circuit on the one-DOF harness: same angle and pressure to RK4 round-off.
-  HydraulicCircuit c2(compile_hydraulics(boom_circuit(g, p_BoEye_B), body_by_name,
+  HydraulicCircuit c2(compile_hydraulics(boom_circuit(g, p_BoEye_B, 2.0e4), body_by_name,
                                          [&](physics::BodyIndex bi) { return bi.value == 1 ? p_BoBcm_B : Vec3::Zero(); }));
   Harness hs({g.boom}, c2);
   hs.inputs.loader_lift = 1.0;

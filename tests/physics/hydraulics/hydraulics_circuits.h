@@ -125,6 +125,40 @@ struct LoaderGeometry {
   }
 };
 
+// One lift cylinder on the boom (body "b1", eye at p_BEye_B), a closed-centre valve, the rod
+// side vented to tank (laminar) so that its static pressure is zero; lift_a starts at p_a0.
+inline dsl::HydraulicsDesc boom_circuit(const LoaderGeometry& g, const Vec3& p_BEye_B, double viscous,
+                                        double p_a0 = 0.0) {
+  dsl::HydraulicsDesc d;
+  d.volumes = {volume("pump_line", 0.3 * kLitre), volume("lift_a", 0.4 * kLitre, p_a0),
+               volume("lift_b", 0.4 * kLitre)};
+  d.fixed_nodes = {tank()};
+  d.pumps = {pump("pump", "tank", "pump_line", 2000.0)};
+  d.relief_valves = {relief("relief", "pump_line", "tank")};
+  auto v = valve("lift_valve", "pump_line", "tank", "lift_a", "lift_b");
+  v.input = dsl::HydraulicDirectionalValveDesc::Input::kLoaderLift;
+  d.directional_valves = {v};
+  dsl::HydraulicOrificeDesc vent;
+  vent.name = "vent";
+  vent.a = "lift_b";
+  vent.b = "tank";
+  vent.laminar_conductance = 1e-11;
+  d.orifices = {vent};
+  auto c = cylinder("lift", 0.070, 0.040, 0.65);
+  c.body_a = "ground";
+  c.body_b = "b1";
+  c.point_a = {g.lift_base_W.x(), g.lift_base_W.y(), g.lift_base_W.z()};
+  c.point_b = {p_BEye_B.x(), p_BEye_B.y(), p_BEye_B.z()};
+  c.closed_length = g.lift_closed;
+  c.port_a = "lift_a";
+  c.port_b = "lift_b";
+  c.coulomb_friction = 0.0;
+  c.static_friction = 0.0;
+  c.viscous_friction = viscous;
+  d.cylinders = {c};
+  return d;
+}
+
 // The tractor's loader circuit: pump (30 cm^3/rev) -> pump line with the relief valve (190/200 bar)
 // -> lift valve (open centre, bypass feeding the tilt valve) and tilt valve (open centre to tank);
 // port reliefs (210/220 bar) on the four cylinder lines;
