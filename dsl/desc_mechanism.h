@@ -95,7 +95,7 @@ struct PointLoadDesc {
 };
 
 enum class IntegratorType { kRk4, kTrapezoidal };
-enum class LoopMethod { kPenalty, kAli3p };
+enum class LoopMethod { kPenalty, kAli3p, kLagrange };
 
 struct MechanismDesc {
   std::string name;

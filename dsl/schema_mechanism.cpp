@@ -97,7 +97,9 @@ const Section mechanism_section{
     {
         prop("gravity", vec(3, dims::acceleration), "gravity, world axes").defaults("(0, 0, -9.81) m/s^2"),
         prop("integrator", one_of({"rk4", "trapezoidal"}), "time integrator").defaults("rk4"),
-        prop("loop_closure", one_of({"penalty", "ali3p"}), "loop-closure method").defaults("penalty"),
+        prop("loop_closure", one_of({"penalty", "ali3p", "lagrange"}),
+             "loop-closure method: penalty, ALI3-P (trapezoidal), or Lagrange multipliers with Baumgarte terms")
+            .defaults("penalty"),
         prop("step", number(dims::time).at_least(1e-7), "integration step").defaults("1.3 ms"),
         prop("newton_iterations", integer(), "maximum Newton iterations (trapezoidal)").defaults("20"),
         block("penalty", {}, penalty_section, "loop-closure parameters"),
@@ -162,7 +164,8 @@ void lower_mechanism(Block& root, MachineDesc& machine) {
   d.name = machine.name;
   d.gravity = vec3(mech.vector("gravity"));
   d.integrator = mech.text("integrator") == "trapezoidal" ? IntegratorType::kTrapezoidal : IntegratorType::kRk4;
-  d.loop_method = mech.text("loop_closure") == "ali3p" ? LoopMethod::kAli3p : LoopMethod::kPenalty;
+  const std::string loop = mech.text("loop_closure");
+  d.loop_method = loop == "ali3p" ? LoopMethod::kAli3p : loop == "lagrange" ? LoopMethod::kLagrange : LoopMethod::kPenalty;
   d.step = mech.number("step");
   d.max_newton_iterations = mech.integer("newton_iterations");
   Block pen = mech.child("penalty");

@@ -55,6 +55,12 @@ add_test(NAME hudsim.simulate.four_bar COMMAND sh -c
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(hudsim.simulate.four_bar PROPERTIES LABELS tools
   PASS_REGULAR_EXPRESSION "^t,crank_pivot,crank_coupler,rocker_pivot,energy,closure_error")
+# Lagrange multipliers: after 10 s the energy still reads 10.689740x J (E0 = 10.6897406406 J).
+add_test(NAME hudsim.simulate.four_bar_lagrange COMMAND sh -c
+  "$<TARGET_FILE:hudsim> simulate ${mech}/four_bar.machine --duration 10 --loop lagrange --csv simulate_four_bar_lagrange.csv --every 7692 && tail -n 1 simulate_four_bar_lagrange.csv"
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(hudsim.simulate.four_bar_lagrange PROPERTIES LABELS tools
+  PASS_REGULAR_EXPRESSION "^9\\.9996,[^,]+,[^,]+,[^,]+,10\\.689740[0-9]*,")
 add_test(NAME hudsim.simulate.numerical_failure COMMAND sh -c
   "$<TARGET_FILE:hudsim> simulate ${mech}/spring_mass.machine --duration 1000 --step 0.9 > /dev/null; test $? -eq 3")
 set_tests_properties(hudsim.simulate.numerical_failure PROPERTIES LABELS tools)

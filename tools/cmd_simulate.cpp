@@ -1,4 +1,4 @@
-// hudsim simulate MODEL --duration T [--step H] [--integrator rk4|trapezoidal] [--loop penalty|ali3p]
+// hudsim simulate MODEL --duration T [--step H] [--integrator rk4|trapezoidal] [--loop penalty|ali3p|lagrange]
 //                 [--csv FILE] [--every N]
 // Simulates a mechanism-only machine file and writes a CSV: t, every joint coordinate (by joint
 // name; name.0, name.1, ... for multi-coordinate joints), energy, closure_error (norm of Phi).
@@ -28,6 +28,7 @@ int run_simulate(const Options& o) {
   if (o.integrator == "trapezoidal") d.integrator = dsl::IntegratorType::kTrapezoidal;
   if (o.loop == "penalty") d.loop_method = dsl::LoopMethod::kPenalty;
   if (o.loop == "ali3p") d.loop_method = dsl::LoopMethod::kAli3p;
+  if (o.loop == "lagrange") d.loop_method = dsl::LoopMethod::kLagrange;
   auto model = build_mechanism(o.model, d);
   if (!model) return 2;
   const physics::Model& m = *model;
@@ -83,7 +84,8 @@ const bool registered = register_command([](CLI::App& app) {
   sub->add_option("--duration", opts->duration, "simulated time (s)")->required()->check(number_in(0.0, 1e7));
   sub->add_option("--step", opts->step, "integration step (s), default from the file")->check(number_in(0.0, 1.0, true));
   sub->add_option("--integrator", opts->integrator, "rk4 or trapezoidal")->check(CLI::IsMember({"rk4", "trapezoidal"}));
-  sub->add_option("--loop", opts->loop, "penalty or ali3p")->check(CLI::IsMember({"penalty", "ali3p"}));
+  sub->add_option("--loop", opts->loop, "penalty, ali3p or lagrange")
+      ->check(CLI::IsMember({"penalty", "ali3p", "lagrange"}));
   sub->add_option("--csv", opts->csv, "output CSV file (default: standard output)");
   sub->add_option("--every", opts->every, "write every N-th step")->check(number_in(1, 1e9));
   return [sub, opts]() -> std::optional<int> {

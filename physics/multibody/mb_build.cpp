@@ -84,7 +84,10 @@ Model build_model(const dsl::MechanismDesc& d) {
   }
   b.set_gravity(vec(d.gravity));
   b.set_integrator(d.integrator == dsl::IntegratorType::kRk4 ? Integrator::kRk4 : Integrator::kTrapezoidal);
-  b.set_loop(d.loop_method == dsl::LoopMethod::kPenalty ? LoopMethod::kPenalty : LoopMethod::kAli3p, d.penalty_alpha,
+  const LoopMethod loop = d.loop_method == dsl::LoopMethod::kAli3p      ? LoopMethod::kAli3p
+                          : d.loop_method == dsl::LoopMethod::kLagrange ? LoopMethod::kLagrange
+                                                                        : LoopMethod::kPenalty;
+  b.set_loop(loop, d.penalty_alpha,
              d.penalty_xi, d.penalty_omega);
   b.set_step(d.step);
   b.set_newton(d.max_newton_iterations, d.newton_tolerance);

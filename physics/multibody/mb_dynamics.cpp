@@ -43,6 +43,13 @@ void add_constraint_force(const Model& m, double s, const double* Pz, const doub
   }
 }
 
+static bool factor_and_solve_init(const Model& m, Workspace& ws) {
+  const int bad = ldlt_factor(ws.A.data(), m.nv, ws.tmp.data());
+  if (bad < 0) return true;
+  ws.status = Status{Status::kSingular, m.v_body[bad], m.v_body[bad] - 1, -1, 0.0};
+  return false;
+}
+
 static bool factor_and_solve(const Model& m, Workspace& ws, double* a) {
   const int bad = ldlt_factor(ws.A.data(), m.nv, ws.tmp.data());
   if (bad >= 0) {
@@ -102,6 +109,55 @@ bool penalty_dynamics(const Model& m, double* a, Workspace& ws) {
   return factor_and_solve(m, ws, a);
 }
 
+bool lagrange_dynamics(const Model& m, double* a, Workspace& ws) {
+  const int nv = m.nv, nc = m.dynamic_row_count();
+  std::copy(ws.Mz.begin(), ws.Mz.end(), ws.A.begin());
+  if (!factor_and_solve_init(m, ws)) return false;
+  // a0 = Mz^-1 Qz;  Y = Mz^-1 Phi_z^T (one solve per row)
+  for (int i = 0; i < nv; ++i) a[i] = ws.Qz[i];
+  ldlt_solve(ws.A.data(), nv, a);
+  for (int r = 0; r < nc; ++r) {
+    double* y = ws.MinvPt.data() + r * nv;
+    std::copy(ws.Phi_z.data() + r * nv, ws.Phi_z.data() + (r + 1) * nv, y);
+    ldlt_solve(ws.A.data(), nv, y);
+  }
+  // S lambda = Phi_z a0 + bias + 2 xi om Phidot + om^2 Phi  (Phi_z a = -(bias + ...) after a = a0 - Y^T lambda)
+  const double c1 = 2.0 * m.loop.xi * m.loop.omega, c0 = m.loop.omega * m.loop.omega;
+  double smax = 0.0;
+  for (int r = 0; r < nc; ++r) {
+    const double* pr = ws.Phi_z.data() + r * nv;
+    double s0 = ws.bias[r] + c1 * ws.phidot[r] + c0 * ws.phi[r];
+    for (int i = 0; i < nv; ++i) s0 += pr[i] * a[i];
+    ws.tmp_c[r] = s0;
+    for (int k = r; k < nc; ++k) {
+      const double* yk = ws.MinvPt.data() + k * nv;
+      double s = 0.0;
+      for (int i = 0; i < nv; ++i) s += pr[i] * yk[i];
+      ws.S[r * nc + k] = s;
+    }
+    smax = std::max(smax, ws.S[r * nc + r]);
+  }
+  // Redundant rows make S singular: a relative regularisation keeps it positive definite; the
+  // multiplier it leaves in a null direction n of S does not act (Phi_z^T n = 0).
+  for (int r = 0; r < nc; ++r) ws.S[r * nc + r] += 1e-12 * smax + 1e-300;
+  if (ldlt_factor(ws.S.data(), nc) >= 0) {
+    ws.status = Status{Status::kSingular, -1, -1, -1, 0.0};
+    return false;
+  }
+  ldlt_solve(ws.S.data(), nc, ws.tmp_c.data());
+  for (int r = 0; r < nc; ++r) {
+    const double l = ws.tmp_c[r];
+    const double* y = ws.MinvPt.data() + r * nv;
+    for (int i = 0; i < nv; ++i) a[i] -= l * y[i];
+  }
+  return true;
+}
+
+bool closed_loop_dynamics(const Model& m, double* a, Workspace& ws) {
+  if (m.loop.method == LoopMethod::kLagrange && m.dynamic_row_count() > 0) return lagrange_dynamics(m, a, ws);
+  return penalty_dynamics(m, a, ws);
+}
+
 bool forward_dynamics(const Model& m, double t, const double* q, const double* v, const double* x, double* a,
                       Workspace& ws) {
   if (m.rows.empty()) {  // open tree: O(n) articulated-body recursion, no Mz
@@ -111,7 +167,7 @@ bool forward_dynamics(const Model& m, double t, const double* q, const double* v
     return articulated_dynamics(m, a, ws);
   }
   if (!evaluate_terms(m, t, q, v, x, ws)) return false;
-  return penalty_dynamics(m, a, ws);
+  return closed_loop_dynamics(m, a, ws);
 }
 
 double mechanical_energy(const Model& m, double t, const double* q, const double* v, const double* x, Workspace& ws) {

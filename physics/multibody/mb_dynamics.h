@@ -13,6 +13,13 @@ namespace hudsim::physics {
 bool evaluate_terms(const Model& m, double t, const double* q, const double* v, const double* x, Workspace& ws);
 // Solves for zddot after evaluate_terms (penalty closure). Returns false with ws.status on failure.
 bool penalty_dynamics(const Model& m, double* a, Workspace& ws);
+// Solves for zddot after evaluate_terms with Lagrange multipliers (no penalty factor): the
+// constraint accelerations follow Baumgarte's Phiddot + 2 xi om Phidot + om^2 Phi = 0 exactly,
+//   Mz a = Qz - Phi_z^T lambda,  (Phi_z Mz^-1 Phi_z^T) lambda = Phi_z Mz^-1 Qz + bias + 2 xi om Phidot + om^2 Phi
+// (the Schur complement regularised by 1e-12 of its largest diagonal for redundant rows).
+bool lagrange_dynamics(const Model& m, double* a, Workspace& ws);
+// The model's closed-loop solve: lagrange_dynamics for LoopMethod::kLagrange, else penalty_dynamics.
+bool closed_loop_dynamics(const Model& m, double* a, Workspace& ws);
 bool forward_dynamics(const Model& m, double t, const double* q, const double* v, const double* x, double* a,
                       Workspace& ws);
 

@@ -82,7 +82,7 @@ bool integrate_trapezoidal(const Model& m, State& s, Workspace& ws, double h) {
     double step_size;
     if (!ali3p) {
       std::copy(a, a + nv, ws.a_iter.begin());
-      if (!penalty_dynamics(m, ws.a_iter.data(), ws)) return false;
+      if (!closed_loop_dynamics(m, ws.a_iter.data(), ws)) return false;
       step_size = h2_4 * max_abs_diff(nv, a, ws.a_iter.data());
       std::copy(ws.a_iter.begin(), ws.a_iter.end(), a);
     } else {

@@ -22,7 +22,7 @@ struct JointIndex {
 
 enum class JointType { kRevolute, kPrismatic, kCylindrical, kUniversal, kSpherical, kPlanar, kFixed, kFloating };
 enum class Integrator { kRk4, kTrapezoidal };
-enum class LoopMethod { kPenalty, kAli3p };
+enum class LoopMethod { kPenalty, kAli3p, kLagrange };
 
 const char* joint_type_name(JointType t);
 // Position coordinates (nq) and velocity coordinates (nv) of a joint type.

@@ -45,6 +45,8 @@ Workspace make_workspace(const Model& m) {
   ws.rhs.assign(nv, 0.0);
   ws.tmp.assign(nv, 0.0);
   ws.tmp_c.assign(nc, 0.0);
+  ws.MinvPt.assign(nc * nv, 0.0);
+  ws.S.assign(nc * nc, 0.0);
   ws.loads.resize(nb, nv);
   ws.xdot.assign(nx, 0.0);
   ws.q_stage.assign(nq, 0.0);

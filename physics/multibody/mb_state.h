@@ -77,6 +77,8 @@ struct Workspace {
   std::vector<double> rhs;     // (nv)
   std::vector<double> tmp;     // (nv)
   std::vector<double> tmp_c;   // (nc)
+  std::vector<double> MinvPt;  // (nc*nv) Lagrange multipliers: Mz^-1 Phi_z^T, row r = column r
+  std::vector<double> S;       // (nc*nc) Phi_z Mz^-1 Phi_z^T
   // ---- elements
   Loads loads;
   Coupling coupling;

@@ -100,6 +100,10 @@ PeerList make_hudsim_peers() {
   // error's floor from ~2e-6 J to ~2e-8 J at smaller steps (same cost per step).
   peers.push_back(make_peer("hs-rk4-pen100", "semi-recursive, RK4, penalty closure (alpha 1e7, xi 1, omega 100)",
                             mb::Integrator::kRk4, mb::LoopMethod::kPenalty, false, 100.0));
+  // Lagrange multipliers with the same Baumgarte terms: no penalty factor, so no floor under
+  // the energy error (fourth order down to ~1e-10 J).
+  peers.push_back(make_peer("hs-rk4-lag", "semi-recursive, RK4, Lagrange multipliers (Baumgarte xi 1, omega 10)",
+                            mb::Integrator::kRk4, mb::LoopMethod::kLagrange, false));
   peers.push_back(make_peer("hs-trap-pen", "semi-recursive, trapezoidal (Newton), penalty closure",
                             mb::Integrator::kTrapezoidal, mb::LoopMethod::kPenalty, true));
   peers.push_back(make_peer("hs-trap-ali3p", "semi-recursive, trapezoidal (Newton), ALI3-P closure",

@@ -51,7 +51,7 @@ Model parallel_four_bars(LoopMethod loop) {
 }
 
 TEST(Redundant, ParallelFourBarsSharingInputAndOutputLinksKeepOneDof) {
-  for (LoopMethod loop : {LoopMethod::kPenalty, LoopMethod::kAli3p}) {
+  for (LoopMethod loop : {LoopMethod::kPenalty, LoopMethod::kAli3p, LoopMethod::kLagrange}) {
     examples::Simulation sim(parallel_four_bars(loop));
     EXPECT_EQ(sim.model().nv, 4);
     EXPECT_EQ(sim.model().constraint_count(), 10);

@@ -113,7 +113,7 @@ TEST(Validation, DoublePendulumConservesEnergy) {
 // the slider velocity from the closed-form derivative.
 TEST(Validation, SliderCrankFollowsClosedFormKinematics) {
   const double r = 0.2, l = 0.6;
-  for (LoopMethod loop : {LoopMethod::kPenalty, LoopMethod::kAli3p}) {
+  for (LoopMethod loop : {LoopMethod::kPenalty, LoopMethod::kAli3p, LoopMethod::kLagrange}) {
     ModelBuilder b("slider_crank");
     const double th0 = 0.4;
     const Vec3 B(r * std::cos(th0), r * std::sin(th0), 0);
@@ -213,7 +213,7 @@ TEST(Validation, NFourBarPassesSingularPositionsLikeItsOneDofReference) {
   // integrator); the penalty method loses closure along those directions and must restore it
   // within the few ms the crossing lasts.
   const int N = 10;
-  for (LoopMethod loop : {LoopMethod::kPenalty, LoopMethod::kAli3p}) {
+  for (LoopMethod loop : {LoopMethod::kPenalty, LoopMethod::kAli3p, LoopMethod::kLagrange}) {
     ModelBuilder b("n_four_bar");
     std::vector<int> rockers;
     for (int i = 0; i <= N; ++i) rockers.push_back(rod(b, "rocker" + std::to_string(i), Vec3(i, 0, 0), Vec3(i, 1, 0), 1.0));
@@ -228,10 +228,10 @@ TEST(Validation, NFourBarPassesSingularPositionsLikeItsOneDofReference) {
     }
     b.set_gravity(Vec3(0, -9.81, 0));
     b.set_integrator(loop == LoopMethod::kAli3p ? Integrator::kTrapezoidal : Integrator::kRk4);
-    // Penalty: the default alpha (1e7 mmax) with omega = 500 rad/s (omega h = 0.65). With the
-    // default 10 rad/s (time constant 0.1 s) the closure error of the first crossing (1e-5) is
-    // still there at the next one, where the run diverges.
-    if (loop == LoopMethod::kPenalty) b.set_loop(loop, 0.0, 1.0, 500.0);
+    // Penalty (default alpha, 1e7 mmax) and Lagrange multipliers: Baumgarte omega = 500 rad/s
+    // (omega h = 0.65). With the default 10 rad/s (time constant 0.1 s) the closure error of the
+    // first crossing (1e-5) is still there at the next one, where the run diverges.
+    if (loop != LoopMethod::kAli3p) b.set_loop(loop, 0.0, 1.0, 500.0);
     else b.set_loop(loop);
     examples::Simulation sim(b.build());
     // reference: 1-DOF RK4 at h/20
@@ -274,7 +274,7 @@ TEST(Validation, BricardMechanismMovesWithOneDofAndConservesEnergy) {
   const Vec3 P[6] = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(1, 1, 1), Vec3(0, 1, 1), Vec3(0, 0, 1)};
   // axis at each vertex: perpendicular to both adjacent edges
   auto axis = [&](int i) { return (P[(i + 5) % 6] - P[i]).cross(P[(i + 1) % 6] - P[i]).normalized(); };
-  for (LoopMethod loop : {LoopMethod::kPenalty, LoopMethod::kAli3p}) {
+  for (LoopMethod loop : {LoopMethod::kPenalty, LoopMethod::kAli3p, LoopMethod::kLagrange}) {
     ModelBuilder b("bricard");
     int prev = 0;
     std::vector<int> rods;
@@ -310,7 +310,7 @@ TEST(Validation, BricardMechanismMovesWithOneDofAndConservesEnergy) {
 // two links to a sleeve sliding on the shaft. Gravity is along the shaft and the ground revolute
 // exerts no torque about it, so the angular momentum about y is conserved; energy too.
 TEST(Validation, StiffFlyballGovernorConservesAxialAngularMomentum) {
-  for (LoopMethod loop : {LoopMethod::kPenalty, LoopMethod::kAli3p}) {
+  for (LoopMethod loop : {LoopMethod::kPenalty, LoopMethod::kAli3p, LoopMethod::kLagrange}) {
     ModelBuilder b("flyball");
     const double a = 0.3 * std::sqrt(0.5);  // arms at 45 degrees
     const int shaft = rod(b, "shaft", Vec3(0, 0, 0), Vec3(0, 1, 0), 2.0, 0.05);
