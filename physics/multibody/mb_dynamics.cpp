@@ -43,13 +43,6 @@ void add_constraint_force(const Model& m, double s, const double* Pz, const doub
   }
 }
 
-static bool factor_and_solve_init(const Model& m, Workspace& ws) {
-  const int bad = ldlt_factor(ws.A.data(), m.nv, ws.tmp.data());
-  if (bad < 0) return true;
-  ws.status = Status{Status::kSingular, m.v_body[bad], m.v_body[bad] - 1, -1, 0.0};
-  return false;
-}
-
 static bool factor_and_solve(const Model& m, Workspace& ws, double* a) {
   const int bad = ldlt_factor(ws.A.data(), m.nv, ws.tmp.data());
   if (bad >= 0) {
@@ -109,19 +102,33 @@ bool penalty_dynamics(const Model& m, double* a, Workspace& ws) {
   return factor_and_solve(m, ws, a);
 }
 
-bool lagrange_dynamics(const Model& m, double* a, Workspace& ws) {
-  const int nv = m.nv, nc = m.dynamic_row_count();
+namespace {
+// The Lagrange-multiplier solve; N > 0: the number of coordinates known at compile time (the
+// loops over coordinates unroll), N = 0: run time.
+template <int N>
+bool lagrange_solve(const Model& m, double* a, Workspace& ws) {
+  const int nv = N > 0 ? N : m.nv, nc = m.dynamic_row_count();
+  double* A = ws.A.data();
   std::copy(ws.Mz.begin(), ws.Mz.end(), ws.A.begin());
-  if (!factor_and_solve_init(m, ws)) return false;
-  // a0 = Mz^-1 Qz;  Y = Mz^-1 Phi_z^T (one solve per row)
+  const int bad = N > 0 ? detail::ldlt_factor_fixed<(N > 0 ? N : 1)>(A) : ldlt_factor(A, nv);
+  if (bad >= 0) {
+    ws.status = Status{Status::kSingular, m.v_body[bad], m.v_body[bad] - 1, -1, 0.0};
+    return false;
+  }
+  auto solve = [&](double* x) {
+    if constexpr (N > 0) detail::ldlt_solve_fixed<N>(A, x);
+    else ldlt_solve(A, nv, x);
+  };
+  // a0 = Mz^-1 Qz;  MinvPt row r = Mz^-1 (row r of Phi_z)
   for (int i = 0; i < nv; ++i) a[i] = ws.Qz[i];
-  ldlt_solve(ws.A.data(), nv, a);
+  solve(a);
   for (int r = 0; r < nc; ++r) {
     double* y = ws.MinvPt.data() + r * nv;
-    std::copy(ws.Phi_z.data() + r * nv, ws.Phi_z.data() + (r + 1) * nv, y);
-    ldlt_solve(ws.A.data(), nv, y);
+    for (int i = 0; i < nv; ++i) y[i] = ws.Phi_z[r * nv + i];
+    solve(y);
   }
-  // S lambda = Phi_z a0 + bias + 2 xi om Phidot + om^2 Phi  (Phi_z a = -(bias + ...) after a = a0 - Y^T lambda)
+  // S lambda = Phi_z a0 + bias + 2 xi om Phidot + om^2 Phi, so that a = a0 - Y^T lambda gives
+  // Phi_z a = -(bias + 2 xi om Phidot + om^2 Phi).
   const double c1 = 2.0 * m.loop.xi * m.loop.omega, c0 = m.loop.omega * m.loop.omega;
   double smax = 0.0;
   for (int r = 0; r < nc; ++r) {
@@ -151,6 +158,13 @@ bool lagrange_dynamics(const Model& m, double* a, Workspace& ws) {
     for (int i = 0; i < nv; ++i) a[i] -= l * y[i];
   }
   return true;
+}
+}  // namespace
+
+bool lagrange_dynamics(const Model& m, double* a, Workspace& ws) {
+  if (m.nv >= 1 && m.nv <= detail::kFixedMax)
+    return detail::with_fixed_size(m.nv, [&](auto N) { return lagrange_solve<decltype(N)::value>(m, a, ws); });
+  return lagrange_solve<0>(m, a, ws);
 }
 
 bool closed_loop_dynamics(const Model& m, double* a, Workspace& ws) {
