@@ -234,18 +234,25 @@ void HydraulicCircuit::solve_pressures(double h, const double* p_base) {
   for (std::size_t i = 0; i < ws_p_.size(); ++i) ws_p_pred_[i] = ws_p_[i];
   // Net valve and pump inflow of every volume at the solution (kept for the step).
   for (std::size_t i = 0; i < nv; ++i) ws_qf_[i] = 0.0;
-  for (std::size_t k = 0; k < model_.pump.size(); ++k) {
-    const auto& p = model_.pump[k];
-    if (static_cast<std::size_t>(p.outlet) < nv) ws_qf_[p.outlet] += ws_pump_q_[k];
-    if (static_cast<std::size_t>(p.inlet) < nv) ws_qf_[p.inlet] -= ws_pump_q_[k];
+  for (std::size_t bi = 0; bi < model_.branch.size(); ++bi) ws_branch_q_[bi] = 0.0;
+  add_inflows(ws_qf_, 1);
+}
+
+// qf += pump and valve/orifice inflow of every volume at the pressures ws_p_; ws_branch_q_ += q / n.
+void HydraulicCircuit::add_inflows(std::vector<double>& qf, int n) {
+  const std::size_t nv = model_.volume_count;
+  for (std::size_t j = 0; j < model_.pump.size(); ++j) {
+    const auto& p = model_.pump[j];
+    if (static_cast<std::size_t>(p.outlet) < nv) qf[p.outlet] += ws_pump_q_[j];
+    if (static_cast<std::size_t>(p.inlet) < nv) qf[p.inlet] -= ws_pump_q_[j];
   }
   for (std::size_t bi = 0; bi < model_.branch.size(); ++bi) {
     const auto& b = model_.branch[bi];
     double q, dq;
     branch_flow(bi, ws_p_[b.from] - ws_p_[b.to], q, dq);
-    ws_branch_q_[bi] = q;
-    if (static_cast<std::size_t>(b.from) < nv) ws_qf_[b.from] -= q;
-    if (static_cast<std::size_t>(b.to) < nv) ws_qf_[b.to] += q;
+    ws_branch_q_[bi] += q / n;
+    if (static_cast<std::size_t>(b.from) < nv) qf[b.from] -= q;
+    if (static_cast<std::size_t>(b.to) < nv) qf[b.to] += q;
   }
 }
 
@@ -259,19 +266,7 @@ void HydraulicCircuit::substep_pressures_explicitly(double h) {
   for (std::size_t bi = 0; bi < model_.branch.size(); ++bi) ws_branch_q_[bi] = 0.0;
   for (int k = 0; k < n; ++k) {
     for (std::size_t i = 0; i < nv; ++i) ws_res_[i] = 0.0;
-    for (std::size_t j = 0; j < model_.pump.size(); ++j) {
-      const auto& p = model_.pump[j];
-      if (static_cast<std::size_t>(p.outlet) < nv) ws_res_[p.outlet] += ws_pump_q_[j];
-      if (static_cast<std::size_t>(p.inlet) < nv) ws_res_[p.inlet] -= ws_pump_q_[j];
-    }
-    for (std::size_t bi = 0; bi < model_.branch.size(); ++bi) {
-      const auto& b = model_.branch[bi];
-      double q, dq;
-      branch_flow(bi, ws_p_[b.from] - ws_p_[b.to], q, dq);
-      ws_branch_q_[bi] += q / n;
-      if (static_cast<std::size_t>(b.from) < nv) ws_res_[b.from] -= q;
-      if (static_cast<std::size_t>(b.to) < nv) ws_res_[b.to] += q;
-    }
+    add_inflows(ws_res_, n);
     for (std::size_t i = 0; i < nv; ++i) {
       ws_qf_[i] += ws_res_[i] / n;
       ws_p_[i] = std::max(ws_p_[i] + (dt * ws_res_[i] - ws_dv_[i] / n) / ws_cap_[i], model_.cavitation_pressure);

@@ -164,6 +164,7 @@ class HydraulicCircuit final : public ForceElement {
   void branch_flow(std::size_t b, double dp, double& q, double& dq) const;
   void solve_pressures(double h, const double* p_base);
   void substep_pressures_explicitly(double h);
+  void add_inflows(std::vector<double>& qf, int n);
   double cylinder_force(std::size_t c, double s, double v, double p_a, double p_b, double* friction) const;
   double end_pressure(std::size_t i, double dv) const;
   void check_context(const ElementContext& ctx) const;

@@ -110,7 +110,9 @@ bool lagrange_solve(const Model& m, double* a, Workspace& ws) {
   const int nv = N > 0 ? N : m.nv, nc = m.dynamic_row_count();
   double* A = ws.A.data();
   std::copy(ws.Mz.begin(), ws.Mz.end(), ws.A.begin());
-  const int bad = N > 0 ? detail::ldlt_factor_fixed<(N > 0 ? N : 1)>(A) : ldlt_factor(A, nv);
+  int bad;
+  if constexpr (N > 0) bad = detail::ldlt_factor_fixed<N>(A);
+  else bad = ldlt_factor(A, nv);
   if (bad >= 0) {
     ws.status = Status{Status::kSingular, m.v_body[bad], m.v_body[bad] - 1, -1, 0.0};
     return false;

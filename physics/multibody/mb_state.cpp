@@ -27,7 +27,6 @@ Workspace make_workspace(const Model& m) {
   ws.body.assign(nb, BodyKinematics{});
   ws.p_WFo.assign(nj, Vec3::Zero());
   ws.R_WF.assign(nj, Mat3::Identity());
-  ws.J_Bcm_W.assign(nb, Mat3::Zero());
   ws.b.assign(nv, Vec6::Zero());
   ws.Z.assign(nb, Vec6::Zero());
   ws.D.assign(nb, Vec6::Zero());
@@ -39,8 +38,6 @@ Workspace make_workspace(const Model& m) {
   ws.phidot.assign(nc, 0.0);
   ws.bias.assign(nc, 0.0);
   ws.Phi_z.assign(nc * nv, 0.0);
-  ws.G_a.assign(nc, Vec6::Zero());
-  ws.G_b.assign(nc, Vec6::Zero());
   ws.A.assign(nv * nv, 0.0);
   ws.rhs.assign(nv, 0.0);
   ws.tmp.assign(nv, 0.0);

@@ -42,7 +42,6 @@ struct Workspace {
   std::vector<BodyKinematics> body;  // (nbody)
   std::vector<Vec3> p_WFo;           // (njoint) joint origin o (F origin moved with M for translations)
   std::vector<Mat3> R_WF;            // (njoint)
-  std::vector<Mat3> J_Bcm_W;         // (nbody) inertia about the centre of mass, world axes
   // ---- VELOCITY dependent (fwd_velocity_base_to_tip): b columns and bias accelerations
   std::vector<Vec6> b;               // (nv) joint vectors [o x u; u] or [u; 0]
   std::vector<Vec6> Z;               // (nbody) [v_WO; w_WB]
@@ -71,7 +70,6 @@ struct Workspace {
   std::vector<double> phidot;  // (nc)
   std::vector<double> bias;    // (nc) Phidot_z zdot
   std::vector<double> Phi_z;   // (nc*nv) row-major
-  std::vector<Vec6> G_a, G_b;  // (nc) row wrench directions on body a / b
   // ---- linear algebra
   std::vector<double> A;       // (nv*nv) matrix being factorised
   std::vector<double> rhs;     // (nv)
