@@ -97,7 +97,8 @@ struct HydraulicOrificeDesc {
 // Spool: Udot = (U_ref - U) / tau (Eq 12), U_ref = gain * input. Open centre: a P->bypass passage
 // (bypass defaults to T) of opening clamp(1 - |U| / open_centre_closing, 0, 1).
 struct HydraulicDirectionalValveDesc {
-  enum class Input { kNone, kLoaderLift, kLoaderTilt };
+  // kChannel: the machine's control map routes a driver control to it (ActuatorInputs::channel).
+  enum class Input { kNone, kLoaderLift, kLoaderTilt, kChannel };
   std::string name;
   std::string p, t, a, b;
   std::string bypass;                     // open-centre passage target; empty = t
@@ -110,6 +111,7 @@ struct HydraulicDirectionalValveDesc {
   double open_centre_closing = 0.3;       // |U| at which the centre passage is closed
   Input input = Input::kNone;
   double input_gain = 1.0;                // U_ref = gain * input, clamped to [-1, 1]
+  int channel = -1;                       // kChannel: index into ActuatorInputs::channel
   double initial_spool = 0.0;
   HydraulicsSource where;
 };

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "dsl/desc_contact.h"
+#include "dsl/desc_controls.h"
 #include "dsl/desc_hud.h"
 #include "dsl/desc_hydraulics.h"
 #include "dsl/desc_mechanism.h"
@@ -21,6 +22,7 @@ struct MachineDesc {
   HydraulicsDesc hydraulics;
   VehicleDesc vehicle;
   ContactDesc contact;
+  ControlsDesc controls;   // joint servos and the control map (schema_controls.cpp)
   SensorCatalogue sensors;  // the signals the machine publishes (schema_sensors.cpp)
 };
 

@@ -18,3 +18,4 @@
 #include "physics/vehicle/vehicle_element.h"
 #include "physics/vehicle/vehicle_lugre.h"
 #include "physics/vehicle/vehicle_terrain.h"
+#include "physics/machine/machine.h"

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -56,6 +57,10 @@ struct ActuatorInputs {
   bool parking_brake = false;
   bool diff_lock = false;
   bool four_wheel_drive = true;
+  // Actuator input channels set by the machine's control map (content: `controls { control ... }`):
+  // a servo or a valve declared in content reads the channel the assembly gave it.
+  static constexpr int kMaxChannels = 16;
+  std::array<double, kMaxChannels> channel{};
 };
 
 // Scalars that elements exchange within one evaluation (in element order; a value written by a

@@ -34,7 +34,7 @@ endif()
 # Command-line checks of hudsim (the main job, record + replay, bad arguments exit 2).
 add_test(NAME hudsim.main_job COMMAND hudsim)
 set_tests_properties(hudsim.main_job PROPERTIES LABELS tools
-  PASS_REGULAR_EXPRESSION "no scenario runtime yet: ran the engine's test plugin.*state hash: 0x[0-9a-f]+")
+  PASS_REGULAR_EXPRESSION "ran the machine 'Tractor with front loader'.*what it did.*state hash: 0x[0-9a-f]+")
 add_test(NAME hudsim.record_replay COMMAND sh -c
   "$<TARGET_FILE:hudsim> run --duration 5 --record hudsim_test.rec && $<TARGET_FILE:hudsim> replay hudsim_test.rec"
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,6 +1,6 @@
-// The main job: `hudsim` with no arguments. Until the scenario runtime exists, it runs what the
-// engine can run today (the engine's test plugin, driven by the built-in driver, headless) and
-// says so plainly.
+// The main job: `hudsim` with no arguments. Until the scenario runtime exists, it runs the machine
+// and world of the default scenario (the tractor in the sand yard) headless with the scripted drive
+// content/inputs/tractor_drive.csv, and says so plainly.
 #include <memory>
 
 #include "tools/hudsim_commands.h"
@@ -10,12 +10,18 @@ namespace {
 
 const bool registered = hudsim::tools::register_command([](CLI::App& app) -> hudsim::tools::CommandRun {
   app.footer(
-      "With no subcommand, hudsim runs the main job: today the engine's test plugin (a point-mass cart, not the "
-      "tractor) for 20 s, headless, with the built-in driver; it prints the timing summary and the state hash.");
+      "With no subcommand, hudsim runs the main job: the tractor of the default scenario in its world for 35 s, "
+      "headless, with the scripted drive (drive off, lift, tilt, turn, lower and dump, stop); it prints what the "
+      "machine did, the timing summary and the state hash.");
   CLI::App* root = &app;
   return [root]() -> std::optional<int> {
     if (!root->get_subcommands().empty()) return std::nullopt;  // a subcommand runs instead
-    return hudsim::tools::run_engine_job(hudsim::tools::EngineJob{});
+    try {
+      return hudsim::tools::run_engine_job(hudsim::tools::EngineJob{});
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "hudsim: error: {}\n", e.what());
+      return 2;
+    }
   };
 });
 

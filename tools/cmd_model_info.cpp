@@ -1,6 +1,10 @@
-// hudsim model-info MODEL [--json]: bodies, joints, cut joints, coordinates, constraint equations
-// and degrees of freedom (nv - numerical rank of the constraint Jacobian at the assembled initial state).
+// hudsim model-info MACHINE [--world FILE] [--json]: what the assembly of a machine file holds:
+// bodies, joints (between bodies; a floating base is the chassis's six free coordinates, counted
+// apart), cut joints, coordinates, constraint equations and degrees of freedom (nv - numerical rank
+// of the constraint Jacobian at the assembled initial state), and the hydraulic, driveline, tire,
+// contact, servo, control-map and sensor components.
 #include <cstdio>
+#include <fmt/format.h>
 #include <memory>
 
 #include "tools/cmd_mechanism.h"
@@ -10,59 +14,115 @@ namespace hudsim::tools {
 namespace {
 
 struct Options {
-  std::string model;
+  std::string model, world;
   bool json = false;
 };
 
-std::string json_string(const std::string& s) {
+std::string js(const std::string& s) {
   std::string o = "\"";
   for (char c : s) {
     if (c == '"' || c == '\\') o += '\\';
+    if (c == '\n') { o += "\\n"; continue; }
     o += c;
   }
   return o + "\"";
 }
 
-int run_model_info(const Options& o) {
-  auto desc = load_mechanism_desc(o.model);
-  if (!desc) return 2;
-  auto model = build_mechanism(o.model, desc->mechanism);
-  if (!model) return 2;
-  const physics::Model& m = *model;
-  physics::State s = physics::make_state(m);
-  physics::Workspace ws = physics::make_workspace(m);
-  const physics::AssemblyResult asmb = physics::assemble(m, s, ws);
-  if (!asmb.ok) {
-    std::fprintf(stderr, "%s: error: %s\n", o.model.c_str(), asmb.message.c_str());
-    return 2;
+template <class List, class F>
+std::string json_list(const List& list, F item) {
+  std::string out = "[";
+  bool first = true;
+  for (const auto& x : list) {
+    out += (first ? "" : ", ") + item(x);
+    first = false;
   }
-  const int rank = physics::constraint_rank(m, s, ws);
-  const int dof = m.nv - rank;
+  return out + "]";
+}
+
+struct Info {
+  int bodies = 0, tree_joints = 0, floating_bases = 0, joints = 0, cuts = 0, rank = 0, dof = 0;
+};
+
+int run_model_info(const Options& o) {
+  auto desc = load_machine_desc(o.model);
+  if (!desc) return 2;
+  auto world = load_world_desc(o.world);
+  if (!world) return 2;
+  auto machine = assemble(*desc, *world);
+  if (!machine) return 2;
+  const physics::Machine& mc = *machine;
+  const physics::Model& m = mc.model;
+  physics::State s = mc.state;
+  physics::Workspace ws = physics::make_workspace(m);
+  Info in;
+  in.bodies = m.body_count() - 1;
+  in.tree_joints = static_cast<int>(m.joints.size());
+  for (const auto& j : m.joints)
+    if (j.type == physics::JointType::kFloating && j.parent == 0) ++in.floating_bases;
+  in.cuts = static_cast<int>(m.cuts.size());
+  in.joints = in.tree_joints - in.floating_bases + in.cuts;
+  in.rank = physics::constraint_rank(m, s, ws);
+  in.dof = m.nv - in.rank;
+  const dsl::HydraulicsDesc& h = desc->hydraulics;
+  const dsl::VehicleDesc& v = desc->vehicle;
+  const auto names = [](const auto& list) { return json_list(list, [](const auto& x) { return js(x.name); }); };
+
   if (o.json) {
-    std::string j = "{\n  \"name\": " + json_string(m.name) + ",\n  \"bodies\": [";
-    for (int b = 1; b < m.body_count(); ++b) j += (b > 1 ? ", " : "") + json_string(m.bodies[b].name);
-    j += "],\n  \"joints\": [";
-    for (std::size_t i = 0; i < m.joints.size(); ++i)
-      j += (i ? ", " : "") + std::string("{\"name\": ") + json_string(m.joints[i].name) + ", \"type\": \"" +
-           physics::joint_type_name(m.joints[i].type) + "\"}";
-    j += "],\n  \"cut_joints\": [";
-    for (std::size_t i = 0; i < m.cuts.size(); ++i)
-      j += (i ? ", " : "") + std::string("{\"name\": ") + json_string(m.cuts[i].name) + ", \"type\": \"" +
-           physics::joint_type_name(m.cuts[i].type) + "\", \"equations\": " + std::to_string(m.cuts[i].row_count) + "}";
-    j += "],\n  \"coordinates\": [";
-    const auto names = m.coordinate_names();
-    for (std::size_t i = 0; i < names.size(); ++i) j += (i ? ", " : "") + json_string(names[i]);
-    j += "],\n  \"velocities\": " + std::to_string(m.nv) + ",\n  \"constraints\": " +
-         std::to_string(m.constraint_count()) + ",\n  \"dynamic_constraints\": " +
-         std::to_string(m.dynamic_row_count()) + ",\n  \"constraint_rank\": " + std::to_string(rank) +
-         ",\n  \"dof\": " + std::to_string(dof) + "\n}\n";
+    std::string j = "{\n";
+    j += "  \"name\": " + js(mc.name) + ",\n";
+    j += fmt::format("  \"bodies\": {},\n  \"joints\": {},\n  \"tree_joints\": {},\n  \"floating_bases\": {},\n"
+                     "  \"cut_joints\": {},\n",
+                     in.bodies, in.joints, in.tree_joints, in.floating_bases, in.cuts);
+    j += fmt::format("  \"position_coordinates\": {},\n  \"velocities\": {},\n  \"constraints\": {},\n"
+                     "  \"dynamic_constraints\": {},\n  \"constraint_rank\": {},\n  \"dof\": {},\n",
+                     m.nq, m.nv, m.constraint_count(), m.dynamic_row_count(), in.rank, in.dof);
+    j += fmt::format("  \"element_states\": {},\n  \"mass\": {:.6g},\n", m.nx, m.total_mass());
+    std::vector<std::string> body_names;
+    for (int b = 1; b < m.body_count(); ++b) body_names.push_back(m.bodies[b].name);
+    j += "  \"body_list\": " + json_list(body_names, js) + ",\n";
+    j += "  \"joint_list\": " + json_list(m.joints, [&](const physics::Joint& jt) {
+           return fmt::format("{{\"name\": {}, \"type\": \"{}\", \"parent\": {}, \"child\": {}}}", js(jt.name),
+                              physics::joint_type_name(jt.type), js(m.bodies[jt.parent].name), js(m.bodies[jt.child].name));
+         }) + ",\n";
+    j += "  \"cut_joint_list\": " + json_list(m.cuts, [&](const physics::CutJoint& c) {
+           return fmt::format("{{\"name\": {}, \"type\": \"{}\", \"equations\": {}}}", js(c.name),
+                              physics::joint_type_name(c.type), c.row_count);
+         }) + ",\n";
+    j += "  \"coordinates\": " + json_list(m.coordinate_names(), js) + ",\n";
+    j += fmt::format("  \"hydraulics\": {{\"volumes\": {}, \"pumps\": {}, \"relief_valves\": {}, \"valves\": {}, "
+                     "\"cylinders\": {}}},\n",
+                     names(h.volumes), names(h.pumps), names(h.relief_valves), names(h.directional_valves),
+                     names(h.cylinders));
+    std::vector<int> gears;
+    for (const auto& g : v.gearbox.gears) gears.push_back(g.number);
+    j += fmt::format("  \"driveline\": {{\"engine\": {}, \"gears\": {}, \"axles\": {}, \"fuel_tank_L\": {:.6g}}},\n",
+                     v.empty() ? "false" : "true",
+                     json_list(gears, [](int g) { return std::to_string(g); }), names(v.axles),
+                     v.fuel.tank_capacity * 1e3);
+    j += "  \"tires\": " + json_list(v.wheels, [](const dsl::WheelDesc& w) {
+           return fmt::format("{{\"name\": {}, \"body\": {}, \"radius\": {:.6g}, \"width\": {:.6g}, \"discs\": {}}}",
+                              js(w.name), js(w.body), w.radius, w.width, w.discs);
+         }) + ",\n";
+    const int boxes = mc.contact ? static_cast<int>(mc.contact->model().boxes.size()) : 0;
+    const int points = mc.contact ? static_cast<int>(mc.contact->model().points.size()) : 0;
+    j += fmt::format("  \"contact\": {{\"boxes\": {}, \"force_points\": {}, \"visual_meshes\": {}}},\n", boxes, points,
+                     mc.visuals.size());
+    j += "  \"servos\": " + names(desc->controls.servos) + ",\n";
+    j += "  \"controls\": " + json_list(mc.controls.routes(), [](const auto& r) { return js(r.describe); }) + ",\n";
+    j += "  \"sensors\": " + json_list(desc->sensors.sensors, [](const dsl::SensorDesc& x) {
+           return fmt::format("{{\"name\": {}, \"unit\": {}}}", js(x.name), js(x.unit));
+         }) + ",\n";
+    j += "  \"element_signals\": " + json_list(mc.signals, [](const physics::ElementSignal& x) { return js(x.name); }) + "\n";
+    j += "}\n";
     std::fputs(j.c_str(), stdout);
     return 0;
   }
-  std::printf("mechanism %s\n", m.name.c_str());
-  std::printf("bodies (%d):", m.body_count() - 1);
+  std::printf("machine %s (%s)\n", mc.name.c_str(), o.model.c_str());
+  std::printf("mass %.6g kg\n", m.total_mass());
+  std::printf("bodies (%d):", in.bodies);
   for (int b = 1; b < m.body_count(); ++b) std::printf(" %s", m.bodies[b].name.c_str());
-  std::printf("\njoints (%zu):\n", m.joints.size());
+  std::printf("\njoints: %d between bodies (%d tree joints, %d floating base, %d cut)\n", in.joints, in.tree_joints,
+              in.floating_bases, in.cuts);
   for (const auto& jt : m.joints)
     std::printf("  %-20s %-11s %s -> %s\n", jt.name.c_str(), physics::joint_type_name(jt.type),
                 m.bodies[jt.parent].name.c_str(), m.bodies[jt.child].name.c_str());
@@ -70,19 +130,41 @@ int run_model_info(const Options& o) {
   for (const auto& c : m.cuts)
     std::printf("  %-20s %-11s %s -- %s, %d equations\n", c.name.c_str(), physics::joint_type_name(c.type),
                 m.bodies[c.body_a].name.c_str(), m.bodies[c.body_b].name.c_str(), c.row_count);
-  std::printf("coordinates: %d position, %d velocity\n", m.nq, m.nv);
-  std::printf("constraint equations: %d (rank %d)", m.constraint_count(), rank);
+  std::printf("coordinates: %d position, %d velocity; element states: %d\n", m.nq, m.nv, m.nx);
+  std::printf("constraint equations: %d (rank %d)", m.constraint_count(), in.rank);
   if (m.dynamic_row_count() < m.constraint_count())
     std::printf(", %d in the equations of motion (the others stay constant in a planar loop)", m.dynamic_row_count());
-  std::printf("\n");
-  std::printf("degrees of freedom: %d\n", dof);
+  std::printf("\ndegrees of freedom: %d\n", in.dof);
+  if (!h.empty())
+    std::printf("hydraulics: %zu volumes, %zu pumps, %zu relief valves, %zu valves, %zu cylinders\n", h.volumes.size(),
+                h.pumps.size(), h.relief_valves.size(), h.directional_valves.size(), h.cylinders.size());
+  if (!v.empty()) {
+    std::printf("driveline: engine, clutch, gearbox with %zu gears, %zu axles; fuel tank %.6g L\n",
+                v.gearbox.gears.size(), v.axles.size(), v.fuel.tank_capacity * 1e3);
+    for (const auto& w : v.wheels)
+      std::printf("  tire %-12s on %-12s radius %.3g m, width %.3g m, %d discs\n", w.name.c_str(), w.body.c_str(),
+                  w.radius, w.width, w.discs);
+  }
+  if (mc.contact)
+    std::printf("contact: %zu boxes, %zu force points\n", mc.contact->model().boxes.size(),
+                mc.contact->model().points.size());
+  if (!mc.visuals.empty()) std::printf("visual meshes: %zu\n", mc.visuals.size());
+  for (const auto& s2 : desc->controls.servos) std::printf("servo %s on joint %s\n", s2.name.c_str(), s2.joint.c_str());
+  for (const auto& r : mc.controls.routes()) std::printf("control %s\n", r.describe.c_str());
+  if (!desc->sensors.sensors.empty()) {
+    std::printf("sensors (%zu):", desc->sensors.sensors.size());
+    for (const auto& x : desc->sensors.sensors) std::printf(" %s", x.name.c_str());
+    std::printf("\n");
+  }
   return 0;
 }
 
 const bool registered = register_command([](CLI::App& app) {
-  auto* sub = app.add_subcommand("model-info", "Print bodies, joints, coordinates, constraints and DOF of a mechanism");
+  auto* sub = app.add_subcommand("model-info", "Print what the assembly of a machine file holds: bodies, joints, "
+                                               "coordinates, constraints, DOF and components");
   auto opts = std::make_shared<Options>();
-  sub->add_option("MODEL", opts->model, "machine file with a mechanism")->required();
+  sub->add_option("MODEL", opts->model, "machine file")->required();
+  sub->add_option("--world", opts->world, "world file (default: flat rigid ground at z = 0)")->check(CLI::ExistingFile);
   sub->add_flag("--json", opts->json, "machine-readable output");
   return [sub, opts]() -> std::optional<int> {
     if (!sub->parsed()) return std::nullopt;

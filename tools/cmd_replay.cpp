@@ -18,6 +18,9 @@ const bool registered = hudsim::tools::register_command([](CLI::App& app) -> hud
     } catch (const hudsim::engine::TextError& e) {
       fmt::print(stderr, "{}\n", e.what());
       return 2;
+    } catch (const std::exception& e) {  // the recorded scenario cannot be loaded or assembled
+      fmt::print(stderr, "hudsim replay: error: {}\n", e.what());
+      return 2;
     }
   };
 });

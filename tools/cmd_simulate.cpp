@@ -1,7 +1,8 @@
-// hudsim simulate MODEL --duration T [--step H] [--integrator rk4|trapezoidal] [--loop penalty|ali3p|lagrange]
-//                 [--csv FILE] [--every N]
-// Simulates a mechanism-only machine file and writes a CSV: t, every joint coordinate (by joint
-// name; name.0, name.1, ... for multi-coordinate joints), energy, closure_error (norm of Phi).
+// hudsim simulate MACHINE --duration T [--world FILE] [--step H] [--integrator rk4|trapezoidal]
+//                 [--loop penalty|ali3p|lagrange] [--csv FILE] [--every N]
+// Simulates the whole machine (mechanism, hydraulics, vehicle, contact, servos: the plugin's
+// assembly) with the driver's controls at rest, and writes a CSV: t, every joint coordinate (by
+// joint name; name.0, name.1, ... for multi-coordinate joints), energy, closure_error (norm of Phi).
 // Exit 0 on success, 2 on bad input, 3 on a numerical failure.
 #include <cmath>
 #include <cstdio>
@@ -14,14 +15,16 @@ namespace hudsim::tools {
 namespace {
 
 struct Options {
-  std::string model, csv, integrator, loop;
+  std::string model, world, csv, integrator, loop;
   double duration = 0.0, step = 0.0;
   int every = 1;
 };
 
 int run_simulate(const Options& o) {
-  auto desc = load_mechanism_desc(o.model);
+  auto desc = load_machine_desc(o.model);
   if (!desc) return 2;
+  auto world = load_world_desc(o.world);
+  if (!world) return 2;
   dsl::MechanismDesc& d = desc->mechanism;
   if (o.step > 0) d.step = o.step;
   if (o.integrator == "rk4") d.integrator = dsl::IntegratorType::kRk4;
@@ -29,16 +32,11 @@ int run_simulate(const Options& o) {
   if (o.loop == "penalty") d.loop_method = dsl::LoopMethod::kPenalty;
   if (o.loop == "ali3p") d.loop_method = dsl::LoopMethod::kAli3p;
   if (o.loop == "lagrange") d.loop_method = dsl::LoopMethod::kLagrange;
-  auto model = build_mechanism(o.model, d);
-  if (!model) return 2;
-  const physics::Model& m = *model;
-  physics::State s = physics::make_state(m);
-  physics::Workspace ws = physics::make_workspace(m);
-  const physics::AssemblyResult asmb = physics::assemble(m, s, ws);
-  if (!asmb.ok) {
-    std::fprintf(stderr, "%s: error: %s\n", o.model.c_str(), asmb.message.c_str());
-    return 2;
-  }
+  auto machine = assemble(*desc, *world);
+  if (!machine) return 2;
+  const physics::Model& m = machine->model;
+  physics::State& s = machine->state;
+  physics::Workspace& ws = machine->ws;
   std::FILE* out = stdout;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(nullptr, &std::fclose);
   if (!o.csv.empty()) {
@@ -66,10 +64,10 @@ int run_simulate(const Options& o) {
   row();
   const long steps = std::lround(o.duration / m.h);
   for (long i = 1; i <= steps; ++i) {
-    const physics::Status st = physics::step(m, s, ws);
+    const physics::Status st = physics::step_machine(*machine);
     if (!st.ok()) {
       std::fflush(out);
-      std::fprintf(stderr, "%s: numerical failure: %s\n", o.model.c_str(), physics::describe(m, st).c_str());
+      std::fprintf(stderr, "%s: numerical failure: %s\n", o.model.c_str(), physics::describe_failure(*machine, st).c_str());
       return 3;
     }
     if (i % o.every == 0 || i == steps) row();
@@ -78,9 +76,10 @@ int run_simulate(const Options& o) {
 }
 
 const bool registered = register_command([](CLI::App& app) {
-  auto* sub = app.add_subcommand("simulate", "Simulate a mechanism file and write a CSV of its coordinates");
+  auto* sub = app.add_subcommand("simulate", "Simulate a machine file (all its sections) and write a CSV of its coordinates");
   auto opts = std::make_shared<Options>();
   sub->add_option("MODEL", opts->model, "machine file with a mechanism")->required();
+  sub->add_option("--world", opts->world, "world file (default: flat rigid ground at z = 0)")->check(CLI::ExistingFile);
   sub->add_option("--duration", opts->duration, "simulated time (s)")->required()->check(number_in(0.0, 1e7));
   sub->add_option("--step", opts->step, "integration step (s), default from the file")->check(number_in(0.0, 1.0, true));
   sub->add_option("--integrator", opts->integrator, "rk4 or trapezoidal")->check(CLI::IsMember({"rk4", "trapezoidal"}));

@@ -1,6 +1,8 @@
 // Shared by `hudsim` (the main job, cmd_main.cpp), `hudsim run` (cmd_run.cpp) and `hudsim replay`
-// (cmd_replay.cpp): runs the engine on what it can run today (the engine's test plugin) and prints
-// plainly what ran, the timing summary and the state hash.
+// (cmd_replay.cpp): runs the engine with the physics plugin on the machine and world of a scenario
+// (default: content/scenarios/default.scenario, the tractor in the sand yard), driven by an input
+// file (default: the scripted drive content/inputs/tractor_drive.csv), and prints what it did, the
+// timing summary and the state hash. The scenario's tasks do not run yet (the scenario runtime).
 #pragma once
 
 #include <cerrno>
@@ -12,15 +14,24 @@
 #include <optional>
 #include <string>
 
-#include "dsl/dsl_desc.h"
+#include "dsl/dsl.h"
 #include "engine/engine.h"
+#include "physics/plugin/physics_plugin.h"
+
+#ifndef HUDSIM_CONTENT_DIR
+#define HUDSIM_CONTENT_DIR "content"
+#endif
 
 namespace hudsim::tools {
 
+inline const std::string kDefaultScenario = HUDSIM_CONTENT_DIR "/scenarios/default.scenario";
+inline const std::string kDefaultDrive = HUDSIM_CONTENT_DIR "/inputs/tractor_drive.csv";
+
 struct EngineJob {
-  double duration = engine::ScriptedDriver::kDuration;  // s
+  double duration = 35.0;  // s: the scripted drive's length
   bool realtime = false;
-  std::string input;   // input file; empty: the built-in driver
+  std::string scenario = kDefaultScenario;  // its machine and world are run
+  std::string input = kDefaultDrive;        // input file
   std::string record;  // recording to write; empty: none
   std::string signals;        // CSV of all signals to write; empty: none
   double signal_rate = 100.0;  // Hz
@@ -46,18 +57,53 @@ inline void check_writable(const std::string& path) {
   if (!f) throw std::runtime_error(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
 }
 
+// The machine and world of a scenario file; throws TextError-like runtime_error with the diagnostics.
+struct JobContent {
+  dsl::MachineDesc machine;
+  dsl::WorldDesc world;
+  std::string scenario_name;
+};
+inline JobContent load_job_content(const std::string& scenario) {
+  dsl::Session session;
+  dsl::ContentTree tree;
+  if (!dsl::load_scenario(session, scenario, tree)) throw std::invalid_argument(session.diags.render_text());
+  return {tree.machine, tree.world, tree.scenario.name};
+}
+
+inline std::unique_ptr<engine::Simulation> make_machine_simulation(const JobContent& content,
+                                                                   std::unique_ptr<engine::InputSource> source,
+                                                                   engine::SimulationConfig config) {
+  auto plugin = std::make_unique<physics::MachinePlugin>();
+  auto sim = std::make_unique<engine::Simulation>(std::move(plugin), std::move(source), config);
+  sim->load(content.machine, content.world);  // throws std::runtime_error naming the file
+  return sim;
+}
+
+// The signals the run summary follows (those the machine publishes).
+inline const std::vector<std::string>& summary_signals() {
+  static const std::vector<std::string> names = {
+      "gear", "vehicle.speed", "engine.speed", "vehicle.heading", "bucket.height", "bucket.tilt", "cabin.roll",
+      "fuel.level", "hydraulics.pressure",
+      // element signals where the machine has no such sensor
+      "vehicle.gear", "vehicle.engine.speed", "joint.boom.position", "joint.bucket_pin.position",
+      "hydraulics.pump_line.pressure", "servo.steer.target"};
+  return names;
+}
+
 // Returns the exit code: 0 ran to the end, 1 the run failed (plugin step failed), 2 bad input.
 inline int run_engine_job(const EngineJob& job) {
   check_writable(job.record);
   check_writable(job.signals);
+  const JobContent content = load_job_content(job.scenario);  // throws std::invalid_argument
   std::unique_ptr<engine::InputSource> source;
   if (job.input.empty()) source = std::make_unique<engine::ScriptedDriver>();
   else source = std::make_unique<engine::InputFileSource>(engine::load_input_table(job.input));  // throws TextError
 
   engine::SimulationConfig config;
   config.mode = job.realtime ? engine::ClockMode::kRealTime : engine::ClockMode::kHeadless;
-  engine::Simulation sim(std::make_unique<engine::EngineTestCart>(), std::move(source), config);
-  sim.load(dsl::MachineDesc{}, dsl::WorldDesc{});
+  config.h = content.machine.mechanism.step;
+  auto simp = make_machine_simulation(content, std::move(source), config);
+  engine::Simulation& sim = *simp;
   engine::SignalLog* log = nullptr;
   if (!job.signals.empty()) {
     auto owned = std::make_unique<engine::SignalLog>(sim.bus(), std::vector<std::string>{});
@@ -66,12 +112,32 @@ inline int run_engine_job(const EngineJob& job) {
     log = owned.get();
     sim.add_system({"signal-log", engine::Stage::kRecord, rate}, std::move(owned));
   }
+  // What it did: the machine's main signals every 2.5 s.
+  std::vector<std::string> followed;
+  for (const auto& n : summary_signals())
+    if (sim.bus().find(n) && followed.size() < 9) followed.push_back(n);
+  auto summary_owned = std::make_unique<engine::SignalLog>(sim.bus(), followed);
+  const auto summary_rate = engine::Rate::hz(0.4);
+  summary_owned->reserve(static_cast<std::size_t>(std::llround(job.duration / config.h) / summary_rate.period(config.h) + 2));
+  engine::SignalLog* summary = summary_owned.get();
+  sim.add_system({"summary", engine::Stage::kRecord, summary_rate}, std::move(summary_owned));
   const engine::RunResult r = sim.run(job.duration);
 
-  fmt::print("hudsim: no scenario runtime yet: ran the engine's test plugin ({}: a point-mass cart on a level track, "
-             "not the tractor) for {} ({} steps of h = {} ms), {}, driven by {}.\n",
-             sim.plugin().name(), format_seconds(r.sim_time), r.steps, config.h * 1e3,
+  fmt::print("hudsim: ran the machine '{}' ({}) in the world '{}' of the scenario '{}' for {} ({} steps of h = {:.4g} ms), "
+             "{}, driven by {}. The scenario's tasks do not run yet (the scenario runtime is a later issue).\n",
+             content.machine.name, content.machine.source_file, content.world.name, content.scenario_name,
+             format_seconds(r.sim_time), r.steps, config.h * 1e3,
              job.realtime ? "paced in real time" : "headless (as fast as possible)", sim.input().describe());
+  if (!content.world.sand.empty())
+    fmt::print("note: the world's sand pile is not simulated yet (the sand field is a later issue); the ground is rigid.\n");
+  std::string header = fmt::format("{:>7}", "t (s)");
+  for (const auto& n : followed) header += fmt::format(" {:>14}", n);
+  fmt::print("what it did (every {:.4g} s):\n{}\n", 1.0 / sim.scheduler().effective_rate("summary"), header);
+  for (std::size_t row = 0; row < summary->rows(); ++row) {
+    std::string line = fmt::format("{:7.2f}", summary->time(row));
+    for (std::size_t c = 0; c < followed.size(); ++c) line += fmt::format(" {:14.4g}", summary->value(row, c));
+    fmt::print("{}\n", line);
+  }
   std::string systems;
   for (const char* name : {"input", "physics", "poses", "signal-log"}) {
     if (!log && std::string_view(name) == "signal-log") continue;
@@ -81,11 +147,12 @@ inline int run_engine_job(const EngineJob& job) {
                                   : fmt::format("every {} steps, {:.4g} Hz", k, sim.scheduler().effective_rate(name)));
   }
   fmt::print("systems in order: {}\n", systems);
-  print_final_signals(sim.bus());
   fmt::print("{}", r.timing.format());
   fmt::print("state hash: 0x{:016x}\n", r.state_hash);
   if (!job.record.empty()) {
-    engine::write_recording(sim.recording(), job.record);
+    engine::Recording rec = sim.recording();
+    rec.source = job.scenario;
+    engine::write_recording(rec, job.record);
     fmt::print("controls recorded to {} ({} changes); check it with: hudsim replay {}\n", job.record,
                sim.recorder().changes().size(), job.record);
   }
@@ -104,22 +171,24 @@ inline int run_engine_job(const EngineJob& job) {
 // Replays a recording headless and compares the final state hash. 0 match, 1 mismatch, 2 bad input.
 inline int replay_recording(const std::string& path) {
   engine::Recording rec = engine::load_recording(path);  // throws TextError
-  if (rec.plugin != engine::EngineTestCart::kName) {
-    fmt::print(stderr, "{}: error: recorded with the plugin '{}'; this build can replay only '{}'\n", path, rec.plugin,
-               engine::EngineTestCart::kName);
+  const std::string plugin_name(physics::MachinePlugin{}.name());
+  if (rec.plugin != plugin_name) {
+    fmt::print(stderr, "{}: error: recorded with the plugin '{}'; this build replays '{}'\n", path, rec.plugin,
+               plugin_name);
     return 2;
   }
+  // The recording names the scenario whose machine and world it drove.
+  const JobContent content = load_job_content(rec.source);  // throws std::invalid_argument
   engine::SimulationConfig config;
   config.h = rec.h;
   const std::size_t changes = rec.changes.size();
-  engine::Simulation sim(std::make_unique<engine::EngineTestCart>(),
-                         std::make_unique<engine::ReplaySource>(std::move(rec.changes), fmt::format("'{}'", path)),
-                         config);
-  sim.load(dsl::MachineDesc{}, dsl::WorldDesc{});
+  auto simp = make_machine_simulation(
+      content, std::make_unique<engine::ReplaySource>(std::move(rec.changes), fmt::format("'{}'", path)), config);
+  engine::Simulation& sim = *simp;
   const engine::RunResult r = sim.run_steps(rec.steps);
-  fmt::print("hudsim replay: replayed {} ({} control changes, recorded from {}) on the engine's test plugin ({}) "
-             "for {} steps of h = {} ms, headless.\n",
-             path, changes, rec.source, sim.plugin().name(), r.steps, rec.h * 1e3);
+  fmt::print("hudsim replay: replayed {} ({} control changes, recorded from {}) on the machine '{}' ({}) "
+             "for {} steps of h = {:.4g} ms, headless.\n",
+             path, changes, rec.source, content.machine.name, sim.plugin().name(), r.steps, rec.h * 1e3);
   fmt::print("{}", r.timing.format());
   if (!r.ok) {
     fmt::print(stderr, "hudsim replay: the run failed at {}\n", r.message);

@@ -113,6 +113,7 @@ double HydraulicCircuit::spool_reference(const ElementContext& ctx, std::size_t 
     using In = dsl::HydraulicDirectionalValveDesc::Input;
     if (valve.input == In::kLoaderLift) input = ctx.inputs->loader_lift;
     if (valve.input == In::kLoaderTilt) input = ctx.inputs->loader_tilt;
+    if (valve.input == In::kChannel) input = ctx.inputs->channel[static_cast<std::size_t>(valve.channel)];
   } else {
     return valve.initial_spool;  // no driver: hold the authored spool position
   }

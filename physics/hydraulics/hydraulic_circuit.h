@@ -88,6 +88,7 @@ struct HydraulicsModel {
     bool open_centre = false;
     dsl::HydraulicDirectionalValveDesc::Input input = dsl::HydraulicDirectionalValveDesc::Input::kNone;
     double gain = 1.0;
+    int channel = -1;  // Input::kChannel
     double initial_spool = 0.0;
     int first_branch = 0;  // its 4 (or 5 with open centre) edges are consecutive branches
   };

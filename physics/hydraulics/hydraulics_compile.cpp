@@ -170,6 +170,10 @@ HydraulicsModel compile_hydraulics(const dsl::HydraulicsDesc& desc, const BodyRe
     if (v.open_centre) require_positive(d.where, e, "open_centre_closing", d.open_centre_closing);
     v.input = d.input;
     v.gain = d.input_gain;
+    v.channel = d.channel;
+    if (d.input == dsl::HydraulicDirectionalValveDesc::Input::kChannel &&
+        (d.channel < 0 || d.channel >= ActuatorInputs::kMaxChannels))
+      throw HydraulicsError("valve '" + d.name + "': input channel " + std::to_string(d.channel) + " out of range");
     v.initial_spool = std::clamp(d.initial_spool, -1.0, 1.0);
     v.first_branch = static_cast<int>(m.branch.size());
     const int p = node(e, "P", d.p, d.where), t = node(e, "T", d.t, d.where);

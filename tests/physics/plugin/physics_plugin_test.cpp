@@ -20,9 +20,9 @@ dsl::MachineDesc load(const std::string& file) {
   return desc;
 }
 
-TEST(MechanismPlugin, StepsTheFourBarExactlyAsTheSolver) {
+TEST(MachinePlugin, StepsTheFourBarExactlyAsTheSolver) {
   const dsl::MachineDesc desc = load("four_bar.machine");
-  MechanismPlugin plugin;
+  MachinePlugin plugin;
   plugin.load(desc, dsl::WorldDesc{});
   engine::SignalBus bus;
   plugin.register_signals(bus);
@@ -62,10 +62,10 @@ TEST(MechanismPlugin, StepsTheFourBarExactlyAsTheSolver) {
   }
 }
 
-TEST(MechanismPlugin, RepeatedRunsGiveTheSameStateHash) {
+TEST(MachinePlugin, RepeatedRunsGiveTheSameStateHash) {
   const dsl::MachineDesc desc = load("double_pendulum.machine");
   auto run = [&] {
-    MechanismPlugin plugin;
+    MachinePlugin plugin;
     plugin.load(desc, dsl::WorldDesc{});
     engine::SignalBus bus;
     plugin.register_signals(bus);
@@ -74,31 +74,32 @@ TEST(MechanismPlugin, RepeatedRunsGiveTheSameStateHash) {
   };
   const std::uint64_t a = run();
   EXPECT_EQ(a, run());
-  MechanismPlugin fresh;
+  MachinePlugin fresh;
   fresh.load(desc, dsl::WorldDesc{});
   EXPECT_NE(a, fresh.state_hash());
 }
 
-TEST(MechanismPlugin, RefusesAForeignStepSize) {
-  MechanismPlugin plugin;
+TEST(MachinePlugin, RefusesAForeignStepSize) {
+  MachinePlugin plugin;
   plugin.load(load("pendulum.machine"), dsl::WorldDesc{});
   const engine::StepStatus st = plugin.step(plugin.model().h * 2);
   EXPECT_FALSE(st.ok);
   EXPECT_NE(st.message.find("is built for h ="), std::string::npos) << st.message;
 }
 
-TEST(MechanismPlugin, RefusesSectionsItCannotAssembleYet) {
+// The box of box_on_ground.machine (10 kg, K = 1e5 N/m per corner, 4 corners on the floor box's top
+// face... the floor is a static box: one contact point, K = 1e5 N/m) settles at the static
+// penetration m g / K = 0.981 mm: its centre at z = 0.1 m - 0.981 mm. Before the assembly ran
+// contact, the plugin refused the file (and `simulate` dropped the section: the box fell to -19.5 m).
+TEST(MachinePlugin, BoxRestsOnItsFloor) {
   dsl::MachineDesc desc = load("box_on_ground.machine");
   ASSERT_FALSE(desc.contact.empty());
-  MechanismPlugin plugin;
-  try {
-    plugin.load(desc, dsl::WorldDesc{});
-    FAIL() << "expected a refusal";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("the 'contact' section is not yet part of a running machine"),
-              std::string::npos)
-        << e.what();
-  }
+  MachinePlugin plugin;
+  plugin.load(desc, dsl::WorldDesc{});
+  for (int i = 0; i < 20000; ++i) ASSERT_TRUE(plugin.step(plugin.model().h).ok) << i;  // 2 s
+  const double z = plugin.state().q[2];
+  EXPECT_NEAR(z, 0.1 - 10.0 * 9.81 / 1e5, 1e-5) << z;
+  EXPECT_NEAR(plugin.state().v[2], 0.0, 1e-4);
 }
 
 }  // namespace

@@ -1,0 +1,266 @@
+#include "physics/machine/machine.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "physics/contact/contact_mechanism.h"
+#include "physics/contact/contact_model.h"
+#include "physics/machine/terrain_heightfield.h"
+#include "physics/multibody/mb_assembly.h"
+#include "physics/multibody/mb_build.h"
+#include "physics/multibody/mb_kinematics.h"
+#include "physics/multibody/mb_forces.h"
+#include "physics/multibody/mb_step.h"
+
+namespace hudsim::physics {
+
+namespace {
+
+// "file:line:col: " of an entry, or "file: " when the entry has no position.
+std::string at(const std::string& file, const dsl::SourceRef& w) {
+  if (w.line > 0) return fmt::format("{}:{}:{}: ", w.file.empty() ? file : w.file, w.line, w.column);
+  return file + ": ";
+}
+
+// The pieces assemble_machine() builds, one function per section of the machine file.
+struct Assembly {
+  const dsl::MachineDesc& desc;
+  const dsl::WorldDesc& world;
+  Machine& m;
+  std::vector<std::shared_ptr<ForceElement>> elements;
+  int next_channel = 0;
+
+  const std::string& file() const { return desc.source_file; }
+  [[noreturn]] void fail(const std::string& message) const { throw MachineError(file() + ": " + message); }
+
+  BodyIndex body(const std::string& name) const {
+    if (name.empty() || name == "ground" || name == "world") return kGround;
+    const int b = m.model.find_body(name);
+    return BodyIndex{b};
+  }
+  Vec3 com(BodyIndex b) const { return b.value > 0 ? m.model.bodies[b.value].p_BoBcm_B : Vec3::Zero(); }
+
+  // The channel a route gives a servo or valve (one per actuator, shared by its routes).
+  int channel_for(dsl::ControlRouteDesc::Target target, const std::string& name, std::vector<std::string>& owners) {
+    const std::string key = std::to_string(static_cast<int>(target)) + ":" + name;
+    for (std::size_t i = 0; i < owners.size(); ++i)
+      if (owners[i] == key) return static_cast<int>(i);
+    if (next_channel >= ActuatorInputs::kMaxChannels)
+      fail(fmt::format("more than {} servo and valve inputs in the control map", ActuatorInputs::kMaxChannels));
+    owners.push_back(key);
+    return next_channel++;
+  }
+
+  void mechanism() {
+    if (desc.mechanism.empty()) fail("the machine has no mechanism (bodies and joints)");
+    try {
+      m.model = build_model(desc.mechanism);
+    } catch (const std::invalid_argument& e) {
+      const std::string msg = e.what();
+      throw MachineError(msg.find(".machine:") != std::string::npos ? msg : file() + ": " + msg);
+    }
+  }
+
+  void ground() {
+    try {
+      m.terrain = std::shared_ptr<const vehicle::Terrain>(vehicle::make_terrain(world.terrain));
+    } catch (const std::exception& e) {
+      throw MachineError(world.source_file + ": terrain: " + e.what());
+    }
+  }
+
+  // Valves routed by the control map read an input channel instead of a fixed driver input.
+  void hydraulics(std::vector<std::string>& owners) {
+    if (desc.hydraulics.empty()) return;
+    dsl::HydraulicsDesc h = desc.hydraulics;
+    for (const auto& r : desc.controls.routes) {
+      if (r.target != dsl::ControlRouteDesc::Target::kValve) continue;
+      dsl::HydraulicDirectionalValveDesc* valve = nullptr;
+      for (auto& v : h.directional_valves)
+        if (v.name == r.name) valve = &v;
+      if (!valve) throw MachineError(at(file(), r.where) + "control '" + r.control + "': unknown valve '" + r.name + "'");
+      valve->input = dsl::HydraulicDirectionalValveDesc::Input::kChannel;
+      valve->channel = channel_for(r.target, r.name, owners);
+    }
+    try {
+      auto model = hydraulics::compile_hydraulics(
+          h, [&](std::string_view n) { return body(std::string(n)); }, [&](BodyIndex b) { return com(b); });
+      m.hydraulics = std::make_shared<hydraulics::HydraulicCircuit>(std::move(model), "hydraulics");
+    } catch (const std::exception& e) {
+      throw MachineError(file() + ": hydraulics: " + e.what());
+    }
+    elements.push_back(m.hydraulics);
+  }
+
+  // Wheel centres are authored in the carrier's body frame; the element takes them from its centre of mass.
+  void vehicle() {
+    if (desc.vehicle.empty()) return;
+    dsl::VehicleDesc v = desc.vehicle;
+    for (auto& w : v.wheels) {
+      const BodyIndex b = body(w.body);
+      if (!b.valid()) fail(fmt::format("vehicle: wheel '{}': unknown body '{}'", w.name, w.body));
+      const Vec3 c = com(b);
+      for (int i = 0; i < 3; ++i) w.center[static_cast<std::size_t>(i)] -= c[i];
+    }
+    try {
+      m.vehicle = std::make_shared<vehicle::VehicleElement>(
+          v, *m.terrain,
+          [&](const std::string& n) {
+            const BodyIndex b = body(n);
+            if (!b.valid()) throw std::invalid_argument("unknown body '" + n + "'");
+            return b;
+          },
+          "vehicle");
+    } catch (const std::exception& e) {
+      throw MachineError(file() + ": vehicle: " + e.what());
+    }
+    elements.insert(elements.begin(), m.vehicle);  // first: it writes the engine speed others read
+  }
+
+  void servos(std::vector<std::string>& owners) {
+    for (const auto& s : desc.controls.servos) {
+      const int j = m.model.find_joint(s.joint);
+      if (j < 0) throw MachineError(at(file(), s.where) + "servo '" + s.name + "': unknown tree joint '" + s.joint + "'");
+      const Joint& jt = m.model.joints[static_cast<std::size_t>(j)];
+      if (jt.type != JointType::kRevolute)
+        throw MachineError(at(file(), s.where) + "servo '" + s.name + "': joint '" + s.joint + "' is a " +
+                           joint_type_name(jt.type) + "; a servo drives a revolute joint");
+      int channel = -1;
+      for (const auto& r : desc.controls.routes)
+        if (r.target == dsl::ControlRouteDesc::Target::kServo && r.name == s.name) channel = channel_for(r.target, r.name, owners);
+      auto servo = std::make_shared<JointServo>(s, jt.q_start, jt.v_start, channel);
+      m.servos.push_back(servo);
+      elements.push_back(servo);
+    }
+  }
+
+  void contact() {
+    const dsl::ContactDesc& c = desc.contact;
+    if (c.empty() && c.visuals.empty()) return;
+    try {
+      contact::ContactModel cm = contact::compile_contact(c, contact::contact_bodies(m.model));
+      m.visuals = cm.visuals;
+      if (c.empty()) return;
+      m.contact = std::make_shared<contact::ContactElement>(std::move(cm), std::make_shared<TerrainHeightField>(m.terrain));
+    } catch (const std::exception& e) {
+      throw MachineError(file() + ": contact: " + e.what());
+    }
+    elements.push_back(m.contact);
+  }
+
+  void control_map() {
+    for (const auto& r : desc.controls.routes) {
+      try {
+        if (r.target == dsl::ControlRouteDesc::Target::kVehicle) {
+          if (!m.vehicle) throw std::invalid_argument("the machine has no vehicle section");
+          m.controls.add_vehicle_route(r);
+          continue;
+        }
+        const bool servo = r.target == dsl::ControlRouteDesc::Target::kServo;
+        int channel = -1;
+        if (servo) {
+          for (const auto& s : m.servos)
+            if (s->servo_name() == r.name) channel = s->channel();
+          if (channel < 0) throw std::invalid_argument("unknown servo '" + r.name + "'");
+        } else {
+          for (const auto& v : m.hydraulics->model().valve)
+            if (v.name == r.name) channel = v.channel;
+        }
+        m.controls.add_channel_route(r, channel);
+      } catch (const std::invalid_argument& e) {
+        throw MachineError(at(file(), r.where) + "control '" + r.control + "': " + e.what());
+      }
+    }
+  }
+
+  void finish() {
+    Model& model = m.model;
+    model.elements = elements;
+    model.element_state_start.clear();
+    int nx = 0;
+    for (const auto& e : model.elements) {
+      model.element_state_start.push_back(nx);
+      nx += static_cast<int>(e->state_count());
+    }
+    model.nx = nx;
+    m.state = make_state(model);
+    m.ws = make_workspace(model);
+    const AssemblyResult a = assemble(model, m.state, m.ws);
+    if (!a.ok) fail(a.message);
+    // Signals of every element, "<element>.<signal>".
+    std::vector<ElementSignal> local;
+    m.signal_start.push_back(0);
+    for (const auto& e : model.elements) {
+      local.clear();
+      e->describe_signals(local);
+      const std::string prefix = std::string(e->name()) + ".";
+      for (auto& s : local) {
+        if (s.name.rfind(prefix, 0) != 0) s.name = prefix + s.name;
+        m.signals.push_back(s);
+      }
+      m.signal_start.push_back(m.signals.size());
+    }
+    m.signal_values.assign(m.signals.size(), 0.0);
+    update_signals(m);
+  }
+};
+
+}  // namespace
+
+int Machine::find_signal(std::string_view n) const {
+  for (std::size_t i = 0; i < signals.size(); ++i)
+    if (signals[i].name == n) return static_cast<int>(i);
+  return -1;
+}
+
+// The machine file's sections in its order: mechanism, the world's ground, hydraulics, vehicle,
+// actuators, contact, controls.
+std::unique_ptr<Machine> assemble_machine(const dsl::MachineDesc& desc, const dsl::WorldDesc& world) {
+  auto m = std::make_unique<Machine>();
+  m->name = desc.name;
+  m->source_file = desc.source_file;
+  Assembly a{desc, world, *m, {}, 0};
+  std::vector<std::string> channel_owners;
+  a.mechanism();
+  a.ground();
+  a.hydraulics(channel_owners);
+  a.vehicle();
+  a.servos(channel_owners);
+  a.contact();
+  a.control_map();
+  a.finish();
+  return m;
+}
+
+void set_driver_controls(Machine& m, const ActuatorInputs& driver) { m.driver = driver; }
+
+Status step_machine(Machine& m) {
+  m.controls.apply(m.driver, m.ws.inputs);
+  return step(m.model, m.state, m.ws);
+}
+
+std::string describe_failure(const Machine& m, const Status& s) {
+  std::string msg = describe(m.model, s);
+  if (m.vehicle && !m.vehicle->last_error().empty()) msg += "; vehicle: " + m.vehicle->last_error();
+  if (m.contact) {
+    const std::string c = m.contact->failure();
+    if (!c.empty()) msg += "; contact: " + c;
+  }
+  return msg;
+}
+
+void update_signals(Machine& m) {
+  const Model& model = m.model;
+  fwd_position_base_to_tip(model, m.state.q.data(), m.ws);
+  fwd_velocity_base_to_tip(model, m.state.v.data(), m.ws);
+  const ElementContext ctx = element_context(model, m.state.t, m.state.q.data(), m.state.v.data(), m.ws);
+  for (std::size_t e = 0; e < model.elements.size(); ++e) {
+    const std::size_t n = model.elements[e]->state_count();
+    const std::span<const double> x(m.state.x.data() + model.element_state_start[e], n);
+    const std::size_t b = m.signal_start[e], k = m.signal_start[e + 1] - b;
+    if (k) model.elements[e]->write_signals(ctx, x, std::span<double>(m.signal_values.data() + b, k));
+  }
+}
+
+}  // namespace hudsim::physics
