@@ -71,6 +71,23 @@ set_tests_properties(hudsim.simulate.failure_message PROPERTIES LABELS tools WIL
 add_test(NAME hudsim.model_info.json COMMAND hudsim model-info ${mech}/four_bar.machine --json)
 set_tests_properties(hudsim.model_info.json PROPERTIES LABELS tools
   PASS_REGULAR_EXPRESSION "\"constraints\": 5,[^}]*\"dynamic_constraints\": 2,[^}]*\"dof\": *1")
+# The whole tractor: model-info counts the paper's structure; box_on_ground rests on its floor
+# (z = 0.1 m - m g / K = 0.0990 m) instead of falling through it (the contact section is assembled).
+add_test(NAME hudsim.model_info.tractor COMMAND hudsim model-info ${HUDSIM_SOURCE_DIR}/content/machines/tractor.machine --json)
+set_tests_properties(hudsim.model_info.tractor PROPERTIES LABELS tools
+  PASS_REGULAR_EXPRESSION "\"bodies\": 13,\n  \"joints\": 15,.*\"cut_joints\": 3,.*\"dof\": 9,")
+add_test(NAME hudsim.model_info.compact COMMAND hudsim model-info ${HUDSIM_SOURCE_DIR}/content/machines/compact_tractor.machine --json)
+set_tests_properties(hudsim.model_info.compact PROPERTIES LABELS tools
+  PASS_REGULAR_EXPRESSION "\"bodies\": 13,\n  \"joints\": 15,.*\"cut_joints\": 3,.*\"dof\": 9,")
+add_test(NAME hudsim.simulate.box_on_ground COMMAND sh -c
+  "$<TARGET_FILE:hudsim> simulate ${mech}/box_on_ground.machine --duration 2 --every 20000 | tail -n 1"
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(hudsim.simulate.box_on_ground PROPERTIES LABELS tools
+  PASS_REGULAR_EXPRESSION "^2,[^,]+,[^,]+,0\\.0990[0-9]*,")
+add_test(NAME hudsim.simulate.tractor COMMAND sh -c
+  "$<TARGET_FILE:hudsim> simulate ${HUDSIM_SOURCE_DIR}/content/machines/tractor.machine --world ${HUDSIM_SOURCE_DIR}/content/worlds/sand_yard.world --duration 2 --every 1000 | tail -n 1"
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(hudsim.simulate.tractor PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION "^1\\.9[0-9]*,")
 foreach(bad "simulate /nonexistent.machine --duration 1" "simulate ${mech}/four_bar.machine --duration -1"
             "simulate ${mech}/four_bar.machine --duration 1 --integrator euler"
             "simulate ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --duration 1" "model-info /nonexistent.machine")

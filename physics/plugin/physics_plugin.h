@@ -15,7 +15,7 @@ namespace hudsim::physics {
 
 class MachinePlugin final : public engine::PhysicsPlugin {
  public:
-  std::string_view name() const override { return "semi-recursive multibody"; }
+  std::string_view name() const override { return "semi-recursive-multibody"; }  // one word: recordings store it as a token
   void load(const dsl::MachineDesc& machine, const dsl::WorldDesc& world) override;
   // Signals: per one-coordinate joint joint.<name>.position (rad or m) and .velocity;
   // mechanism.energy (J), mechanism.closure_error (m); every element signal as <element>.<signal>;

@@ -59,5 +59,219 @@ TEST(Tractor, SettlesOnFlatGroundWithWheelLoadsSummingToWeight) {
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(m->state.v[static_cast<std::size_t>(i)], 0.0, 2e-3) << i;
 }
 
+
+// Places the chassis on a plane rising at `angle` towards `heading` (0: ahead, +x; pi/2: to the left,
+// +y): rear axle centre 0.77 m above the surface along its normal, frame axes turned with the plane.
+dsl::MachineDesc on_slope(dsl::MachineDesc d, double angle, double heading) {
+  for (auto& j : d.mechanism.joints) {
+    if (j.type != dsl::JointType::kFloating) continue;
+    const Eigen::Vector3d axis(-std::sin(heading), std::cos(heading), 0.0);  // tilting about it raises `heading`
+    const Eigen::Quaterniond e(Eigen::AngleAxisd(-angle, axis));
+    const Eigen::Vector3d n = e * Eigen::Vector3d::UnitZ();
+    const double r = j.initial_position[2];
+    j.initial_position = {r * n.x(), r * n.y(), r * n.z(), e.w(), e.x(), e.y(), e.z()};
+  }
+  return d;
+}
+
+double heading_of(const Machine& m) {
+  const Eigen::Vector3d x = chassis_pose(m).R.col(0);
+  return std::atan2(x.y(), x.x());
+}
+double roll_of(const Machine& m) {  // the frame's roll: its y axis against the horizontal
+  const Eigen::Matrix3d R = chassis_pose(m).R;
+  return std::asin(std::clamp(R(2, 1), -1.0, 1.0));
+}
+
+// First gear at full throttle: the ground speed the engine speed, the gear and axle ratios and the
+// rear tires' loaded radius (the rear axle's height above the ground) predict.
+TEST(Tractor, FirstGearFullThrottleReachesThePredictedSpeed) {
+  auto m = tractor();
+  ASSERT_TRUE(run(*m, parked(), steps_for(*m, 1.0)));
+  ActuatorInputs in;
+  in.gear = 1;
+  in.throttle = 1.0;
+  in.four_wheel_drive = true;
+  ASSERT_TRUE(run(*m, in, steps_for(*m, 6.0)));
+  const double omega_e = signal(*m, "vehicle.engine.speed");
+  const double r_loaded = chassis_pose(*m).p.z();  // flat ground at z = 0
+  const double predicted = omega_e / (15.0 * 10.0) * r_loaded;
+  const Eigen::Vector3d v(m->state.v[0], m->state.v[1], m->state.v[2]);  // frame origin = rear axle centre
+  EXPECT_GT(omega_e, 2000 * 2 * std::numbers::pi / 60);  // governed near the top of the map
+  EXPECT_NEAR(v.norm(), predicted, 0.05 * predicted) << "omega_e " << omega_e << " r " << r_loaded;
+}
+
+// Full left lock at walking pace in two-wheel drive (as turning circles are specified: in 4WD the
+// front axle's fixed ratio fights the longer path of the front wheels): the rear axle's centre
+// turns on the circle the steering geometry
+// gives, R = L / tan(delta_inner) + k / 2 (Ackermann: the turn centre on the rear axle's line),
+// with the left pivot's actual angle delta_inner, wheelbase L = 2.5 m, kingpin track k = 1.5 m.
+TEST(Tractor, FullLockTurningCircleMatchesTheSteeringGeometry) {
+  auto m = tractor();
+  ASSERT_TRUE(run(*m, parked(), steps_for(*m, 1.0)));
+  ActuatorInputs in;
+  in.gear = 1;
+  in.throttle = 0.4;
+  in.steering = -1.0;
+  in.four_wheel_drive = false;
+  ASSERT_TRUE(run(*m, in, steps_for(*m, 4.0)));  // the servo reaches its lock in 1.7 s
+  // Least-squares circle (Kasa) through the path of the rear axle's centre over 10 s.
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 100; ++k) {
+    ASSERT_TRUE(run(*m, in, steps_for(*m, 0.1)));
+    const Eigen::Vector3d p = chassis_pose(*m).p;
+    const Eigen::Vector3d row(p.x(), p.y(), 1.0);
+    A += row * row.transpose();
+    b += row * (p.x() * p.x() + p.y() * p.y());
+  }
+  const Eigen::Vector3d c = A.ldlt().solve(b);
+  const double R = std::sqrt(c[2] + c[0] * c[0] / 4 + c[1] * c[1] / 4);
+  const double delta = m->state.q[static_cast<std::size_t>(m->model.joints[m->model.find_joint("steer_left")].q_start)];
+  EXPECT_NEAR(delta, 50 * kDeg, 1 * kDeg);
+  const double predicted = 2.5 / std::tan(delta) + 0.75;
+  EXPECT_NEAR(R, predicted, 0.10 * predicted) << "delta " << delta / kDeg << " deg";
+}
+
+double boom_angle(const Machine& m) { return m.state.q[static_cast<std::size_t>(m.model.joints[m.model.find_joint("boom")].q_start)]; }
+double bucket_angle(const Machine& m) {
+  return m.state.q[static_cast<std::size_t>(m.model.joints[m.model.find_joint("bucket_pin")].q_start)];
+}
+
+// Lowers the bucket to the ground, then lifts it at full throttle in neutral: from the ground to the
+// end of the lift cylinders' stroke in 3-8 s (shared/reference/tractor.md: 4-6 s), against the end
+// stop the pump line reaches the relief valve's pressure (190 bar cracking, 200 bar full flow).
+TEST(Tractor, LiftsTheEmptyBucketToFullHeightAndReachesReliefAtTheStop) {
+  auto m = tractor();
+  ActuatorInputs in = parked();
+  in.throttle = 1.0;
+  in.loader_lift = -1.0;
+  ASSERT_TRUE(run(*m, in, steps_for(*m, 3.0)));
+  const double low = boom_angle(*m);
+  EXPECT_LT(low, 2 * kDeg);  // resting on the ground (boom at 0 deg with the bucket's floor on it)
+  in.loader_lift = 1.0;
+  double t = 0.0, top_time = -1.0;
+  const int lift_left = m->find_signal("hydraulics.lift_left.stroke");
+  ASSERT_GE(lift_left, 0);
+  while (t < 10.0) {
+    ASSERT_TRUE(run(*m, in, steps_for(*m, 0.05)));
+    t += 0.05;
+    if (top_time < 0 && m->signal_values[static_cast<std::size_t>(lift_left)] > 0.99 * 0.65) top_time = t;
+  }
+  EXPECT_GE(top_time, 3.0);
+  EXPECT_LE(top_time, 8.0);
+  EXPECT_GT(boom_angle(*m), 70 * kDeg);
+  const double p_pump = signal(*m, "hydraulics.pump_line.pressure");
+  EXPECT_GE(p_pump, 190e5);
+  EXPECT_LE(p_pump, 205e5);
+}
+
+// The tilt cylinders take the bucket over its whole range: curled 50 deg back, dumped 55 deg.
+TEST(Tractor, TiltsTheBucketOverItsFullRange) {
+  auto m = tractor();
+  ActuatorInputs in = parked();
+  in.throttle = 1.0;
+  in.loader_tilt = 1.0;
+  ASSERT_TRUE(run(*m, in, steps_for(*m, 5.0)));
+  const double curled = bucket_angle(*m);
+  in.loader_tilt = -1.0;
+  ASSERT_TRUE(run(*m, in, steps_for(*m, 5.0)));
+  const double dumped = bucket_angle(*m);
+  EXPECT_NEAR(curled, 50 * kDeg, 3 * kDeg);
+  EXPECT_NEAR(dumped, -55 * kDeg, 3 * kDeg);
+}
+
+// Parked on a 15 % slope facing uphill: the parking brake and the tires' stiction hold it; it creeps
+// less than 1 cm in 60 s.
+TEST(Tractor, ParkedOnAFifteenPercentSlopeCreepsLessThanOneCentimetre) {
+  const double angle = std::atan(0.15);
+  auto m = physics::assemble_machine(on_slope(load_machine_file("tractor.machine"), angle, 0.0), slope_world(angle, 0.0));
+  ASSERT_TRUE(run(*m, parked(), steps_for(*m, 3.0)));
+  const Eigen::Vector3d p0 = chassis_pose(*m).p;
+  ASSERT_TRUE(run(*m, parked(), steps_for(*m, 60.0)));
+  EXPECT_LT((chassis_pose(*m).p - p0).norm(), 0.01);
+}
+
+// A 600 kg load in the bucket on a side slope: with the bucket low the tractor stands (roll below
+// 20 deg); raised high, the load drives the roll past 20 deg (a rollover, the scenario's breakdown).
+TEST(Tractor, ALoadRaisedHighOnASideSlopeRollsItPastTwentyDegrees) {
+  dsl::MachineDesc d = load_machine_file("tractor.machine");
+  for (auto& b : d.mechanism.bodies)
+    if (b.name == "bucket") {  // 600 kg of sand at (0.4, 0, -0.3) m: the bucket's new mass and centre
+      const double m0 = b.mass, m1 = 600.0;
+      for (int i = 0; i < 3; ++i) b.com[static_cast<std::size_t>(i)] = (m0 * b.com[static_cast<std::size_t>(i)] +
+                                                                       m1 * (i == 0 ? 0.4 : i == 2 ? -0.3 : 0.0)) / (m0 + m1);
+      b.mass = m0 + m1;
+    }
+  const double angle = 18.5 * kDeg;
+  auto m = physics::assemble_machine(on_slope(d, angle, std::numbers::pi / 2), slope_world(angle, std::numbers::pi / 2));
+  ActuatorInputs in = parked();
+  in.throttle = 1.0;
+  ASSERT_TRUE(run(*m, in, steps_for(*m, 2.0)));
+  const double roll_low = std::abs(roll_of(*m));
+  EXPECT_LT(roll_low, 20 * kDeg) << roll_low / kDeg;
+  in.loader_lift = 1.0;
+  double worst = 0.0;
+  for (int k = 0; k < 100 && worst < 20 * kDeg; ++k) {
+    if (!run(*m, in, steps_for(*m, 0.1))) break;
+    worst = std::max(worst, std::abs(roll_of(*m)));
+  }
+  EXPECT_GT(worst, 20 * kDeg) << "bucket low: " << roll_low / kDeg << " deg";
+}
+
+// Fuel: over 20 s at a steady engine state the tank loses what the brake-specific fuel map gives,
+// rate = bsfc(omega, T) T omega with T = u T_full(omega) (interpolated here, bilinearly, from the
+// machine file's tables, independently of the element).
+double lerp_table(const std::vector<double>& x, const std::vector<double>& y, double a) {
+  if (a <= x.front()) return y.front();
+  if (a >= x.back()) return y.back();
+  std::size_t i = 0;
+  while (a > x[i + 1]) ++i;
+  const double w = (a - x[i]) / (x[i + 1] - x[i]);
+  return (1 - w) * y[i] + w * y[i + 1];
+}
+TEST(Tractor, FuelFallsAtTheMapsRate) {
+  const dsl::MachineDesc d = load_machine_file("tractor.machine");
+  auto m = physics::assemble_machine(d, slope_world(0, 0));
+  ActuatorInputs in = parked();
+  in.throttle = 0.5;
+  ASSERT_TRUE(run(*m, in, steps_for(*m, 5.0)));
+  const double level0 = signal(*m, "vehicle.fuel.level");
+  double expected = 0.0;
+  const int n = 200;
+  for (int k = 0; k < n; ++k) {
+    ASSERT_TRUE(run(*m, in, steps_for(*m, 0.1)));
+    const double w = signal(*m, "vehicle.engine.speed"), u = signal(*m, "vehicle.engine.fuel_command");
+    const auto& fl = d.vehicle.engine.full_load_torque;
+    const double T = u * lerp_table(fl.x, fl.y, w);
+    const auto& b = d.vehicle.fuel.bsfc;
+    std::vector<double> at_speed;  // bsfc(w, .) along the torque axis
+    for (std::size_t j = 0; j < b.y.size(); ++j) {
+      std::vector<double> col;
+      for (std::size_t i = 0; i < b.x.size(); ++i) col.push_back(b.v[i * b.y.size() + j]);
+      at_speed.push_back(lerp_table(b.x, col, w));
+    }
+    expected += lerp_table(b.y, at_speed, T) * T * w * 0.1;  // kg over 0.1 s
+  }
+  const double used = (level0 - signal(*m, "vehicle.fuel.level")) * d.vehicle.fuel.tank_capacity * d.vehicle.fuel.density;
+  EXPECT_GT(used, 0.0);
+  EXPECT_NEAR(used, expected, 0.02 * expected);
+}
+
+// The same content and the same inputs give a bit-identical state.
+TEST(Tractor, TheSameRunTwiceGivesTheSameState) {
+  auto drive = [] {
+    auto m = tractor();
+    ActuatorInputs in;
+    in.gear = 1, in.throttle = 0.8, in.steering = -0.5, in.loader_lift = 0.6, in.four_wheel_drive = true;
+    run(*m, in, steps_for(*m, 3.0));
+    return m;
+  };
+  auto a = drive(), b = drive();
+  EXPECT_EQ(a->state.q, b->state.q);
+  EXPECT_EQ(a->state.v, b->state.v);
+  EXPECT_EQ(a->state.x, b->state.x);
+}
+
 }  // namespace
 }  // namespace hudsim::test

@@ -1,0 +1,171 @@
+// One full physics step of an assembled machine (content/machines/tractor.machine by default; the
+// compact tractor too) on flat ground, no sand: the whole step (RK4, four evaluations of the
+// equations of motion with every element, the elements' begin/end-of-step work) and, per stage of
+// one evaluation, kinematics, mass matrix, closure terms, the penalty solve and each force element
+// (hydraulics, tires and driveline, contact broad and narrow phase, the steering servo).
+// Prints `us_per_step=<us>` for the tractor on a line of its own (thread CPU time, median of 7
+// runs of 2,000 steps), then the stage table, then Google Benchmark's runs of the same stages.
+//   build/bin/tractor_bench [--machine FILE] [benchmark flags]
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dsl/dsl.h"
+#include "physics/machine/machine.h"
+#include "physics/multibody/mb_dynamics.h"
+#include "physics/multibody/mb_forces.h"
+#include "physics/multibody/mb_kinematics.h"
+#include "physics/multibody/mb_loop_closure.h"
+#include "physics/multibody/mb_mass_matrix.h"
+#include "physics/multibody/mb_step.h"
+
+namespace {
+using namespace hudsim;
+using namespace hudsim::physics;
+
+double thread_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+std::unique_ptr<Machine> load(const std::string& path) {
+  dsl::Session s;
+  dsl::MachineDesc d;
+  if (!dsl::load_machine(s, path, d)) {
+    std::fputs(s.diags.render_text().c_str(), stderr);
+    std::exit(2);
+  }
+  auto m = assemble_machine(d, dsl::WorldDesc{});
+  ActuatorInputs in;
+  in.parking_brake = true;
+  in.throttle = 0.3;  // the engine runs, the pump delivers through the open centres
+  set_driver_controls(*m, in);
+  for (int i = 0; i < 1500; ++i)  // ~2 s: settled on its tires
+    if (!step_machine(*m).ok()) {
+      std::fprintf(stderr, "%s: the settling run failed\n", path.c_str());
+      std::exit(3);
+    }
+  return m;
+}
+
+// Median over reps of the per-call thread CPU time of f, in microseconds.
+template <class F>
+double median_us(F&& f, int calls, int reps = 7) {
+  std::vector<double> t;
+  for (int r = 0; r < reps; ++r) {
+    const double t0 = thread_seconds();
+    for (int i = 0; i < calls; ++i) f();
+    t.push_back((thread_seconds() - t0) / calls * 1e6);
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+struct Stages {
+  double step, kinematics, mass_matrix, closure, solve, total_eval;
+  std::vector<std::pair<std::string, double>> elements;  // evaluate() of each element
+  std::vector<std::pair<std::string, double>> hooks;     // begin_step + end_step of each element
+};
+
+Stages measure(Machine& m) {
+  Stages s{};
+  const Model& model = m.model;
+  Workspace& ws = m.ws;
+  State& st = m.state;
+  std::vector<double> a(static_cast<std::size_t>(model.nv));
+  s.step = median_us([&] { step_machine(m); }, 2000);
+  s.total_eval = median_us([&] { forward_dynamics(model, st.t, st.q.data(), st.v.data(), st.x.data(), a.data(), ws); }, 5000);
+  s.kinematics = median_us([&] {
+    fwd_position_base_to_tip(model, st.q.data(), ws);
+    fwd_velocity_base_to_tip(model, st.v.data(), ws);
+  }, 20000);
+  evaluate_terms(model, st.t, st.q.data(), st.v.data(), st.x.data(), ws);
+  s.mass_matrix = median_us([&] { mass_matrix_tip_to_base(model, ws); }, 20000);
+  s.closure = median_us([&] { closure_terms(model, ws, ClosureRows::kDynamic); }, 20000);
+  s.solve = median_us([&] {
+    evaluate_terms(model, st.t, st.q.data(), st.v.data(), st.x.data(), ws);  // the solve overwrites its inputs
+    closed_loop_dynamics(model, a.data(), ws);
+  }, 5000) - median_us([&] { evaluate_terms(model, st.t, st.q.data(), st.v.data(), st.x.data(), ws); }, 5000);
+  fwd_position_base_to_tip(model, st.q.data(), ws);
+  fwd_velocity_base_to_tip(model, st.v.data(), ws);
+  const ElementContext ctx = element_context(model, st.t, st.q.data(), st.v.data(), ws);
+  for (std::size_t e = 0; e < model.elements.size(); ++e) {
+    ForceElement& el = *model.elements[e];
+    const std::size_t n = el.state_count(), x0 = static_cast<std::size_t>(model.element_state_start[e]);
+    const std::span<const double> x(st.x.data() + x0, n);
+    const std::span<double> xdot(ws.xdot.data() + x0, n);
+    s.elements.emplace_back(std::string(el.name()), median_us([&] { el.evaluate(ctx, x, xdot, ws.loads); }, 5000));
+    std::vector<double> xs(st.x.begin() + static_cast<long>(x0), st.x.begin() + static_cast<long>(x0 + n));
+    s.hooks.emplace_back(std::string(el.name()), median_us([&] {
+                           std::copy(st.x.begin() + static_cast<long>(x0), st.x.begin() + static_cast<long>(x0 + n), xs.begin());
+                           el.begin_step(ctx, model.h, xs);
+                           el.end_step(ctx, model.h, xs);
+                         }, 5000));
+  }
+  return s;
+}
+
+void print(const char* title, const Stages& s) {
+  std::printf("%s: one step %.2f us (%.0fx faster than the 1.3 ms real-time step)\n", title, s.step, 1300.0 / s.step);
+  std::printf("  one evaluation of the equations of motion (RK4 takes 4 per step): %.2f us\n", s.total_eval);
+  std::printf("    kinematics (position + velocity)   %8.3f us\n", s.kinematics);
+  std::printf("    mass matrix R^T M R and Qz          %8.3f us\n", s.mass_matrix);
+  std::printf("    loop-closure terms                  %8.3f us\n", s.closure);
+  std::printf("    penalty solve (LDL^T)               %8.3f us\n", s.solve);
+  for (const auto& [name, us] : s.elements) std::printf("    element %-27s %8.3f us\n", name.c_str(), us);
+  std::printf("  once per step, each element's begin_step + end_step:\n");
+  for (const auto& [name, us] : s.hooks) std::printf("    element %-27s %8.3f us\n", name.c_str(), us);
+}
+
+std::string g_machine = HUDSIM_CONTENT_DIR "/machines/tractor.machine";
+
+void BM_TractorStep(benchmark::State& st) {
+  static auto m = load(g_machine);
+  for (auto _ : st) {
+    step_machine(*m);
+    benchmark::ClobberMemory();
+  }
+}
+void BM_CompactStep(benchmark::State& st) {
+  static auto m = load(HUDSIM_CONTENT_DIR "/machines/compact_tractor.machine");
+  for (auto _ : st) {
+    step_machine(*m);
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_TractorStep)->MeasureProcessCPUTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CompactStep)->MeasureProcessCPUTime()->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<char*> rest;
+  for (int i = 0; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--machine") == 0 && i + 1 < argc) {
+      g_machine = argv[++i];
+      continue;
+    }
+    rest.push_back(argv[i]);
+  }
+  int n = static_cast<int>(rest.size());
+  auto tractor = load(g_machine);
+  const Stages s = measure(*tractor);
+  std::printf("us_per_step=%.3f\n", s.step);
+  print(g_machine.c_str(), s);
+  auto compact = load(HUDSIM_CONTENT_DIR "/machines/compact_tractor.machine");
+  const Stages c = measure(*compact);
+  print("compact_tractor.machine", c);
+  std::fflush(stdout);
+  benchmark::Initialize(&n, rest.data());
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
