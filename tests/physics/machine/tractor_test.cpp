@@ -258,6 +258,32 @@ TEST(Tractor, FuelFallsAtTheMapsRate) {
   EXPECT_NEAR(used, expected, 0.02 * expected);
 }
 
+
+// A second, smaller machine from content alone (other loader geometry, other tires) assembles with
+// the same code, stands in the same world and drives: nothing in C++ names the tractor.
+TEST(Tractor, TheCompactTractorRunsInTheSameWorldWithoutCodeChanges) {
+  const dsl::WorldDesc yard = load_world_file("sand_yard.world");
+  auto big = physics::assemble_machine(load_machine_file("tractor.machine"), yard);
+  auto small = physics::assemble_machine(load_machine_file("compact_tractor.machine"), yard);
+  for (const Machine* m : {big.get(), small.get()}) {
+    EXPECT_EQ(m->model.body_count() - 1, 13);
+    EXPECT_EQ(m->model.cuts.size(), 3u);
+    physics::Workspace ws = physics::make_workspace(m->model);
+    EXPECT_EQ(m->model.nv - physics::constraint_rank(m->model, m->state, ws), 9);
+    ASSERT_EQ(m->visuals.size(), 13u);  // one mesh per body, read through assimp
+    for (const auto& v : m->visuals) EXPECT_GT(v.mesh->triangles.size(), 10u);
+  }
+  EXPECT_LT(small->model.total_mass(), 0.7 * big->model.total_mass());
+  ASSERT_TRUE(run(*small, parked(), steps_for(*small, 2.0)));
+  const double mg = small->model.total_mass() * kG;
+  EXPECT_NEAR(normal_load_sum(*small), mg, 0.01 * mg);
+  ActuatorInputs in;
+  in.gear = 2, in.throttle = 0.8, in.loader_lift = 1.0, in.four_wheel_drive = true;
+  ASSERT_TRUE(run(*small, in, steps_for(*small, 4.0)));
+  EXPECT_GT(chassis_pose(*small).p.x(), 2.0);   // drove off
+  EXPECT_GT(boom_angle(*small), 30 * kDeg);     // lifted
+}
+
 // The same content and the same inputs give a bit-identical state.
 TEST(Tractor, TheSameRunTwiceGivesTheSameState) {
   auto drive = [] {
