@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "../alloc_counter.h"
 #include "machine_test_support.h"
 #include "physics/multibody/mb_assembly.h"
 
@@ -282,6 +283,23 @@ TEST(Tractor, TheCompactTractorRunsInTheSameWorldWithoutCodeChanges) {
   ASSERT_TRUE(run(*small, in, steps_for(*small, 4.0)));
   EXPECT_GT(chassis_pose(*small).p.x(), 2.0);   // drove off
   EXPECT_GT(boom_angle(*small), 30 * kDeg);     // lifted
+}
+
+
+// One step of the whole machine allocates nothing (after the first steps have sized the buffers).
+TEST(Tractor, StepsWithoutAllocation) {
+  auto m = tractor();
+  ActuatorInputs in;
+  in.gear = 1, in.throttle = 0.8, in.steering = -0.5, in.loader_lift = 0.5, in.loader_tilt = -0.5;
+  in.four_wheel_drive = true;
+  ASSERT_TRUE(run(*m, in, 100));
+  physics::set_driver_controls(*m, in);
+  const long before = allocation_count();
+  bool ok = true;
+  for (int i = 0; i < 500; ++i) ok = physics::step_machine(*m).ok() && ok;
+  const long after = allocation_count();
+  EXPECT_TRUE(ok);
+  EXPECT_EQ(after - before, 0);
 }
 
 // The same content and the same inputs give a bit-identical state.
