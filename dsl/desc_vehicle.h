@@ -70,7 +70,8 @@ struct GearboxDesc {
 struct WheelDesc {
   std::string name;                  // "front_left", ...
   std::string body;                  // the body that carries the wheel (axle, steering pivot)
-  std::array<double, 3> center{0, 0, 0};  // wheel centre in the carrier's body frame, m
+  std::array<double, 3> center{0, 0, 0};  // wheel centre in the carrier's body frame, m (VehicleElement takes it
+                                          // from the centre of mass: physics/machine converts)
   std::array<double, 3> axis{0, 1, 0};    // spin axis in the carrier's body frame (points to the left)
   double radius = 0.8;               // m
   double width = 0.5;                // m

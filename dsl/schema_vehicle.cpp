@@ -110,7 +110,7 @@ const Section wheel_section{
     "A wheel with a lumped LuGre tire (paper Eqs 20-22) touching the ground as discs across its width.",
     {
         prop("body", name(), "the body carrying the wheel (axle, steering pivot)").required(),
-        prop("at", vec(3, dims::length), "wheel centre in the carrier's frame (from its centre of mass)").required(),
+        prop("at", vec(3, dims::length), "wheel centre in the carrier's body frame (as every point of a machine file)").required(),
         prop("axis", vec(3), "spin axis in the carrier's frame, pointing to the vehicle's left").defaults("(0, 1, 0)"),
         prop("radius", number(dims::length).at_least(0.01), "unloaded radius").required(),
         prop("width", number(dims::length).at_least(0.0), "tread width").required(),
