@@ -9,17 +9,17 @@ namespace hudsim::dsl {
 
 Dim Dim::operator*(const Dim& o) const {
   Dim d;
-  for (size_t i = 0; i < 4; ++i) d.e[i] = static_cast<int8_t>(e[i] + o.e[i]);
+  for (size_t i = 0; i < d.e.size(); ++i) d.e[i] = static_cast<int8_t>(e[i] + o.e[i]);
   return d;
 }
 Dim Dim::operator/(const Dim& o) const {
   Dim d;
-  for (size_t i = 0; i < 4; ++i) d.e[i] = static_cast<int8_t>(e[i] - o.e[i]);
+  for (size_t i = 0; i < d.e.size(); ++i) d.e[i] = static_cast<int8_t>(e[i] - o.e[i]);
   return d;
 }
 Dim Dim::pow(int n) const {
   Dim d;
-  for (size_t i = 0; i < 4; ++i) d.e[i] = static_cast<int8_t>(e[i] * n);
+  for (size_t i = 0; i < d.e.size(); ++i) d.e[i] = static_cast<int8_t>(e[i] * n);
   return d;
 }
 
@@ -50,12 +50,13 @@ const NamedDim kNamedDims[] = {
     {dims::damping, "damping", "N s/m"},
     {dims::power, "power", "W"},
     {dims::inertia, "moment of inertia", "kg m^2"},
+    {dims::temperature, "temperature", "K"},
 };
-constexpr const char* kBaseSymbols[4] = {"m", "kg", "s", "rad"};
+constexpr const char* kBaseSymbols[5] = {"m", "kg", "s", "rad", "K"};
 
 std::string formula(const Dim& d) {
   std::string out;
-  for (size_t i = 0; i < 4; ++i) {
+  for (size_t i = 0; i < d.e.size(); ++i) {
     if (d.e[i] == 0) continue;
     if (!out.empty()) out += ' ';
     out += kBaseSymbols[i];
@@ -109,6 +110,7 @@ const std::vector<UnitEntry>& unit_table() {
       {"J", 1.0, dims::torque, "joule (same dimension as N m)"},
       {"kWh", 3.6e6, dims::torque, "kilowatt hour (fuel maps: g/kWh)"},
       {"%", 0.01, dims::none, "percent"},
+      {"K", 1.0, dims::temperature, "kelvin (temperatures are written in K: no offset units)"},
   };
   return table;
 }

@@ -1,6 +1,8 @@
 // Units and dimensions. A dimension is an exponent vector over the base quantities
-// length, mass, time and angle (angle is kept as a base so that `deg` never silently
-// passes for a ratio); values are converted to SI (m, kg, s, rad) when they are read.
+// length, mass, time, angle and temperature (angle is kept as a base so that `deg` never silently
+// passes for a ratio); values are converted to SI (m, kg, s, rad, K) when they are read.
+// Units are factors only: temperatures are written in kelvin (an offset unit such as degC would
+// make a temperature and a temperature difference convert differently).
 #pragma once
 
 #include <array>
@@ -13,18 +15,18 @@
 namespace hudsim::dsl {
 
 struct Dim {
-  std::array<int8_t, 4> e{};  // exponents of length, mass, time, angle
-  static constexpr Dim of(int length, int mass, int time, int angle) {
+  std::array<int8_t, 5> e{};  // exponents of length, mass, time, angle, temperature
+  static constexpr Dim of(int length, int mass, int time, int angle, int temperature = 0) {
     Dim d;
     d.e = {static_cast<int8_t>(length), static_cast<int8_t>(mass), static_cast<int8_t>(time),
-           static_cast<int8_t>(angle)};
+           static_cast<int8_t>(angle), static_cast<int8_t>(temperature)};
     return d;
   }
   bool operator==(const Dim&) const = default;
   Dim operator*(const Dim& o) const;
   Dim operator/(const Dim& o) const;
   Dim pow(int n) const;
-  bool dimensionless() const { return e == std::array<int8_t, 4>{}; }
+  bool dimensionless() const { return e == std::array<int8_t, 5>{}; }
   // "length", "velocity", "pressure", ... or a formula "m^2 kg s^-2" for unnamed dimensions.
   std::string name() const;
   // The SI unit spelled in the language ("m/s", "rad/s", "Pa", "1").
@@ -52,6 +54,7 @@ inline constexpr Dim stiffness = Dim::of(0, 1, -2, 0);
 inline constexpr Dim damping = Dim::of(0, 1, -1, 0);
 inline constexpr Dim power = Dim::of(2, 1, -3, 0);
 inline constexpr Dim inertia = Dim::of(2, 1, 0, 0);
+inline constexpr Dim temperature = Dim::of(0, 0, 0, 0, 1);
 }  // namespace dims
 
 // A unit: SI value = factor * written value.

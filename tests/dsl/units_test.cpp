@@ -46,6 +46,7 @@ const Row kRows[] = {
     {"N s/m", 1.0, dims::damping},
     {"kg m^2", 1.0, dims::inertia},
     {"deg/s", pi / 180.0, dims::angular_velocity},
+    {"K", 1.0, dims::temperature},
 };
 
 // Parses `v = <number> <unit>` through the whole language and returns the SI value.
