@@ -15,6 +15,7 @@
 #include "physics/multibody/mb_state.h"
 #include "physics/multibody/mb_step.h"
 #include "physics/contact/contact.h"
+#include "physics/sensors/sensor_set.h"
 #include "physics/vehicle/vehicle_element.h"
 #include "physics/vehicle/vehicle_lugre.h"
 #include "physics/vehicle/vehicle_terrain.h"
