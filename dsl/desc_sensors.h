@@ -60,8 +60,8 @@ struct MeasureDesc {
   std::string reason;  // kPlaceholder: what the value waits for
 };
 
-// How the measured value becomes the reading, in this order: first-order low-pass (every step) ->
-// sample-and-hold at the rate -> + bias + Gaussian noise -> quantisation -> fixed delay. All SI.
+// How the measured value becomes the reading, in this order: sample-and-hold at the rate -> + bias +
+// Gaussian noise (per sample) -> first-order low-pass (every step) -> quantisation -> fixed delay. All SI.
 struct ProcessingDesc {
   double rate = 0.0;     // Hz; 0: a new sample every step
   double noise = 0.0;    // standard deviation of the additive Gaussian noise

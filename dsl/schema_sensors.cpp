@@ -98,7 +98,7 @@ const Section measure_section{
             .defaults("world"),
         prop("relative_to", name(),
              "angle: a body (encoder: zero when both bodies' axes are aligned), ground (the world axes) or "
-             "horizon (zero when `direction` is horizontal, gravity-referenced)"),
+             "horizon (gravity-referenced: zero when `direction` is level, pointing along up x about)"),
         prop("about", vec(3), "angle: rotation axis in body axes; positive is right-handed about it")
             .defaults("(0, 1, 0)"),
         prop("direction", vec(3),
@@ -113,8 +113,8 @@ const Section measure_section{
 
 const Section sensor_section{
     "sensor",
-    "One signal the machine publishes. Processing runs in this order: low-pass filter (every step), "
-    "sample-and-hold at the rate, bias and noise, quantisation, latency. Noise, bias and quantum have the "
+    "One signal the machine publishes. Processing runs in this order: sample-and-hold at the rate, bias and "
+    "noise (per sample), low-pass filter (every step), quantisation, latency. Noise, bias and quantum have the "
     "range's dimension.",
     {
         prop("unit", text(), "display unit (km/h, rpm, deg, %, kg ...); its dimension must match the range")
@@ -127,7 +127,7 @@ const Section sensor_section{
               "what the sensor measures (without it the signal is published by another system)"),
         prop("rate", number(dims::frequency).at_least(0.0), "sample rate; the reading holds between samples "
              "(0: every step)").defaults("0 Hz"),
-        prop("noise", any_quantity().at_least(0.0), "standard deviation of additive Gaussian noise, per sample"),
+        prop("noise", any_quantity().at_least(0.0), "standard deviation of additive Gaussian noise, per sample (before the filter)"),
         prop("bias", any_quantity(), "constant offset added to the reading"),
         prop("quantum", any_quantity().at_least(0.0), "quantisation step (the reading is rounded to a multiple)"),
         prop("filter", number(dims::time).at_least(0.0), "time constant of a first-order low-pass (0: none)")

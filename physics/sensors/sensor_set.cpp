@@ -226,13 +226,18 @@ double SensorSet::measure(Sensor& s, const SensorInputs& in, bool first) const {
   return 0.0;
 }
 
-// Stages 4-5: bias, noise and quantisation of one sample.
-double SensorSet::draw(Sensor& s, double y) {
+// Stage 3: bias and noise of one sample.
+double SensorSet::draw(Sensor& s, double u) {
   const dsl::ProcessingDesc& p = s.desc.processing;
-  y += p.bias;
-  if (p.noise > 0.0) y += p.noise * s.rng.normal();
-  if (p.quantum > 0.0) y = p.quantum * std::round(y / p.quantum);
-  return y;
+  u += p.bias;
+  if (p.noise > 0.0) u += p.noise * s.rng.normal();
+  return u;
+}
+
+// Stage 5: quantisation.
+double SensorSet::quantise(const Sensor& s, double y) {
+  const double q = s.desc.processing.quantum;
+  return q > 0.0 ? q * std::round(y / q) : y;
 }
 
 void SensorSet::reset(const SensorInputs& in) {
@@ -245,12 +250,13 @@ void SensorSet::reset(const SensorInputs& in) {
     }
     const double u = measure(s, in, true);
     s.raw_prev = s.unwrapped = u;
-    s.filtered = u;
     s.held = draw(s, u);
+    s.filtered = s.held;
     s.next_sample = in.t + s.period;
-    for (double& slot : s.line) slot = s.held;
+    const double y = quantise(s, s.filtered);
+    for (double& slot : s.line) slot = y;
     s.head = 0;
-    values_[i] = s.wraps ? sensing::wrap_angle(s.held) : s.held;
+    values_[i] = s.wraps ? sensing::wrap_angle(y) : y;
   }
 }
 
@@ -264,14 +270,14 @@ void SensorSet::sample(const SensorInputs& in) {
       s.raw_prev = u;
       u = s.unwrapped;
     }
-    s.filtered += s.alpha * (u - s.filtered);  // 2. low-pass
-    if (s.period <= 0.0 || in.t >= s.next_sample - 0.5 * in.h) {  // 3. sample-and-hold
-      s.held = draw(s, s.filtered);                                // 4-5. bias, noise, quantum
+    if (s.period <= 0.0 || in.t >= s.next_sample - 0.5 * in.h) {  // 2. sample-and-hold
+      s.held = draw(s, u);                                         // 3. bias and noise
       if (s.period > 0.0)
         while (s.next_sample <= in.t + 0.5 * in.h) s.next_sample += s.period;
     }
+    s.filtered += s.alpha * (s.held - s.filtered);  // 4. low-pass
     const int n = static_cast<int>(s.line.size());  // 6. latency: the oldest of delay + 1 slots
-    s.line[static_cast<std::size_t>(s.head)] = s.held;
+    s.line[static_cast<std::size_t>(s.head)] = quantise(s, s.filtered);  // 5. quantisation
     s.head = s.head + 1 == n ? 0 : s.head + 1;
     const double y = s.line[static_cast<std::size_t>(s.head)];
     values_[i] = s.wraps ? sensing::wrap_angle(y) : y;
@@ -322,10 +328,10 @@ std::string SensorSet::describe(std::size_t i) const {
   const dsl::ProcessingDesc& p = d.processing;
   std::string proc;
   auto add = [&](const std::string& x) { proc += (proc.empty() ? "" : ", ") + x; };
-  if (p.filter > 0) add(fmt::format("low-pass {:g} s", p.filter));
   if (p.rate > 0) add(fmt::format("{:g} Hz", p.rate));
   if (p.bias != 0) add("bias " + shown(p.bias));
   if (p.noise > 0) add("noise " + shown(p.noise));
+  if (p.filter > 0) add(fmt::format("low-pass {:g} s", p.filter));
   if (p.quantum > 0) add("quantum " + shown(p.quantum));
   if (p.latency > 0) add(fmt::format("latency {:g} ms ({} steps)", p.latency * 1e3, s.delay));
   if (s.kind == MeasureKind::kNone) return fmt::format("{}: {}", d.name, what);

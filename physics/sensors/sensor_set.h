@@ -9,17 +9,19 @@
 //   every step: sensors.sample(inputs);                   // after the step; never allocates
 //   sensors.values()                                      // SI, in catalogue order
 //
-// Processing of one reading, in this order (all SI; each stage optional):
+// Processing of one reading, in this order (all SI; each stage optional), as in a sensor whose
+// electronics sample a noisy transducer and filter the samples digitally:
 //   1. measure: the true value u(t) at the end of the step;
-//   2. low-pass: y += (1 - exp(-h/tau)) (u - y), the exact first-order response to an input held
-//      over the step (a step input gives 1 - exp(-t/tau) at the step instants);
-//   3. sample-and-hold at the rate: a sample is taken at the first step with t >= t_k - h/2,
+//   2. sample-and-hold at the rate: a sample is taken at the first step with t >= t_k - h/2,
 //      t_k = t_reset + k / rate (so a rate that divides 1/h samples exactly every 1/(rate h) steps);
 //      rate 0 or above 1/h: every step;
-//   4. at each sample: + bias + noise * N(0, 1) (a per-sensor stream; see seeds below);
+//   3. at each sample: + bias + noise * N(0, 1) (a per-sensor stream; see seeds below);
+//   4. low-pass, every step: y += (1 - exp(-h/tau)) (x - y), the exact first-order response to the
+//      held sample x (a step input gives 1 - exp(-t/tau) at the step instants; white noise of
+//      standard deviation s sampled every step leaves s sqrt(alpha / (2 - alpha)), alpha = 1 - exp(-h/tau));
 //   5. quantisation: q round(y / q);
 //   6. latency: a fixed delay of round(latency / h) steps (a ring buffer allocated at construction).
-// Angles that wrap (heading, encoder and inclinometer angles) are unwrapped before stage 2 and
+// Angles that wrap (heading, encoder and inclinometer roll) are unwrapped before stage 2 and
 // wrapped to (-pi, pi] after stage 6, so a filter never averages across +-180 deg.
 //
 // Accelerometers (inclinometer, accelerometer kinds) need the acceleration of the sensor point P,
@@ -115,7 +117,8 @@ class SensorSet {
   };
 
   double measure(Sensor& s, const SensorInputs& in, bool first) const;
-  double draw(Sensor& s, double filtered);
+  static double draw(Sensor& s, double u);
+  static double quantise(const Sensor& s, double y);
   void check_inputs(const SensorInputs& in) const;
 
   std::vector<Sensor> sensors_;

@@ -219,6 +219,31 @@ TEST(SensorProcessing, NoiseAndBiasStatisticsAndSeeds) {
   EXPECT_EQ(run({own}, 7, 5), run({own}, 7, 1));    // ... replaces the catalogue's
 }
 
+// Noise drawn every step and then low-passed: the first-order filter of white noise of standard
+// deviation s leaves s sqrt(alpha / (2 - alpha)), alpha = 1 - exp(-h / tau).
+TEST(SensorProcessing, FilterSmoothsTheNoise) {
+  Rig rig;
+  auto d = signal_sensor("x");
+  d.processing.noise = 1.0;
+  d.processing.filter = 10 * rig.h;
+  SensorSet set = rig.make({d}, 3);
+  set.reset(rig.inputs());
+  for (int k = 0; k < 200; ++k) set.sample(rig.inputs());
+  const int n = 40000;
+  double sum = 0.0, sum2 = 0.0;
+  for (int k = 0; k < n; ++k) {
+    set.sample(rig.inputs());
+    sum += set.value(0);
+    sum2 += set.value(0) * set.value(0);
+  }
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  const double alpha = -std::expm1(-0.1);
+  // About 2000 independent values (correlation time 10 steps): 5 % on the standard deviation.
+  EXPECT_NEAR(sd, std::sqrt(alpha / (2 - alpha)), 0.05 * std::sqrt(alpha / (2 - alpha))) << sd;
+  EXPECT_NEAR(mean, 0.0, 0.02);
+  RecordProperty("filtered_noise_std", std::to_string(sd));
+}
+
 // ------------------------------------------------------------------ measurements
 TEST(SensorMeasure, SignalProductMean) {
   Rig rig;
@@ -462,7 +487,7 @@ TEST(SensorMeasure, DescribeNamesKindSourceAndProcessing) {
   EXPECT_EQ(set.delay_steps(0), 15);
   EXPECT_EQ(set.describe(0),
             "cabin.roll: inclinometer roll on cabin at (0, 0, 1.2) m (accelerometer: f = a - g, a differenced over "
-            "the step); low-pass 0.2 s, 100 Hz, noise 0.1 deg, quantum 0.1 deg, latency 20 ms (15 steps)");
+            "the step); 100 Hz, noise 0.1 deg, low-pass 0.2 s, quantum 0.1 deg, latency 20 ms (15 steps)");
 }
 
 TEST(SensorSet, UnknownNamesThrowWithTheSensorsPosition) {
