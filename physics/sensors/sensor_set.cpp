@@ -51,6 +51,27 @@ std::string point_text(const std::array<double, 3>& p) { return fmt::format("({:
 
 }  // namespace
 
+SensorResolver model_resolver(const Model& model, const std::vector<ElementSignal>& signals) {
+  SensorResolver r;
+  r.body = [&model](std::string_view n) {
+    const int i = n == "ground" ? 0 : model.find_body(n);
+    return BodyIndex{i};
+  };
+  r.com_offset = [&model](BodyIndex b) { return model.bodies[static_cast<std::size_t>(b.value)].p_BoBcm_B; };
+  r.element_signal = [&signals](std::string_view n) {
+    for (std::size_t i = 0; i < signals.size(); ++i)
+      if (signals[i].name == n) return static_cast<int>(i);
+    return -1;
+  };
+  r.joint_coordinate = [names = model.coordinate_names()](std::string_view n) {
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == n) return static_cast<int>(i);
+    return -1;
+  };
+  r.element_signal_unit = [&signals](int i) { return signals[static_cast<std::size_t>(i)].unit; };
+  return r;
+}
+
 SensorSet::SensorSet(const dsl::SensorCatalogue& catalogue, const SensorResolver& r, double h, std::uint64_t run_seed)
     : h_(h) {
   if (!(h > 0.0)) throw std::invalid_argument("SensorSet: the step h must be positive");

@@ -45,6 +45,7 @@
 #include <vector>
 
 #include "dsl/desc_sensors.h"
+#include "physics/multibody/mb_model.h"
 #include "physics/physics_element.h"
 #include "physics/sensors/sensor_rng.h"
 
@@ -60,6 +61,12 @@ struct SensorResolver {
   // signal measurement (a product's dimensions multiplied) is checked against the sensor's range.
   std::function<std::string(int)> element_signal_unit;
 };
+
+// The resolver over a multibody model (bodies by name, "ground" included; centre-of-mass offsets;
+// coordinates named as Model::coordinate_names()) and the elements' published signals, in the order
+// their values are laid out in SensorInputs::element_signals. It refers to both: they must outlive
+// the SensorSet's construction (not the set itself).
+SensorResolver model_resolver(const Model& model, const std::vector<ElementSignal>& signals);
 
 // What sensors read after each step.
 struct SensorInputs {
