@@ -204,6 +204,29 @@ struct Assembly {
     m.signal_values.assign(m.signals.size(), 0.0);
     update_signals(m);
   }
+
+  // Sensors name bodies, joint coordinates and element signals; an element signal may be named with
+  // or without its element's prefix (engine.speed or vehicle.engine.speed).
+  void sensors() {
+    SensorResolver r = model_resolver(m.model, m.signals);
+    r.element_signal = [this](std::string_view n) {
+      const int exact = m.find_signal(n);
+      if (exact >= 0) return exact;
+      for (const auto& e : m.model.elements) {
+        const int i = m.find_signal(std::string(e->name()) + "." + std::string(n));
+        if (i >= 0) return i;
+      }
+      return -1;
+    };
+    try {
+      m.sensors = std::make_unique<SensorSet>(desc.sensors, r, m.model.h, 0);
+      m.sensors_desc = desc.sensors;
+    } catch (const std::invalid_argument& e) {
+      const std::string msg = e.what();
+      throw MachineError(msg.find(".machine:") != std::string::npos ? msg : file() + ": sensors: " + msg);
+    }
+    m.sensors->reset(sensor_inputs(m));
+  }
 };
 
 }  // namespace
@@ -215,7 +238,7 @@ int Machine::find_signal(std::string_view n) const {
 }
 
 // The machine file's sections in its order: mechanism, the world's ground, hydraulics, vehicle,
-// actuators, contact, controls.
+// actuators, contact, controls, sensors.
 std::unique_ptr<Machine> assemble_machine(const dsl::MachineDesc& desc, const dsl::WorldDesc& world) {
   auto m = std::make_unique<Machine>();
   m->name = desc.name;
@@ -230,6 +253,7 @@ std::unique_ptr<Machine> assemble_machine(const dsl::MachineDesc& desc, const ds
   a.contact();
   a.control_map();
   a.finish();
+  a.sensors();
   return m;
 }
 
@@ -237,7 +261,23 @@ void set_driver_controls(Machine& m, const ActuatorInputs& driver) { m.driver = 
 
 Status step_machine(Machine& m) {
   m.controls.apply(m.driver, m.ws.inputs);
-  return step(m.model, m.state, m.ws);
+  const Status s = step(m.model, m.state, m.ws);
+  if (!s.ok()) return s;
+  update_signals(m);
+  if (m.sensors) m.sensors->sample(sensor_inputs(m));
+  return s;
+}
+
+SensorInputs sensor_inputs(const Machine& m) {
+  SensorInputs in;
+  in.t = m.state.t;
+  in.h = m.model.h;
+  in.bodies = std::span<const BodyKinematics>(m.ws.body.data(), m.ws.body.size());
+  in.q = m.state.q;
+  in.v = m.state.v;
+  in.element_signals = m.signal_values;
+  in.gravity = m.model.gravity_W;
+  return in;
 }
 
 std::string describe_failure(const Machine& m, const Status& s) {

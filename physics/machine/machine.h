@@ -23,6 +23,7 @@
 #include "physics/machine/joint_servo.h"
 #include "physics/multibody/mb_model.h"
 #include "physics/multibody/mb_state.h"
+#include "physics/sensors/sensor_set.h"
 #include "physics/vehicle/vehicle_element.h"
 #include "physics/vehicle/vehicle_terrain.h"
 
@@ -55,6 +56,11 @@ struct Machine {
   std::vector<double> signal_values;
   std::vector<std::size_t> signal_start;  // (nelement + 1)
 
+  // The machine's sensors (content: `sensors { sensor ... { measure ... } }`), sampled after every
+  // step from the kinematics and the element signals; values in SI, catalogue order.
+  std::unique_ptr<SensorSet> sensors;
+  dsl::SensorCatalogue sensors_desc;  // units and docs of the sensors
+
   int find_signal(std::string_view name) const;  // -1 if none
 };
 
@@ -64,11 +70,14 @@ std::unique_ptr<Machine> assemble_machine(const dsl::MachineDesc& machine, const
 
 // Sets the driver's controls (copied; the control map applies them at the next step).
 void set_driver_controls(Machine& m, const ActuatorInputs& driver);
-// One step of h = model.h: control map, multibody step with all elements. Never throws or allocates.
+// One step of h = model.h: control map, multibody step with all elements, then the element signals
+// and the sensors' samples. Never throws or allocates.
 Status step_machine(Machine& m);
 // A one-line message for a failed step, naming the element, joint or body (allocates).
 std::string describe_failure(const Machine& m, const Status& s);
-// Recomputes the kinematics at the current state and the element signals.
+// Recomputes the kinematics at the current state and the element signals (step_machine does it).
 void update_signals(Machine& m);
+// The inputs the sensors read at the current state (after update_signals).
+SensorInputs sensor_inputs(const Machine& m);
 
 }  // namespace hudsim::physics

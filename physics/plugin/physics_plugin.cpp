@@ -33,9 +33,25 @@ void MachinePlugin::register_signals(engine::SignalBus& bus) {
   }
   energy_ = bus.add({"mechanism.energy", "J", "kinetic + potential energy (gravity, springs, elements)"});
   closure_ = bus.add({"mechanism.closure_error", "m", "norm of the loop-closure equations Phi"});
+  // The machine's measured sensors under their catalogue names (SI); an element signal of the same
+  // name is left to the sensor that reads it.
+  const SensorSet* sensors = mc.sensors.get();
+  auto is_sensor = [&](const std::string& n) {
+    if (!sensors) return false;
+    const int i = sensors->index(n);
+    return i >= 0 && sensors->measured(static_cast<std::size_t>(i));
+  };
   for (std::size_t i = 0; i < mc.signals.size(); ++i)
-    published_.push_back({bus.add({mc.signals[i].name, mc.signals[i].unit, mc.signals[i].doc}), static_cast<int>(i),
-                          Published::kElement});
+    if (!is_sensor(mc.signals[i].name))
+      published_.push_back({bus.add({mc.signals[i].name, mc.signals[i].unit, mc.signals[i].doc}), static_cast<int>(i),
+                            Published::kElement});
+  if (sensors)
+    for (std::size_t i = 0; i < sensors->size(); ++i) {
+      if (!sensors->measured(i)) continue;  // declared only: another system publishes it
+      const auto* d = mc.sensors_desc.find(sensors->name(i));
+      published_.push_back({bus.add({sensors->name(i), d ? d->dim.si_unit() : "1", d ? d->doc : ""}), static_cast<int>(i),
+                            Published::kSensor});
+    }
 }
 
 void MachinePlugin::apply_controls(const engine::Controls& c) {
@@ -68,12 +84,12 @@ engine::StepStatus MachinePlugin::step(double h) {
 
 void MachinePlugin::publish_signals(engine::SignalBus& bus) const {
   Machine& mc = *machine_;
-  update_signals(mc);
   for (const Published& p : published_) {
     switch (p.kind) {
       case Published::kPosition: bus.set(p.id, mc.state.q[p.index]); break;
       case Published::kVelocity: bus.set(p.id, mc.state.v[p.index]); break;
       case Published::kElement: bus.set(p.id, mc.signal_values[static_cast<std::size_t>(p.index)]); break;
+      case Published::kSensor: bus.set(p.id, mc.sensors->value(static_cast<std::size_t>(p.index))); break;
     }
   }
   bus.set(energy_, mechanical_energy(mc.model, mc.state, mc.ws));  // leaves the kinematics current

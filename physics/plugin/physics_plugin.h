@@ -37,7 +37,7 @@ class MachinePlugin final : public engine::PhysicsPlugin {
   struct Published {
     engine::SignalId id;
     int index = 0;  // into State::q / State::v, or Machine::signal_values
-    enum Kind { kPosition, kVelocity, kElement } kind = kPosition;
+    enum Kind { kPosition, kVelocity, kElement, kSensor } kind = kPosition;
   };
   std::unique_ptr<Machine> machine_;
   std::vector<Published> published_;
