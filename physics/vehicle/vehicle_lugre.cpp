@@ -14,6 +14,7 @@ namespace hudsim::physics::vehicle {
 
 double lugre_steady_mu(const LuGreParams& p, double vr_x, double roll_speed, double friction) {
   const double g = stribeck(p, vr_x, friction);
+  if (!(g > 0.0)) return 0.0;  // frictionless: no tangential force
   const double denom = p.sigma0 * std::abs(vr_x) / g + p.kappa * std::abs(roll_speed);
   if (denom <= 0.0) return 0.0;  // no slip and no rolling: the deflection is not determined by v_r
   return p.sigma0 * vr_x / denom + p.sigma2 * vr_x;
@@ -22,6 +23,7 @@ double lugre_steady_mu(const LuGreParams& p, double vr_x, double roll_speed, dou
 double lugre_distributed_steady_mu(const LuGreParams& p, double vr_x, double roll_speed, double contact_length,
                                    double friction) {
   const double g = stribeck(p, vr_x, friction);
+  if (!(g > 0.0)) return 0.0;  // frictionless: no tangential force
   const double c = p.sigma0 * std::abs(vr_x) / g;
   if (c <= 0.0) return 0.0;
   const double roll = std::abs(roll_speed);

@@ -55,11 +55,27 @@ struct LuGreOutput {
   double a = 0.0;                     // relaxation rate, 1/s (longitudinal)
 };
 
+// A frictionless surface (friction factor 0, g = 0): Eq (21)'s relaxation rate sigma0 |v_r| / g is
+// infinite, so the bristles carry nothing. The tire transmits no tangential force (mu = 0, also no
+// viscous sigma2 term) and the bristles relax to 0 with the 20 ms time constant the tire uses when
+// airborne (implicit in h), so that the deflection built on a gripping surface does not jump.
+// As friction -> 0+ the force tends to sigma2 v_r, a jump of at most sigma2 |v_r| (0.02 at 10 m/s).
+inline constexpr double kBristleRelaxRate = 50.0;  // 1/s
+inline LuGreOutput lugre_frictionless(double z_x, double z_y, double h) {
+  LuGreOutput out;
+  out.a = kBristleRelaxRate;
+  out.zdot_x = -kBristleRelaxRate * z_x / (1.0 + h * kBristleRelaxRate);
+  out.zdot_y = -kBristleRelaxRate * z_y / (1.0 + h * kBristleRelaxRate);
+  return out;
+}
+
 // Bristle rates and normalised forces for states z = (z_x, z_y). h > 0 applies the linearly
-// implicit scaling described above; h = 0 gives the plain ODE right-hand side.
+// implicit scaling described above; h = 0 gives the plain ODE right-hand side. A surface friction
+// of 0 gives lugre_frictionless().
 inline LuGreOutput lugre_evaluate(const LuGreParams& p, const LuGreInput& in, double z_x, double z_y, double h) {
   const double speed = std::hypot(in.vr_x, in.vr_y);
   const double g = stribeck(p, speed, in.friction);
+  if (!(g > 0.0)) return lugre_frictionless(z_x, z_y, h);
   const double patch = p.kappa * std::abs(in.roll_speed);
   const double a_x = p.sigma0 * speed / g + patch;
   const double a_y = p.sigma0_lateral * speed / g + patch;

@@ -75,9 +75,8 @@ TireEval evaluate_tire(const Tire& wh, const Terrain& terrain, const BodyKinemat
   out.zdot_x = out.zdot_y = 0.0;
   if (out.normal_force <= 0.0) {
     // Airborne: the bristles relax with a 20 ms time constant (implicit in h).
-    constexpr double kRelax = 50.0;
-    out.zdot_x = -kRelax * z_x / (1.0 + h * kRelax);
-    out.zdot_y = -kRelax * z_y / (1.0 + h * kRelax);
+    out.zdot_x = -kBristleRelaxRate * z_x / (1.0 + h * kBristleRelaxRate);
+    out.zdot_y = -kBristleRelaxRate * z_y / (1.0 + h * kBristleRelaxRate);
     out.normal_force = 0.0;
     out.radius = wh.radius;
     return out;
@@ -105,7 +104,9 @@ TireEval evaluate_tire(const Tire& wh, const Terrain& terrain, const BodyKinemat
   out.fy = l.mu_y * fn;
   out.f_W = fn * out.n_W + out.fx * out.ex_W + out.fy * out.ey_W;
   out.spin_torque = a_W.dot(r_WC.cross(out.f_W));
-  out.damping = out.radius * out.radius * (wh.lugre.sigma1 / (1.0 + h * l.a) + wh.lugre.sigma2) * fn;
+  // d(spin torque)/d(omega); a frictionless surface (lugre_frictionless) transmits nothing.
+  out.damping = m.friction > 0.0 ? out.radius * out.radius * (wh.lugre.sigma1 / (1.0 + h * l.a) + wh.lugre.sigma2) * fn
+                                 : 0.0;
   return out;
 }
 

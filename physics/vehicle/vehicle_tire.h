@@ -10,7 +10,8 @@
 //
 // Friction. The slip velocity (ground relative to tread) and the rolling speed R |omega| drive
 // lugre_evaluate() with the surface friction of the terrain under the contact point; the tangential
-// force is mu F_n. Airborne, the bristles relax with a 20 ms time constant (implicit in h).
+// force is mu F_n. Airborne or on a frictionless surface the bristles relax with a 20 ms time
+// constant (implicit in h) and carry no force.
 #pragma once
 
 #include <string>
