@@ -3,9 +3,16 @@
 //
 // At every evaluation of the equations of motion (every integrator stage) the solver
 //   1. fills the kinematics of every body (BodyKinematics, world frame),
-//   2. calls evaluate() of every element in model order: an element reads kinematics and its own
-//      internal states x, adds loads (forces at points, torques, joint forces) and writes xdot,
-//   3. folds the loads into the generalized forces of Eq (9).
+//   2. resets the Coupling sums and calls couple() of every element in model order: each publishes
+//      what other elements need from it, computed from its own states x and the kinematics only
+//      (the powertrain its engine speed, the hydraulic pump adds its load torque),
+//   3. calls evaluate() of every element in model order: an element reads kinematics, its own
+//      internal states x and the Coupling of this same evaluation, adds loads (forces at points,
+//      torques, joint forces) and writes xdot,
+//   4. folds the loads into the generalized forces of Eq (9).
+// Steps 2-3 make the coupling independent of the model order and free of lag: the engine sees the
+// pump torque of the same stage. The solver also runs step 2 before begin_step(), so the discrete
+// updates see the coupling of the state at the start of the step.
 // Internal states x (bristle deflections, pressures, spool positions, engine speed, fuel, ...) are
 // advanced by the integrator together with the multibody states. An element whose states are too
 // stiff for the step may instead advance them itself in begin_step()/end_step() (e.g. linearly
@@ -58,11 +65,13 @@ struct ActuatorInputs {
   bool four_wheel_drive = true;
 };
 
-// Scalars that elements exchange within one evaluation (in element order; a value written by a
-// later element is seen by an earlier one at the next evaluation).
+// Scalars that elements exchange within one evaluation. reset() and the couple() pass fill it before
+// any evaluate() (see the top of this file); evaluate() only reads it.
 struct Coupling {
-  double engine_speed = 0.0;        // rad/s, written by the powertrain
-  double engine_load_torque = 0.0;  // N m, accumulated by consumers (hydraulic pump), read by the powertrain
+  double engine_speed = 0.0;        // rad/s, published by the powertrain
+  double engine_load_torque = 0.0;  // N m, the sum over consumers (hydraulic pump), read by the powertrain
+  // Start of a coupling pass: the sums are zeroed (published values are overwritten by their owner).
+  void reset() { engine_load_torque = 0.0; }
 };
 
 // What an element sees during evaluate().
@@ -127,6 +136,11 @@ class ForceElement {
   virtual std::size_t state_count() const { return 0; }
   virtual void initial_state(std::span<double> x) const {}
 
+  // The coupling pass (see the top of this file): publishes into ctx.coupling what other elements
+  // read, from this element's states x and the kinematics of ctx; consumers add to the sums.
+  // Called before every evaluation and before begin_step(); must not allocate. Default: nothing.
+  virtual void couple(const ElementContext& ctx, std::span<const double> x) {}
+
   // Adds this element's loads and writes the derivatives of its states. Called at every stage;
   // must not allocate. May be called several times with different states within one step.
   virtual void evaluate(const ElementContext& ctx, std::span<const double> x, std::span<double> xdot,
@@ -136,6 +150,13 @@ class ForceElement {
   // sub-stepped or linearly implicit stiff states, sand cutting). Default: nothing.
   virtual void begin_step(const ElementContext& ctx, double h, std::span<double> x) {}
   virtual void end_step(const ElementContext& ctx, double h, std::span<double> x) {}
+
+  // A failure the element detected in begin_step() or end_step() (an implicit solve that did not
+  // converge, a numerical blow-up), as a message naming the element and what failed; empty when
+  // none. physics::step checks it after the hooks and fails the step with Status::kElementFailed
+  // naming the element, and describe() prints the message. The element clears it at its next
+  // begin_step(). Must not allocate while empty.
+  virtual std::string_view step_failure() const { return {}; }
 
   // Published values (described once at load, written after each step).
   virtual void describe_signals(std::vector<ElementSignal>& out) const {}

@@ -179,56 +179,65 @@ void HydraulicCircuit::branch_flow(std::size_t bi, double dp, double& q, double&
 
 // Implicit Euler for the volume pressures with the predicted swept volume ws_dv_:
 //   C_i (p_i - p_n,i) = h (sum of branch and pump inflows at p) - dV_i.
-void HydraulicCircuit::solve_pressures(double h, const double* p_base) {
+double HydraulicCircuit::newton_iteration(double h, const double* p_base, double damping) {
+  const std::size_t nv = model_.volume_count;
+  for (std::size_t i = 0; i < nv; ++i) {
+    const auto& law = model_.volume_bulk[i];
+    for (std::size_t j = 0; j < nv; ++j) ws_jac_[i * nv + j] = 0.0;
+    if (law.constant()) {
+      ws_res_[i] = ws_cap_[i] * (ws_p_[i] - p_base[i]) + ws_dv_[i];
+      ws_jac_[i * nv + i] = ws_cap_[i];
+    } else {  // V (G(p) - G(p_n)): exact swallowed volume with a pressure-dependent modulus
+      ws_res_[i] = ws_vol_[i] * (law.swallowed(ws_p_[i]) - law.swallowed(p_base[i])) + ws_dv_[i];
+      ws_jac_[i * nv + i] = ws_vol_[i] / law(ws_p_[i]);
+    }
+  }
+  for (std::size_t k = 0; k < model_.pump.size(); ++k) {
+    const auto& p = model_.pump[k];
+    if (static_cast<std::size_t>(p.outlet) < nv) ws_res_[p.outlet] -= h * ws_pump_q_[k];
+    if (static_cast<std::size_t>(p.inlet) < nv) ws_res_[p.inlet] += h * ws_pump_q_[k];
+  }
+  for (std::size_t bi = 0; bi < model_.branch.size(); ++bi) {
+    const auto& b = model_.branch[bi];
+    double q, dq;
+    branch_flow(bi, ws_p_[b.from] - ws_p_[b.to], q, dq);
+    const std::size_t f = static_cast<std::size_t>(b.from), t = static_cast<std::size_t>(b.to);
+    if (f < nv) {
+      ws_res_[f] += h * q;
+      ws_jac_[f * nv + f] += h * dq;
+      if (t < nv) ws_jac_[f * nv + t] -= h * dq;
+    }
+    if (t < nv) {
+      ws_res_[t] -= h * q;
+      ws_jac_[t * nv + t] += h * dq;
+      if (f < nv) ws_jac_[t * nv + f] -= h * dq;
+    }
+  }
+  for (std::size_t i = 0; i < nv; ++i) ws_res_[i] = -ws_res_[i];
+  if (!lu_solve(ws_jac_.data(), ws_piv_.data(), ws_res_.data(), nv))
+    throw HydraulicsError(fmt::format("hydraulics '{}': singular pressure Jacobian", name_));
+  // The size of the full update, where the cavitation floor does not hold the pressure.
+  double change = 0.0;
+  for (std::size_t i = 0; i < nv; ++i) {
+    const double p_full = std::max(ws_p_[i] + ws_res_[i], model_.cavitation_pressure);
+    change = std::max(change, std::abs(p_full - ws_p_[i]));
+    ws_p_[i] = damping == 1.0 ? p_full : std::max(ws_p_[i] + damping * ws_res_[i], model_.cavitation_pressure);
+  }
+  return change;
+}
+
+bool HydraulicCircuit::solve_pressures(double h, const double* p_base) {
+  constexpr int kMaxDamped = 4 * kMaxNewton;
   const std::size_t nv = model_.volume_count;
   for (std::size_t i = 0; i < nv; ++i) ws_p_[i] = p_base[i];
   int it = 0;
-  for (; it < kMaxNewton && nv > 0; ++it) {
-    for (std::size_t i = 0; i < nv; ++i) {
-      const auto& law = model_.volume_bulk[i];
-      for (std::size_t j = 0; j < nv; ++j) ws_jac_[i * nv + j] = 0.0;
-      if (law.constant()) {
-        ws_res_[i] = ws_cap_[i] * (ws_p_[i] - p_base[i]) + ws_dv_[i];
-        ws_jac_[i * nv + i] = ws_cap_[i];
-      } else {  // V (G(p) - G(p_n)): exact swallowed volume with a pressure-dependent modulus
-        ws_res_[i] = ws_vol_[i] * (law.swallowed(ws_p_[i]) - law.swallowed(p_base[i])) + ws_dv_[i];
-        ws_jac_[i * nv + i] = ws_vol_[i] / law(ws_p_[i]);
-      }
-    }
-    for (std::size_t k = 0; k < model_.pump.size(); ++k) {
-      const auto& p = model_.pump[k];
-      if (static_cast<std::size_t>(p.outlet) < nv) ws_res_[p.outlet] -= h * ws_pump_q_[k];
-      if (static_cast<std::size_t>(p.inlet) < nv) ws_res_[p.inlet] += h * ws_pump_q_[k];
-    }
-    for (std::size_t bi = 0; bi < model_.branch.size(); ++bi) {
-      const auto& b = model_.branch[bi];
-      double q, dq;
-      branch_flow(bi, ws_p_[b.from] - ws_p_[b.to], q, dq);
-      const std::size_t f = static_cast<std::size_t>(b.from), t = static_cast<std::size_t>(b.to);
-      if (f < nv) {
-        ws_res_[f] += h * q;
-        ws_jac_[f * nv + f] += h * dq;
-        if (t < nv) ws_jac_[f * nv + t] -= h * dq;
-      }
-      if (t < nv) {
-        ws_res_[t] -= h * q;
-        ws_jac_[t * nv + t] += h * dq;
-        if (f < nv) ws_jac_[t * nv + f] -= h * dq;
-      }
-    }
-    for (std::size_t i = 0; i < nv; ++i) ws_res_[i] = -ws_res_[i];
-    if (!lu_solve(ws_jac_.data(), ws_piv_.data(), ws_res_.data(), nv))
-      throw HydraulicsError(fmt::format("hydraulics '{}': singular pressure Jacobian", name_));
-    double change = 0.0;
-    for (std::size_t i = 0; i < nv; ++i) {
-      const double p_new = std::max(ws_p_[i] + ws_res_[i], model_.cavitation_pressure);
-      change = std::max(change, std::abs(p_new - ws_p_[i]));
-      ws_p_[i] = p_new;
-    }
-    if (change < kNewtonTolerance) {
-      ++it;
-      break;
-    }
+  bool converged = nv == 0;
+  for (; it < kMaxNewton && !converged; ++it) converged = newton_iteration(h, p_base, 1.0) < kNewtonTolerance;
+  // Bounded retry: halved updates damp the two-cycles a kinked valve law can trap full Newton in.
+  double change = 0.0;
+  for (int k = 0; k < kMaxDamped && !converged; ++k, ++it) {
+    change = newton_iteration(h, p_base, 0.5);
+    converged = change < kNewtonTolerance;
   }
   ws_newton_iterations_ = it;
   for (std::size_t i = 0; i < ws_p_.size(); ++i) ws_p_pred_[i] = ws_p_[i];
@@ -236,9 +245,18 @@ void HydraulicCircuit::solve_pressures(double h, const double* p_base) {
   for (std::size_t i = 0; i < nv; ++i) ws_qf_[i] = 0.0;
   for (std::size_t bi = 0; bi < model_.branch.size(); ++bi) ws_branch_q_[bi] = 0.0;
   add_inflows(ws_qf_, 1);
+  if (!converged && failure_.empty()) {
+    std::size_t worst = 0;  // the volume with the largest residual update
+    for (std::size_t i = 1; i < nv; ++i)
+      if (std::abs(ws_res_[i]) > std::abs(ws_res_[worst])) worst = i;
+    failure_ = fmt::format(
+        "hydraulics '{}': the pressure solve did not converge at t = {} s (update {:.3g} Pa at volume '{}' after {} "
+        "Newton iterations)",
+        name_, ws_t_n_, change, model_.node_name[worst], it);
+  }
+  return converged;
 }
 
-// qf += pump and valve/orifice inflow of every volume at the pressures ws_p_; ws_branch_q_ += q / n.
 void HydraulicCircuit::add_inflows(std::vector<double>& qf, int n) {
   const std::size_t nv = model_.volume_count;
   for (std::size_t j = 0; j < model_.pump.size(); ++j) {
@@ -290,6 +308,7 @@ void HydraulicCircuit::begin_step(const ElementContext& ctx, double h, std::span
   if (!(h > 0.0) || !std::isfinite(h))
     throw HydraulicsError(fmt::format("hydraulics '{}': step size must be positive, got {}", name_, h));
   check_context(ctx);
+  failure_.clear();
   ws_t_n_ = ctx.t;
   ws_h_ = h;
   for (std::size_t c = 0; c < model_.cylinder.size(); ++c) cylinder_kinematics(ctx, c, ws_s_n_[c], ws_v_n_[c]);
@@ -348,7 +367,7 @@ void HydraulicCircuit::begin_step(const ElementContext& ctx, double h, std::span
     for (std::size_t bi = 0; bi < model_.branch.size(); ++bi) ws_branch_q_[bi] = ws_branch_q_sum_[bi];
     ws_newton_iterations_ = iterations;
   }
-  ws_in_step_ = true;
+  ws_in_step_ = failure_.empty();  // a failed step is not integrated (the solver restores the state)
 }
 
 double HydraulicCircuit::cylinder_force(std::size_t c, double s, double v, double p_a, double p_b,
@@ -370,11 +389,8 @@ double HydraulicCircuit::cylinder_force(std::size_t c, double s, double v, doubl
   return f;
 }
 
-void HydraulicCircuit::evaluate(const ElementContext& ctx, std::span<const double> x, std::span<double> xdot,
-                                Loads& loads) {
+void HydraulicCircuit::stage_pressures(const ElementContext& ctx, std::span<const double> x) {
   const std::size_t nv = model_.volume_count;
-  for (double& d : xdot) d = 0.0;
-  check_context(ctx);
   for (std::size_t c = 0; c < model_.cylinder.size(); ++c) cylinder_kinematics(ctx, c, ws_s_[c], ws_v_[c]);
 
   // Stage pressures: p_n + (Qf (t - t_n) - swept volume since t_n) / C; outside a step: the states.
@@ -392,7 +408,27 @@ void HydraulicCircuit::evaluate(const ElementContext& ctx, std::span<const doubl
   } else {
     for (std::size_t i = 0; i < nv; ++i) ws_p_[i] = x[i];
   }
+}
 
+void HydraulicCircuit::couple(const ElementContext& ctx, std::span<const double> x) {
+  if (!ctx.coupling) return;
+  bool driven = false;
+  for (const auto& p : model_.pump) driven = driven || p.driven_by_engine;
+  if (!driven) return;
+  check_context(ctx);
+  stage_pressures(ctx, x);
+  for (const auto& p : model_.pump) {
+    if (!p.driven_by_engine) continue;
+    const double dp = ws_p_[p.outlet] - ws_p_[p.inlet];
+    ctx.coupling->engine_load_torque += p.gear_ratio * p.displacement / (2.0 * std::numbers::pi) * dp / p.eta_hm;
+  }
+}
+
+void HydraulicCircuit::evaluate(const ElementContext& ctx, std::span<const double> x, std::span<double> xdot,
+                                Loads& loads) {
+  for (double& d : xdot) d = 0.0;
+  check_context(ctx);
+  stage_pressures(ctx, x);
   for (std::size_t c = 0; c < model_.cylinder.size(); ++c) {
     const auto& cyl = model_.cylinder[c];
     const double f = cylinder_force(c, ws_s_[c], ws_v_[c], ws_p_[cyl.node_a], ws_p_[cyl.node_b], &ws_friction_[c]);
@@ -406,14 +442,6 @@ void HydraulicCircuit::evaluate(const ElementContext& ctx, std::span<const doubl
     const Vec3 e_AB_W = length > 0.0 ? Vec3(p_AB_W / length) : Vec3::UnitX();
     // F > 0 pushes the ends apart: on a along -e, on b along +e.
     loads.add_force_between(cyl.body_a, p_WA, cyl.body_b, p_WB, -f * e_AB_W);
-  }
-
-  if (ctx.coupling) {
-    for (const auto& p : model_.pump) {
-      if (!p.driven_by_engine) continue;
-      const double dp = ws_p_[p.outlet] - ws_p_[p.inlet];
-      ctx.coupling->engine_load_torque += p.gear_ratio * p.displacement / (2.0 * std::numbers::pi) * dp / p.eta_hm;
-    }
   }
 }
 

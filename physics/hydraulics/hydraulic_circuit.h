@@ -17,7 +17,10 @@
 //     first step, after a failed step) evaluate uses the pressure states as they are.
 //   end_step: p_{n+1} from the same formula with the actual swept volume (volume-consistent), clamped
 //     to the cavitation floor.
-// No heap allocation after construction.
+// Newton: up to 12 full iterations; if the update has not fallen below 1e-3 Pa, up to 48 more
+// with the update halved (damps the two-cycles of kinked valve laws); still unconverged, the step
+// fails with step_failure() naming the circuit and the volume (no pressure is silently accepted).
+// No heap allocation after construction (a failure message allocates once, on failure).
 #pragma once
 
 #include <cstdint>
@@ -130,10 +133,14 @@ class HydraulicCircuit final : public ForceElement {
   std::string_view name() const override { return name_; }
   std::size_t state_count() const override { return model_.state_count(); }
   void initial_state(std::span<double> x) const override;
+  // Adds the engine-driven pumps' torque D dp / (2 pi eta_hm) at the stage pressures to the coupling.
+  void couple(const ElementContext& ctx, std::span<const double> x) override;
   void evaluate(const ElementContext& ctx, std::span<const double> x, std::span<double> xdot,
                 Loads& loads) override;
   void begin_step(const ElementContext& ctx, double h, std::span<double> x) override;
   void end_step(const ElementContext& ctx, double h, std::span<double> x) override;
+  // The pressure solve of the last begin_step() did not converge (naming the circuit), or "".
+  std::string_view step_failure() const override { return failure_; }
   void describe_signals(std::vector<ElementSignal>& out) const override;
   void write_signals(const ElementContext& ctx, std::span<const double> x, std::span<double> out) const override;
   // Compressed-oil energy sum V_i int_0^p p/B(p) dp over the volumes.
@@ -162,7 +169,13 @@ class HydraulicCircuit final : public ForceElement {
   double pump_speed(const ElementContext& ctx, std::size_t k) const;
   // Flow from -> to of branch b and its slope d q / d (p_from - p_to), with the step's openings.
   void branch_flow(std::size_t b, double dp, double& q, double& dq) const;
-  void solve_pressures(double h, const double* p_base);
+  // Implicit Euler pressures by Newton; false (failure_ set) when not converged after the retry.
+  bool solve_pressures(double h, const double* p_base);
+  // One Newton iteration at ws_p_ with the update scaled by `damping`; returns the largest full
+  // update of a volume not held at the cavitation floor.
+  double newton_iteration(double h, const double* p_base, double damping);
+  // ws_s_, ws_v_ (cylinder kinematics) and ws_p_ (stage pressures) at ctx.
+  void stage_pressures(const ElementContext& ctx, std::span<const double> x);
   void substep_pressures_explicitly(double h);
   void add_inflows(std::vector<double>& qf, int n);
   double cylinder_force(std::size_t c, double s, double v, double p_a, double p_b, double* friction) const;
@@ -172,6 +185,7 @@ class HydraulicCircuit final : public ForceElement {
 
   HydraulicsModel model_;
   std::string name_;
+  std::string failure_;
   int explicit_substeps_ = 0;
   int implicit_substeps_ = 1;
 

@@ -15,6 +15,14 @@ ElementContext element_context(const Model& m, double t, const double* q, const 
   return ctx;
 }
 
+void couple_elements(const Model& m, const ElementContext& ctx, const double* x, Workspace& ws) {
+  ws.coupling.reset();
+  for (std::size_t e = 0; e < m.elements.size(); ++e) {
+    const std::size_t n = m.elements[e]->state_count();
+    m.elements[e]->couple(ctx, std::span<const double>(x + m.element_state_start[e], n));
+  }
+}
+
 bool applied_loads(const Model& m, double t, const double* q, const double* v, const double* x, Workspace& ws) {
   // A model without applied loads (gravity is applied per body in the mass-matrix pass) keeps
   // the zeros make_workspace() wrote: nothing here would change them.
@@ -41,6 +49,7 @@ bool applied_loads(const Model& m, double t, const double* q, const double* v, c
   for (const JointForce& f : m.joint_forces) ws.Qjoint[f.v_index] += f.value;
   if (!m.elements.empty()) {
     const ElementContext ctx = element_context(m, t, q, v, ws);
+    couple_elements(m, ctx, x, ws);
     for (std::size_t e = 0; e < m.elements.size(); ++e) {
       ForceElement& el = *m.elements[e];
       const std::size_t n = el.state_count();

@@ -11,6 +11,9 @@ namespace hudsim::physics {
 // derivatives ws.xdot. Returns false with ws.status set when an element wrote a non-finite value.
 bool applied_loads(const Model& m, double t, const double* q, const double* v, const double* x, Workspace& ws);
 
+// The coupling pass (physics_element.h): resets ws.coupling and calls couple() of every element.
+void couple_elements(const Model& m, const ElementContext& ctx, const double* x, Workspace& ws);
+
 // Element context for the current kinematics of ws.
 ElementContext element_context(const Model& m, double t, const double* q, const double* v, Workspace& ws);
 

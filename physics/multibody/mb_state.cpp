@@ -77,6 +77,7 @@ std::string describe(const Model& m, const Status& s) {
     case Status::kDiverged: what = "divergence (velocity beyond the model's limit)"; break;
     case Status::kNewtonFailed: what = "Newton iterations did not converge"; break;
     case Status::kSingular: what = "singular mass matrix"; break;
+    case Status::kElementFailed: what = "element failed"; break;
   }
   std::string where;
   if (s.joint >= 0 && s.joint < static_cast<int>(m.joints.size()))
@@ -84,6 +85,8 @@ std::string describe(const Model& m, const Status& s) {
   if (s.body >= 0 && s.body < m.body_count()) where += fmt::format(" (body '{}')", m.bodies[s.body].name);
   if (s.element >= 0 && s.element < static_cast<int>(m.elements.size()))
     where += fmt::format(" in element '{}'", m.elements[s.element]->name());
+  if (s.code == Status::kElementFailed && s.element >= 0 && s.element < static_cast<int>(m.elements.size()))
+    where += fmt::format(": {}", m.elements[s.element]->step_failure());
   return fmt::format("t = {:.6g} s: {}{}", s.t, what, where);
 }
 

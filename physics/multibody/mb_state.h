@@ -13,7 +13,8 @@ using Mat6 = Eigen::Matrix<double, 6, 6>;
 
 // Outcome of a step. On failure the state is left at the last good step.
 struct Status {
-  enum Code { kOk = 0, kNonFinite, kDiverged, kNewtonFailed, kSingular } code = kOk;
+  // kElementFailed: a force element reported step_failure() after begin_step/end_step (element set).
+  enum Code { kOk = 0, kNonFinite, kDiverged, kNewtonFailed, kSingular, kElementFailed } code = kOk;
   int body = -1;   // body involved (-1: none)
   int joint = -1;  // tree joint involved (-1: none)
   int element = -1;

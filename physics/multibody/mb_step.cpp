@@ -21,16 +21,22 @@ int element_of_x(const Model& m, int i) {
     if (i >= m.element_state_start[k]) e = k;
   return e;
 }
-void element_hooks(const Model& m, State& s, Workspace& ws, bool begin) {
+// begin_step (after a coupling pass at the start state) or end_step of every element; returns the
+// first element that reports step_failure(), or -1.
+int element_hooks(const Model& m, State& s, Workspace& ws, bool begin) {
   fwd_position_base_to_tip(m, s.q.data(), ws);
   fwd_velocity_base_to_tip(m, s.v.data(), ws);
   const ElementContext ctx = element_context(m, s.t, s.q.data(), s.v.data(), ws);
+  if (begin) couple_elements(m, ctx, s.x.data(), ws);
   for (std::size_t e = 0; e < m.elements.size(); ++e) {
     const std::size_t n = m.elements[e]->state_count();
     const std::span<double> x(s.x.data() + m.element_state_start[e], n);
     if (begin) m.elements[e]->begin_step(ctx, m.h, x);
     else m.elements[e]->end_step(ctx, m.h, x);
   }
+  for (std::size_t e = 0; e < m.elements.size(); ++e)
+    if (!m.elements[e]->step_failure().empty()) return static_cast<int>(e);
+  return -1;
 }
 }  // namespace
 
@@ -56,13 +62,17 @@ Status step(const Model& m, State& s, Workspace& ws) {
   std::copy(s.x.begin(), s.x.end(), ws.x_save.begin());
   std::copy(s.a.begin(), s.a.end(), ws.a_save.begin());
   std::copy(s.lambda.begin(), s.lambda.end(), ws.lambda_save.begin());
+  int failed = -1;
   if (!m.elements.empty()) {
-    element_hooks(m, s, ws, true);
+    failed = element_hooks(m, s, ws, true);
     s.derivatives_valid = false;
   }
   ws.status = Status{};
   bool ok;
-  if (m.integrator == Integrator::kRk4) {
+  if (failed >= 0) {
+    ok = false;
+    ws.status = Status{Status::kElementFailed, -1, -1, failed, s.t};
+  } else if (m.integrator == Integrator::kRk4) {
     ok = integrate_rk4(m, s, ws, m.h);
   } else {
     ok = integrate_trapezoidal(m, s, ws, m.h);
@@ -90,8 +100,8 @@ Status step(const Model& m, State& s, Workspace& ws) {
   if (st.ok()) {
     s.t += m.h;
     if (!m.elements.empty()) {
-      element_hooks(m, s, ws, false);
-      st = check_state(m, s);
+      failed = element_hooks(m, s, ws, false);
+      st = failed >= 0 ? Status{Status::kElementFailed, -1, -1, failed, s.t} : check_state(m, s);
     }
     if (st.ok()) {
       ++s.steps;

@@ -145,10 +145,10 @@ void VehicleElement::evaluate(const ElementContext& ctx, std::span<const double>
     if (h_ > 0.0) t_W += impulse_now_.chassis / h_;
     if (chassis_.value != 0) loads.add_torque(chassis_, t_W);
   }
-  if (ctx.coupling) {
-    ctx.coupling->engine_speed = x[0];
-    ctx.coupling->engine_load_torque = 0.0;  // consumed: consumers add theirs again before the next evaluation
-  }
+}
+
+void VehicleElement::couple(const ElementContext& ctx, std::span<const double> x) {
+  if (ctx.coupling) ctx.coupling->engine_speed = x[0];
 }
 
 void VehicleElement::housing_impulse(const ElementContext& ctx, const ShaftVec& s, const ShaftVec& sp,
@@ -189,6 +189,7 @@ void VehicleElement::update_capacities(const ElementContext& ctx, std::span<cons
 }
 
 void VehicleElement::begin_step(const ElementContext& ctx, double h, std::span<double> x) {
+  error_.clear();
   h_ = h;
   impulse_now_ = impulse_next_;  // impulses of the last end_step act over this step
   impulse_next_ = Impulses{};
@@ -199,8 +200,8 @@ void VehicleElement::begin_step(const ElementContext& ctx, double h, std::span<d
 }
 
 void VehicleElement::end_step(const ElementContext& ctx, double h, std::span<double> x) {
-  // A blow-up is recorded (last_error()) and left for the solver's state check to stop the run;
-  // the discrete updates are skipped (they would only spread the non-finite values).
+  // A blow-up is recorded (last_error(), step_failure()): the solver fails the step naming it; the
+  // discrete updates are skipped (they would only spread the non-finite values).
   if (!check_finite(x)) return;
   // Engine events: out of fuel, stall, start.
   engine_.end_step(x[0], x[static_cast<std::size_t>(fuel_index())]);

@@ -56,6 +56,8 @@ class VehicleElement final : public ForceElement {
   std::string_view name() const override { return name_; }
   std::size_t state_count() const override { return static_cast<std::size_t>(fuel_index() + 1); }
   void initial_state(std::span<double> x) const override;
+  // Publishes the engine speed (pump drive); evaluate() reads the consumers' engine_load_torque.
+  void couple(const ElementContext& ctx, std::span<const double> x) override;
   void evaluate(const ElementContext& ctx, std::span<const double> x, std::span<double> xdot, Loads& loads) override;
   void begin_step(const ElementContext& ctx, double h, std::span<double> x) override;
   void end_step(const ElementContext& ctx, double h, std::span<double> x) override;
@@ -69,8 +71,10 @@ class VehicleElement final : public ForceElement {
   // Cranks a stopped engine (starter torque until start_speed) if there is fuel.
   void request_start() { engine_.request_start(); }
 
-  // The first numerical blow-up seen by end_step ("" when none), naming the state.
+  // The numerical blow-up seen by the last end_step ("" when none), naming the state; the solver
+  // reports it as a failed step (physics_element.h step_failure()). Cleared at begin_step.
   const std::string& last_error() const { return error_; }
+  std::string_view step_failure() const override { return error_; }
   // Discrete state, for tests and the plugin.
   int engaged_gear() const { return driveline_.engaged_gear(); }
   bool engine_running() const { return engine_.running(); }

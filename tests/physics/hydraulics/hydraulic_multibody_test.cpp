@@ -79,5 +79,44 @@ TEST(HydraulicMultibody, BoomOnRevoluteJointReachesAnalyticStaticPressure) {
   EXPECT_NEAR(hs.x()[1], p_a, 1e-4 * p_static);
 }
 
+// A circuit without a solution in floating point: a check valve that opens fully within less than
+// one unit of round-off at its cracking pressure, fed by a pump whose flow it would pass only part
+// open. Newton cycles between "closed" and "open"; after the damped retry the step fails with a
+// status naming the circuit instead of accepting an unconverged pressure.
+TEST(HydraulicMultibody, UnconvergedPressureSolveFailsTheStepNamingTheCircuit) {
+  dsl::HydraulicsDesc d;
+  d.volumes = {volume("line", 0.2 * kLitre, 99 * kBar)};
+  d.fixed_nodes = {tank()};
+  d.pumps = {pump("pump", "tank", "line", 1500.0)};
+  dsl::HydraulicCheckValveDesc cv;
+  cv.name = "snap";
+  cv.inlet = "line";
+  cv.outlet = "tank";
+  cv.flow_constant = 1e-6;       // fully open: 3.2 L/s at 100 bar, 4.5 x the pump's 0.71 L/s
+  cv.cracking_pressure = 100 * kBar;
+  cv.opening_pressure = 1e-30;   // Pa: a jump at double precision
+  d.check_valves = {cv};
+  auto circuit = std::make_shared<HydraulicCircuit>(compile_hydraulics(d, body_by_name), "boom_hydraulics");
+  physics::ModelBuilder b("stand");
+  const int body = b.add_body("stand", 1.0, Vec3::Zero(), physics::Mat3::Identity());
+  b.add_joint("pin", physics::JointType::kRevolute, 0, {}, body, {}, {0.0});
+  b.add_element(circuit);
+  b.set_step(kH);
+  physics::examples::Simulation sim(b.build());
+  physics::Status st;
+  int n = 0;
+  for (; n < 100 && st.ok(); ++n) st = sim.step();
+  ASSERT_FALSE(st.ok()) << "converged at p = " << sim.state().x[0];
+  EXPECT_EQ(st.code, physics::Status::kElementFailed);
+  EXPECT_EQ(st.element, 0);
+  const std::string message = physics::describe(sim.model(), st);
+  EXPECT_NE(message.find("in element 'boom_hydraulics': hydraulics 'boom_hydraulics': the pressure solve did not "
+                         "converge"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("volume 'line'"), std::string::npos) << message;
+  EXPECT_EQ(circuit->last_newton_iterations(), 60);
+}
+
 }  // namespace
 }  // namespace hudsim::test

@@ -90,6 +90,8 @@ class Harness {
     const std::size_t n = bodies_.size();
     fill_current();
     ctx_.t = t;
+    coupling.reset();
+    element_.couple(ctx_, x_);
     element_.begin_step(ctx_, h, x_);
     // RK4 on (q, qdot); element states have xdot = 0 in this interface use.
     std::vector<double>& q0 = q0_;
@@ -126,11 +128,14 @@ class Harness {
     return bodies_[i].generalized_force(loads_.wrenches()[i + 1], bodies_[i].q);
   }
 
-  // One evaluation of the element at the current state (outside a step), e.g. to read couplings.
+  // One evaluation of the element at the current state (outside a step), e.g. to read couplings:
+  // the coupling pass (reset, couple) and evaluate, as the solver does.
   void evaluate_now() {
     fill_current();
     ctx_.t = t;
     loads_.clear();
+    coupling.reset();
+    element_.couple(ctx_, x_);
     element_.evaluate(ctx_, x_, xdot_, loads_);
   }
 
@@ -153,7 +158,8 @@ class Harness {
     for (std::size_t i = 0; i < bodies_.size(); ++i) kin_[i + 1] = bodies_[i].kinematics(stage_q_[i], stage_v_[i]);
     ctx_.t = ts;
     loads_.clear();
-    coupling.engine_load_torque = 0.0;
+    coupling.reset();
+    element_.couple(ctx_, x_);
     element_.evaluate(ctx_, x_, xdot_, loads_);
     for (std::size_t i = 0; i < bodies_.size(); ++i) {
       const auto& b = bodies_[i];

@@ -32,7 +32,7 @@ class Rig {
   ActuatorInputs inputs;
   Coupling coupling;
   double t = 0.0;
-  double pump_torque = 0.0;  // added to coupling.engine_load_torque before every evaluation
+  double pump_torque = 0.0;  // a consumer's load: added to coupling.engine_load_torque in every coupling pass
   Integrator integrator = Integrator::rk4;
 
   Rig() { bodies.emplace_back(); }
@@ -51,6 +51,7 @@ class Rig {
   void step(double h) {
     fill_kinematics(bodies);
     ElementContext ctx = context();
+    couple(ctx, x);  // as the solver: the coupling of the start state before begin_step
     element->begin_step(ctx, h, x);
     if (integrator == Integrator::symplectic_euler) {
       std::vector<Deriv> d(1);
@@ -145,7 +146,7 @@ class Rig {
     ctx.bodies = kin;
     loads.clear();
     d.xdot.assign(xs.size(), 0.0);
-    coupling.engine_load_torque += pump_torque;
+    couple(ctx, xs);
     element->evaluate(ctx, xs, d.xdot, loads);
     const auto w = loads.wrenches();
     d.v.assign(bs.size(), Vec3::Zero());
@@ -165,6 +166,12 @@ class Rig {
         d.alpha[i] = I_W.ldlt().solve(n_cm - b.w_W.cross(I_W * b.w_W));
       }
     }
+  }
+  // The coupling pass of physics_element.h: reset, the element publishes, the pump adds its load.
+  void couple(const ElementContext& ctx, std::span<const double> xs) {
+    coupling.reset();
+    element->couple(ctx, xs);
+    coupling.engine_load_torque += pump_torque;
   }
   static void rotate(RigidBody& b, const Vec3& w, double dt) {
     if (b.lock_rotation) return;
