@@ -40,6 +40,23 @@ struct EngineDesc {
   double starter_torque = 150.0;     // N m while cranking
 };
 
+// Lumped coolant thermal model (physics/vehicle/vehicle_coolant.h, where the defaults are reasoned).
+struct CoolingDesc {
+  double thermal_mass = 1.8e5;          // J/K: coolant (~25 L) plus the engine block taking part (~150 kg iron)
+  double ambient_temperature = 293.15;  // K (20 C)
+  double initial_temperature = 293.15;  // K: coolant at the start (a cold engine)
+  double heating_value = 42.6e6;        // J/kg: lower heating value of the fuel (diesel)
+  double coolant_share = 0.3;           // share of the loss (fuel power - brake power) into the coolant
+  double thermostat_open = 355.15;      // K (82 C): the thermostat starts to open
+  double thermostat_full = 368.15;      // K (95 C): fully open
+  double thermostat_leak = 0.05;        // opening below thermostat_open (bypass), 0..1
+  double radiator_conductance = 1500.0; // W/K: radiator, thermostat fully open, fan at fan_speed
+  double fan_speed = 230.4;             // rad/s (2200 rpm): engine speed of radiator_conductance
+  double ram_share = 0.2;               // share of the radiator conductance with the fan at rest
+  double hull_conductance = 20.0;       // W/K: block and hoses to the ambient air
+  double radiator_scale = 1.0;          // 1 clean radiator .. 0 blocked (a breakdown)
+};
+
 struct FuelDesc {
   double tank_capacity = 0.180;      // m^3
   double density = 835.0;            // kg/m^3
@@ -107,6 +124,7 @@ struct VehicleDesc {
   std::array<double, 3> crank_axis{1, 0, 0};  // engine and gearbox shaft axis in the chassis frame
   EngineDesc engine;
   FuelDesc fuel;
+  CoolingDesc cooling;
   ClutchDesc clutch;
   GearboxDesc gearbox;
   std::vector<WheelDesc> wheels;

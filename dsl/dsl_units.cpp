@@ -9,17 +9,17 @@ namespace hudsim::dsl {
 
 Dim Dim::operator*(const Dim& o) const {
   Dim d;
-  for (size_t i = 0; i < 4; ++i) d.e[i] = static_cast<int8_t>(e[i] + o.e[i]);
+  for (size_t i = 0; i < d.e.size(); ++i) d.e[i] = static_cast<int8_t>(e[i] + o.e[i]);
   return d;
 }
 Dim Dim::operator/(const Dim& o) const {
   Dim d;
-  for (size_t i = 0; i < 4; ++i) d.e[i] = static_cast<int8_t>(e[i] - o.e[i]);
+  for (size_t i = 0; i < d.e.size(); ++i) d.e[i] = static_cast<int8_t>(e[i] - o.e[i]);
   return d;
 }
 Dim Dim::pow(int n) const {
   Dim d;
-  for (size_t i = 0; i < 4; ++i) d.e[i] = static_cast<int8_t>(e[i] * n);
+  for (size_t i = 0; i < d.e.size(); ++i) d.e[i] = static_cast<int8_t>(e[i] * n);
   return d;
 }
 
@@ -50,12 +50,16 @@ const NamedDim kNamedDims[] = {
     {dims::damping, "damping", "N s/m"},
     {dims::power, "power", "W"},
     {dims::inertia, "moment of inertia", "kg m^2"},
+    {dims::temperature, "temperature", "K"},
+    {dims::heat_capacity, "heat capacity", "J/K"},
+    {dims::thermal_conductance, "thermal conductance", "W/K"},
+    {dims::specific_energy, "specific energy", "J/kg"},
 };
-constexpr const char* kBaseSymbols[4] = {"m", "kg", "s", "rad"};
+constexpr const char* kBaseSymbols[5] = {"m", "kg", "s", "rad", "K"};
 
 std::string formula(const Dim& d) {
   std::string out;
-  for (size_t i = 0; i < 4; ++i) {
+  for (size_t i = 0; i < d.e.size(); ++i) {
     if (d.e[i] == 0) continue;
     if (!out.empty()) out += ' ';
     out += kBaseSymbols[i];
@@ -108,6 +112,9 @@ const std::vector<UnitEntry>& unit_table() {
       {"kW", 1e3, dims::power, "kilowatt"},
       {"J", 1.0, dims::torque, "joule (same dimension as N m)"},
       {"kWh", 3.6e6, dims::torque, "kilowatt hour (fuel maps: g/kWh)"},
+      {"kJ", 1e3, dims::torque, "kilojoule"},
+      {"MJ", 1e6, dims::torque, "megajoule"},
+      {"K", 1.0, dims::temperature, "kelvin (absolute temperature: 95 C is 368.15 K)"},
       {"%", 0.01, dims::none, "percent"},
   };
   return table;

@@ -13,18 +13,18 @@
 namespace hudsim::dsl {
 
 struct Dim {
-  std::array<int8_t, 4> e{};  // exponents of length, mass, time, angle
-  static constexpr Dim of(int length, int mass, int time, int angle) {
+  std::array<int8_t, 5> e{};  // exponents of length, mass, time, angle, temperature
+  static constexpr Dim of(int length, int mass, int time, int angle, int temperature = 0) {
     Dim d;
     d.e = {static_cast<int8_t>(length), static_cast<int8_t>(mass), static_cast<int8_t>(time),
-           static_cast<int8_t>(angle)};
+           static_cast<int8_t>(angle), static_cast<int8_t>(temperature)};
     return d;
   }
   bool operator==(const Dim&) const = default;
   Dim operator*(const Dim& o) const;
   Dim operator/(const Dim& o) const;
   Dim pow(int n) const;
-  bool dimensionless() const { return e == std::array<int8_t, 4>{}; }
+  bool dimensionless() const { return e == std::array<int8_t, 5>{}; }
   // "length", "velocity", "pressure", ... or a formula "m^2 kg s^-2" for unnamed dimensions.
   std::string name() const;
   // The SI unit spelled in the language ("m/s", "rad/s", "Pa", "1").
@@ -52,6 +52,10 @@ inline constexpr Dim stiffness = Dim::of(0, 1, -2, 0);
 inline constexpr Dim damping = Dim::of(0, 1, -1, 0);
 inline constexpr Dim power = Dim::of(2, 1, -3, 0);
 inline constexpr Dim inertia = Dim::of(2, 1, 0, 0);
+inline constexpr Dim temperature = Dim::of(0, 0, 0, 0, 1);           // K (absolute; no offset units)
+inline constexpr Dim heat_capacity = Dim::of(2, 1, -2, 0, -1);       // J/K
+inline constexpr Dim thermal_conductance = Dim::of(2, 1, -3, 0, -1); // W/K
+inline constexpr Dim specific_energy = Dim::of(2, 0, -2, 0);         // J/kg
 }  // namespace dims
 
 // A unit: SI value = factor * written value.

@@ -15,6 +15,7 @@
 //       bsfc_torques = [0 N m, 100 N m, 300 N m, 550 N m]
 //       bsfc 800 rpm, 600 g/kWh, 300 g/kWh, 240 g/kWh, 235 g/kWh
 //     }
+//     cooling { thermal_mass = 180 kJ/K  ambient = 303.15 K  radiator = 1500 W/K }   // optional
 //     clutch { capacity = 1000 N m }
 //     gearbox { ratios = [-12, 0, 15, 9, 5.5, 3, 1.7]  shift_time = 0.25 s }
 //     wheel rear_left { body = frame  at = (-1, 0.925, -0.2) m  radius = 0.8 m ... }
@@ -86,6 +87,38 @@ const Section fuel_section{
             .many(),
     }};
 
+const Section cooling_section{
+    "cooling",
+    "Engine coolant temperature (signal engine.coolant_temperature): thermal mass heated by the part "
+    "of the fuel power not turned into brake work, cooled through a thermostat and an engine-driven "
+    "radiator fan. Temperatures are absolute (K): 95 C is 368.15 K.",
+    {
+        prop("thermal_mass", number(dims::heat_capacity).at_least(1.0), "coolant plus the engine block taking part")
+            .defaults("180 kJ/K"),
+        prop("ambient", number(dims::temperature).at_least(1.0), "ambient air temperature").defaults("293.15 K"),
+        prop("initial", number(dims::temperature).at_least(1.0), "coolant temperature at the start").defaults("293.15 K"),
+        prop("heating_value", number(dims::specific_energy).at_least(1.0), "lower heating value of the fuel")
+            .defaults("42.6 MJ/kg"),
+        prop("coolant_share", number().between(0.0, 1.0),
+             "share of the loss (fuel power - brake power) into the coolant; the rest leaves with the exhaust")
+            .defaults("0.3"),
+        prop("thermostat_open", number(dims::temperature).at_least(1.0), "the thermostat starts to open")
+            .defaults("355.15 K"),
+        prop("thermostat_full", number(dims::temperature).at_least(1.0), "the thermostat is fully open")
+            .defaults("368.15 K"),
+        prop("thermostat_leak", number().between(0.0, 1.0), "opening below thermostat_open (bypass)").defaults("5 %"),
+        prop("radiator", number(dims::thermal_conductance).at_least(0.0),
+             "radiator conductance, thermostat open, fan at fan_speed")
+            .defaults("1500 W/K"),
+        prop("fan_speed", number(dims::angular_velocity).at_least(1e-3), "engine speed at which `radiator` holds")
+            .defaults("2200 rpm"),
+        prop("ram_share", number().between(0.0, 1.0), "share of `radiator` with the fan at rest").defaults("20 %"),
+        prop("hull", number(dims::thermal_conductance).at_least(0.0), "block and hoses to the ambient air")
+            .defaults("20 W/K"),
+        prop("radiator_scale", number().between(0.0, 1.0), "1 clean radiator, 0 blocked (an overheating breakdown)")
+            .defaults("1"),
+    }};
+
 const Section clutch_section{
     "clutch",
     "Dry clutch between engine and gearbox: friction capacity with the pedal released.",
@@ -154,6 +187,7 @@ const Section vehicle_section{
         prop("crank_axis", vec(3), "engine and gearbox shaft axis in the chassis frame").defaults("(1, 0, 0)"),
         block("engine", {}, engine_section, "the engine").required(),
         block("fuel", {}, fuel_section, "tank and consumption map").required(),
+        block("cooling", {}, cooling_section, "coolant temperature model").optional_block(),
         block("clutch", {}, clutch_section, "the clutch").optional_block(),
         block("gearbox", {}, gearbox_section, "the gearbox").required(),
         block("wheel", {label("name", name(), "wheel name")}, wheel_section, "a wheel and its tire").many(),
@@ -262,6 +296,24 @@ void lower_vehicle(Block& root, MachineDesc& m) {
   lower_map(f, "rate_commands", "rate", d.fuel.fuel_rate, "fuel-rate map");
   if (f.present() && d.fuel.bsfc.x.empty() == d.fuel.fuel_rate.x.empty())
     f.error(f.range(), "fuel: give exactly one map, `bsfc` rows or `rate` rows");
+
+  Block k = v.child("cooling");
+  CoolingDesc& cool = d.cooling;
+  cool.thermal_mass = k.number("thermal_mass");
+  cool.ambient_temperature = k.number("ambient");
+  cool.initial_temperature = k.number("initial");
+  cool.heating_value = k.number("heating_value");
+  cool.coolant_share = k.number("coolant_share");
+  cool.thermostat_open = k.number("thermostat_open");
+  cool.thermostat_full = k.number("thermostat_full");
+  cool.thermostat_leak = k.number("thermostat_leak");
+  cool.radiator_conductance = k.number("radiator");
+  cool.fan_speed = k.number("fan_speed");
+  cool.ram_share = k.number("ram_share");
+  cool.hull_conductance = k.number("hull");
+  cool.radiator_scale = k.number("radiator_scale");
+  if (!(cool.thermostat_full > cool.thermostat_open))
+    k.error(k.where("thermostat_full"), "cooling: thermostat_full must be above thermostat_open");
 
   Block c = v.child("clutch");
   d.clutch.capacity = c.number("capacity");

@@ -55,6 +55,7 @@ VehicleElement::VehicleElement(const dsl::VehicleDesc& desc, const Terrain& terr
   crank_axis_B_.normalize();
 
   engine_ = Engine(desc.engine, desc.fuel, where);
+  coolant_ = Coolant(desc.cooling, where);
   for (const auto& w : desc.wheels) {
     const std::string ww = where + ": wheel '" + w.name + "'";
     tires_.push_back(make_tire(w, resolve(w.body), ww));
@@ -122,7 +123,11 @@ void VehicleElement::evaluate(const ElementContext& ctx, std::span<const double>
   // Fuel.
   const ActuatorInputs& in = inputs_of(ctx);
   const std::size_t fi = static_cast<std::size_t>(fuel_index());
-  xdot[fi] = -engine_.fuel_flow(in.throttle, x[0], x[fi]);
+  const double fuel_flow = engine_.fuel_flow(in.throttle, x[0], x[fi]);
+  xdot[fi] = -fuel_flow;
+  // Coolant.
+  const std::size_t ci = static_cast<std::size_t>(coolant_index());
+  xdot[ci] = coolant_.rate(x[ci], coolant_.heat_in(fuel_flow, brake_torque(in, x[0]), x[0]), x[0]);
 
   // Loads: contact forces on the carriers; every shaft's housing takes -J (sdot a + s w x a).
   for (int w = 0; w < wheel_count(); ++w) {
@@ -149,6 +154,10 @@ void VehicleElement::evaluate(const ElementContext& ctx, std::span<const double>
 
 void VehicleElement::couple(const ElementContext& ctx, std::span<const double> x) {
   if (ctx.coupling) ctx.coupling->engine_speed = x[0];
+}
+
+double VehicleElement::brake_torque(const ActuatorInputs& in, double omega) const {
+  return engine_.combustion_torque(in.throttle, omega) - (omega > 0 ? engine_.static_friction() : 0.0);
 }
 
 void VehicleElement::housing_impulse(const ElementContext& ctx, const ShaftVec& s, const ShaftVec& sp,
@@ -226,7 +235,8 @@ bool VehicleElement::check_finite(std::span<const double> x) {
     else if (i < shaft_count()) what = "wheel '" + tires_[static_cast<std::size_t>(i - 3)].name + "' speed";
     else if (i < fuel_index())
       what = "wheel '" + tires_[static_cast<std::size_t>((i - shaft_count()) / 2)].name + "' bristle deflection";
-    else what = "fuel mass";
+    else if (i == fuel_index()) what = "fuel mass";
+    else what = "coolant temperature";
     error_ = fmt::format("{}: {} is not finite (numerical blow-up)", name_, what);
     return false;
   }
@@ -247,6 +257,7 @@ void VehicleElement::initial_state(std::span<double> x) const {
     x[static_cast<std::size_t>(wheel_shaft(w))] = initial_speed_ / tires_[static_cast<std::size_t>(w)].radius;
   driveline_.initial_speeds(x, engine_.idle_speed());
   x[static_cast<std::size_t>(fuel_index())] = engine_.initial_fuel();
+  x[static_cast<std::size_t>(coolant_index())] = coolant_.initial_temperature();
 }
 
 void VehicleElement::describe_signals(std::vector<ElementSignal>& out) const {
@@ -270,6 +281,10 @@ void VehicleElement::describe_signals(std::vector<ElementSignal>& out) const {
     out.push_back({p + ".force_y", "N", "tire lateral force"});
     out.push_back({p + ".force_z", "N", "tire normal force"});
   }
+  // Appended after the wheels so that the indices above stay stable.
+  out.push_back({"engine.coolant_temperature", "K", "engine coolant temperature (shown in C)"});
+  out.push_back({"engine.coolant_heat", "W", "heat flow from combustion into the coolant"});
+  out.push_back({"engine.thermostat", "1", "thermostat opening 0..1"});
 }
 
 void VehicleElement::write_signals(const ElementContext& ctx, std::span<const double> x, std::span<double> out) const {
@@ -283,7 +298,7 @@ void VehicleElement::write_signals(const ElementContext& ctx, std::span<const do
   out[k++] = in.throttle;
   out[k++] = u;
   out[k++] = running ? 1.0 : 0.0;
-  out[k++] = engine_.combustion_torque(in.throttle, we) - (we > 0 ? engine_.static_friction() : 0.0);
+  out[k++] = brake_torque(in, we);
   out[k++] = x[fi] / (engine_.fuel_density() * engine_.tank_capacity());
   out[k++] = x[fi] / engine_.fuel_density();
   out[k++] = engine_.fuel_flow(in.throttle, we, x[fi]);
@@ -302,6 +317,10 @@ void VehicleElement::write_signals(const ElementContext& ctx, std::span<const do
     out[k++] = t.fy;
     out[k++] = t.normal_force;
   }
+  const double T = x[static_cast<std::size_t>(coolant_index())];
+  out[k++] = T;
+  out[k++] = coolant_.heat_in(engine_.fuel_flow(in.throttle, we, x[fi]), brake_torque(in, we), we);
+  out[k++] = coolant_.thermostat(T);
 }
 
 double VehicleElement::stored_energy(const ElementContext& ctx, std::span<const double> x) const {

@@ -7,12 +7,14 @@
 //   [0, S)            shaft speeds s, rad/s: engine, clutch disc/gearbox input, gearbox output, wheels
 //   [S, S + 2W)       bristle deflections (z_x, z_y) per wheel, m
 //   [S + 2W]          fuel mass in the tank, kg
+//   [S + 2W + 1]      engine coolant temperature, K (vehicle_coolant.h)
 // Discrete states (begin_step/end_step): engaged gear and shift timer, clutch/brake/engine
 // stick-slip, diff lock, 4WD (the driveline); engine running and cranking (the engine).
 //
 // One evaluation: shaft torques tau = engine (combustion - friction - the consumers' load of
 // Coupling::engine_load_torque + starter), tire spin torques, slipping devices; shaft
-// accelerations from the driveline's projector; bristle rates from the tires; fuel flow.
+// accelerations from the driveline's projector; bristle rates from the tires; fuel flow; the
+// coolant's heating by the fuel power not turned into brake work.
 //
 // Stiffness. The LuGre damping sigma1 F_n acts on the wheel spin with a rate r^2 sigma1 F_n / J up
 // to ~1e3 1/s, so the shaft accelerations are taken linearly implicit in it:
@@ -38,6 +40,7 @@
 
 #include "dsl/desc_vehicle.h"
 #include "physics/physics_element.h"
+#include "physics/vehicle/vehicle_coolant.h"
 #include "physics/vehicle/vehicle_driveline.h"
 #include "physics/vehicle/vehicle_engine.h"
 #include "physics/vehicle/vehicle_lugre.h"
@@ -54,7 +57,7 @@ class VehicleElement final : public ForceElement {
                  const std::function<BodyIndex(const std::string&)>& resolve, std::string name = "vehicle");
 
   std::string_view name() const override { return name_; }
-  std::size_t state_count() const override { return static_cast<std::size_t>(fuel_index() + 1); }
+  std::size_t state_count() const override { return static_cast<std::size_t>(coolant_index() + 1); }
   void initial_state(std::span<double> x) const override;
   // Publishes the engine speed (pump drive); evaluate() reads the consumers' engine_load_torque.
   void couple(const ElementContext& ctx, std::span<const double> x) override;
@@ -85,6 +88,10 @@ class VehicleElement final : public ForceElement {
   int wheel_shaft(int w) const { return Driveline::wheel_shaft(w); }
   int bristle_index(int w) const { return shaft_count() + 2 * w; }
   int fuel_index() const { return shaft_count() + 2 * wheel_count(); }
+  int coolant_index() const { return fuel_index() + 1; }
+  const Coolant& coolant() const { return coolant_; }
+  // Run-time cooling fault for scenarios: 1 clean radiator .. 0 blocked.
+  void set_radiator_scale(double s) { coolant_.set_radiator_scale(s); }
   double fuel_density() const { return engine_.fuel_density(); }
   double tank_capacity() const { return engine_.tank_capacity(); }
   const LuGreParams& lugre(int w) const { return tires_[static_cast<std::size_t>(w)].lugre; }
@@ -115,6 +122,8 @@ class VehicleElement final : public ForceElement {
   void housing_impulse(const ElementContext& ctx, const ShaftVec& s, const ShaftVec& sp, Impulses& impulses) const;
   void update_capacities(const ElementContext& ctx, std::span<const double> x);
   bool check_finite(std::span<const double> x);  // false (and error_ set) on a non-finite state
+  // Brake torque at the flywheel (combustion - friction incl. its Coulomb part while turning).
+  double brake_torque(const ActuatorInputs& in, double omega) const;
 
   std::string name_;
   std::string error_;
@@ -122,6 +131,7 @@ class VehicleElement final : public ForceElement {
   BodyIndex chassis_;
   Vec3 crank_axis_B_ = Vec3::UnitX();
   Engine engine_;
+  Coolant coolant_;
   std::vector<Tire> tires_;
   std::vector<double> wheel_radius_;  // (wheels) unloaded radius, for the speedometer
   Driveline driveline_;

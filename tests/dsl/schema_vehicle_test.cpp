@@ -124,6 +124,34 @@ TEST(SchemaVehicle, AxleNamesAnUnknownWheel) {
   EXPECT_NE(d.find("axle 'rear': no wheel named 'rear_lfet'"), std::string::npos) << d;
 }
 
+TEST(SchemaVehicle, CoolingDefaultsAndAuthoredValuesLowerToSi) {
+  MachineDesc m;
+  ASSERT_EQ(load(reference_text(), m), "");
+  const CoolingDesc defaults;
+  EXPECT_DOUBLE_EQ(m.vehicle.cooling.thermal_mass, 180e3);  // 180 kJ/K
+  EXPECT_DOUBLE_EQ(m.vehicle.cooling.heating_value, 42.6e6);
+  EXPECT_DOUBLE_EQ(m.vehicle.cooling.thermostat_open, defaults.thermostat_open);
+  EXPECT_DOUBLE_EQ(m.vehicle.cooling.thermostat_leak, 0.05);
+  EXPECT_NEAR(m.vehicle.cooling.fan_speed, 2200 * kRpm, 1e-12);
+  EXPECT_DOUBLE_EQ(m.vehicle.cooling.radiator_scale, 1.0);
+  const std::string text = replace(reference_text(), "    clutch {",
+                                   "    cooling { thermal_mass = 90 kJ/K  ambient = 313.15 K  radiator = 2 kW/K\n"
+                                   "              heating_value = 43 MJ/kg  radiator_scale = 0 }\n    clutch {");
+  ASSERT_EQ(load(text, m), "");
+  EXPECT_DOUBLE_EQ(m.vehicle.cooling.thermal_mass, 90e3);
+  EXPECT_DOUBLE_EQ(m.vehicle.cooling.ambient_temperature, 313.15);
+  EXPECT_DOUBLE_EQ(m.vehicle.cooling.radiator_conductance, 2000.0);
+  EXPECT_DOUBLE_EQ(m.vehicle.cooling.heating_value, 43e6);
+  EXPECT_DOUBLE_EQ(m.vehicle.cooling.radiator_scale, 0.0);
+  // A temperature in the wrong unit, a thermostat that closes as it heats.
+  std::string d = load(replace(reference_text(), "    clutch {", "    cooling { ambient = 20 m }\n    clutch {"), m);
+  EXPECT_NE(d.find("error[E011]"), std::string::npos) << d;
+  d = load(replace(reference_text(), "    clutch {",
+                   "    cooling { thermostat_open = 370 K  thermostat_full = 360 K }\n    clutch {"),
+           m);
+  EXPECT_NE(d.find("cooling: thermostat_full must be above thermostat_open"), std::string::npos) << d;
+}
+
 TEST(SchemaTerrain, SlopeAndRegionsLowerToSi) {
   Session s;
   s.set_filesystem(false);

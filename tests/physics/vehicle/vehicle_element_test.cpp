@@ -537,7 +537,7 @@ TEST(VehicleElement, SignalsAreDescribedAndFinite) {
   Scene s(test::reference_tractor());
   std::vector<ElementSignal> names;
   s.vehicle->describe_signals(names);
-  EXPECT_EQ(names.size(), 12u + 5u * 4u);
+  EXPECT_EQ(names.size(), 12u + 5u * 4u + 3u);  // engine, fuel, gear; 4 wheels; coolant
   for (const auto& n : names) EXPECT_FALSE(n.unit.empty()) << n.name;
   EXPECT_EQ(names[0].name, "engine.speed");
   EXPECT_EQ(names[0].unit, "rad/s");
