@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "physics/vehicle/vehicle_element.h"
@@ -85,6 +86,8 @@ TEST(Coolant, ApproachesTheSteadyStateWithTimeConstantCOverG) {
   s.run(t);
   EXPECT_NEAR(s.signal("engine.speed"), w, 1e-5 * w);  // constant speed and load throughout
   const double expected = T_ss + (T0 - T_ss) * std::exp(-t / tau);
+  std::printf("coolant: w %.1f rad/s, Q %.0f W, G %.0f W/K, tau %.2f s, T_ss %.3f K; after 2 tau %.4f K (closed form %.4f)\n",
+              w, q, G, tau, T_ss, s.temperature(), expected);
   EXPECT_NEAR(s.temperature(), expected, 1e-3 * std::abs(T0 - T_ss)) << "tau " << tau << " s, T_ss " << T_ss;
   EXPECT_EQ(s.signal("engine.coolant_temperature"), s.temperature());
 }
@@ -103,6 +106,8 @@ TEST(Coolant, OverheatsAtTheRateQOverCWithABlockedRadiator) {
   ASSERT_GT(s.signal("engine.speed"), 200.0);
   const double T0 = s.temperature();
   s.run(30.0);
+  std::printf("blocked radiator: Q %.0f W, rise in 30 s %.4f K (Q t / C = %.4f K)\n", q, s.temperature() - T0,
+              q / d.cooling.thermal_mass * 30.0);
   EXPECT_NEAR(s.temperature() - T0, q / d.cooling.thermal_mass * 30.0, 1e-3 * q / d.cooling.thermal_mass * 30.0);
   // A clean radiator set at run time brings the rate down.
   s.vehicle->set_radiator_scale(1.0);

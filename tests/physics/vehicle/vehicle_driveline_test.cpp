@@ -97,7 +97,9 @@ TEST(Driveline, ClutchHoldsUpToItsCapacityAndSlipsAbove) {
     // Slipping, the capacity acts against the relative speed direction the torque would create.
     ShaftVec tau = l.host.tau;
     l.d.add_slip_torques(tau);
-    if (!holds) EXPECT_NEAR(tau(1), 1000.0 * (1.0 - pedal), 1e-9);
+    if (!holds) {
+      EXPECT_NEAR(tau(1), 1000.0 * (1.0 - pedal), 1e-9);
+    }
   }
 }
 
@@ -111,7 +113,9 @@ TEST(Driveline, ShiftGoesThroughNeutralForTheShiftTime) {
   int steps = 0;
   while (l.d.engaged_gear() != 3 && steps < 1000) {
     l.d.select(l.in, h);
-    if (l.d.engaged_gear() != 3) EXPECT_EQ(l.d.engaged_gear(), 0);
+    if (l.d.engaged_gear() != 3) {
+      EXPECT_EQ(l.d.engaged_gear(), 0);
+    }
     ++steps;
   }
   EXPECT_EQ(l.d.selected_gear(), 3);

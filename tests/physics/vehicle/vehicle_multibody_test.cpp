@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "../alloc_counter.h"
@@ -157,12 +158,16 @@ TEST(VehicleOnMultibody, FloatingChassisWithSteeredPivotsCarriesItsWeight) {
   for (std::size_t i = 0; i < names.size(); ++i)
     if (names[i].name.ends_with(".force_z")) sum += out[i];
   const double weight = (chassis.mass + 2.0 * kPivotMass) * 9.81;
+  std::printf("floating chassis + pivots: sum of tire normal forces %.2f N, m g %.2f N (%.4f %%)\n", sum, weight,
+              100.0 * (sum - weight) / weight);
   EXPECT_NEAR(sum, weight, 0.01 * weight);
   // Settled: the chassis at rest, the pivots held straight by the tie rods.
   EXPECT_LT(std::abs(s.v[2]), 1e-3);
-  for (int j = 0; j < static_cast<int>(model.joints.size()); ++j)
-    if (model.joints[static_cast<std::size_t>(j)].type == JointType::kRevolute)
-      EXPECT_LT(std::abs(s.q[static_cast<std::size_t>(model.joints[static_cast<std::size_t>(j)].q_start)]), 1e-3);
+  for (const Joint& j : model.joints) {
+    if (j.type == JointType::kRevolute) {
+      EXPECT_LT(std::abs(s.q[static_cast<std::size_t>(j.q_start)]), 1e-3) << j.name;
+    }
+  }
 }
 
 }  // namespace
