@@ -51,6 +51,9 @@ const NamedDim kNamedDims[] = {
     {dims::power, "power", "W"},
     {dims::inertia, "moment of inertia", "kg m^2"},
     {dims::temperature, "temperature", "K"},
+    {dims::heat_capacity, "heat capacity", "J/K"},
+    {dims::thermal_conductance, "thermal conductance", "W/K"},
+    {dims::specific_energy, "specific energy", "J/kg"},
 };
 constexpr const char* kBaseSymbols[5] = {"m", "kg", "s", "rad", "K"};
 
@@ -109,8 +112,10 @@ const std::vector<UnitEntry>& unit_table() {
       {"kW", 1e3, dims::power, "kilowatt"},
       {"J", 1.0, dims::torque, "joule (same dimension as N m)"},
       {"kWh", 3.6e6, dims::torque, "kilowatt hour (fuel maps: g/kWh)"},
+      {"kJ", 1e3, dims::torque, "kilojoule"},
+      {"MJ", 1e6, dims::torque, "megajoule"},
+      {"K", 1.0, dims::temperature, "kelvin (absolute temperature: 95 C is 368.15 K)"},
       {"%", 0.01, dims::none, "percent"},
-      {"K", 1.0, dims::temperature, "kelvin (temperatures are written in K: no offset units)"},
   };
   return table;
 }

@@ -54,7 +54,10 @@ inline constexpr Dim stiffness = Dim::of(0, 1, -2, 0);
 inline constexpr Dim damping = Dim::of(0, 1, -1, 0);
 inline constexpr Dim power = Dim::of(2, 1, -3, 0);
 inline constexpr Dim inertia = Dim::of(2, 1, 0, 0);
-inline constexpr Dim temperature = Dim::of(0, 0, 0, 0, 1);
+inline constexpr Dim temperature = Dim::of(0, 0, 0, 0, 1);           // K (absolute; no offset units)
+inline constexpr Dim heat_capacity = Dim::of(2, 1, -2, 0, -1);       // J/K
+inline constexpr Dim thermal_conductance = Dim::of(2, 1, -3, 0, -1); // W/K
+inline constexpr Dim specific_energy = Dim::of(2, 0, -2, 0);         // J/kg
 }  // namespace dims
 
 // A unit: SI value = factor * written value.
