@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "../alloc_counter.h"
@@ -56,6 +57,7 @@ TEST(Tractor, SettlesOnFlatGroundWithWheelLoadsSummingToWeight) {
   auto m = tractor();
   ASSERT_TRUE(run(*m, parked(), steps_for(*m, 2.0)));
   const double mg = m->model.total_mass() * kG;
+  std::printf("settled: wheel loads %.1f N, m g %.1f N\n", normal_load_sum(*m), mg);
   EXPECT_NEAR(normal_load_sum(*m), mg, 0.01 * mg);
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(m->state.v[static_cast<std::size_t>(i)], 0.0, 2e-3) << i;
 }
@@ -99,6 +101,8 @@ TEST(Tractor, FirstGearFullThrottleReachesThePredictedSpeed) {
   const double predicted = omega_e / (15.0 * 10.0) * r_loaded;
   const Eigen::Vector3d v(m->state.v[0], m->state.v[1], m->state.v[2]);  // frame origin = rear axle centre
   EXPECT_GT(omega_e, 2000 * 2 * std::numbers::pi / 60);  // governed near the top of the map
+  std::printf("first gear, full throttle: %.4f m/s, predicted %.4f m/s (engine %.1f rpm, loaded radius %.4f m)\n",
+              v.norm(), predicted, omega_e * 30 / std::numbers::pi, r_loaded);
   EXPECT_NEAR(v.norm(), predicted, 0.05 * predicted) << "omega_e " << omega_e << " r " << r_loaded;
 }
 
@@ -131,6 +135,8 @@ TEST(Tractor, FullLockTurningCircleMatchesTheSteeringGeometry) {
   const double delta = m->state.q[static_cast<std::size_t>(m->model.joints[m->model.find_joint("steer_left")].q_start)];
   EXPECT_NEAR(delta, 50 * kDeg, 1 * kDeg);
   const double predicted = 2.5 / std::tan(delta) + 0.75;
+  std::printf("turning circle of the rear axle's centre: %.3f m, predicted %.3f m (inner lock %.2f deg)\n", R, predicted,
+              delta / kDeg);
   EXPECT_NEAR(R, predicted, 0.10 * predicted) << "delta " << delta / kDeg << " deg";
 }
 
@@ -159,6 +165,8 @@ TEST(Tractor, LiftsTheEmptyBucketToFullHeightAndReachesReliefAtTheStop) {
     t += 0.05;
     if (top_time < 0 && m->signal_values[static_cast<std::size_t>(lift_left)] > 0.99 * 0.65) top_time = t;
   }
+  std::printf("lift from the ground to the end of the stroke: %.2f s; pump line at the stop %.1f bar\n", top_time,
+              signal(*m, "hydraulics.pump_line.pressure") / 1e5);
   EXPECT_GE(top_time, 3.0);
   EXPECT_LE(top_time, 8.0);
   EXPECT_GT(boom_angle(*m), 70 * kDeg);
@@ -190,6 +198,7 @@ TEST(Tractor, ParkedOnAFifteenPercentSlopeCreepsLessThanOneCentimetre) {
   ASSERT_TRUE(run(*m, parked(), steps_for(*m, 3.0)));
   const Eigen::Vector3d p0 = chassis_pose(*m).p;
   ASSERT_TRUE(run(*m, parked(), steps_for(*m, 60.0)));
+  std::printf("parked on 15 %%: crept %.3g m in 60 s\n", (chassis_pose(*m).p - p0).norm());
   EXPECT_LT((chassis_pose(*m).p - p0).norm(), 0.01);
 }
 
@@ -217,6 +226,8 @@ TEST(Tractor, ALoadRaisedHighOnASideSlopeRollsItPastTwentyDegrees) {
     if (!run(*m, in, steps_for(*m, 0.1))) break;
     worst = std::max(worst, std::abs(roll_of(*m)));
   }
+  std::printf("600 kg on a %.1f deg side slope: roll %.2f deg with the bucket low, %.2f deg raised\n", angle / kDeg,
+              roll_low / kDeg, worst / kDeg);
   EXPECT_GT(worst, 20 * kDeg) << "bucket low: " << roll_low / kDeg << " deg";
 }
 
@@ -256,6 +267,7 @@ TEST(Tractor, FuelFallsAtTheMapsRate) {
   }
   const double used = (level0 - signal(*m, "vehicle.fuel.level")) * d.vehicle.fuel.tank_capacity * d.vehicle.fuel.density;
   EXPECT_GT(used, 0.0);
+  std::printf("fuel over 20 s: %.5f kg used, %.5f kg by the map\n", used, expected);
   EXPECT_NEAR(used, expected, 0.02 * expected);
 }
 
@@ -300,6 +312,24 @@ TEST(Tractor, StepsWithoutAllocation) {
   const long after = allocation_count();
   EXPECT_TRUE(ok);
   EXPECT_EQ(after - before, 0);
+}
+
+
+// At rest on a side slope the cabin inclinometer (an accelerometer: at rest it feels gravity only)
+// reads the slope: within 0.5 deg of the slope itself (the tires' compliance adds a little roll) and
+// within 0.15 deg of the cabin's true roll (the sensor's noise, quantisation and filter).
+TEST(Tractor, AtRestOnASideSlopeTheInclinometerReadsTheSlope) {
+  const double angle = 8 * kDeg;
+  auto m = physics::assemble_machine(on_slope(load_machine_file("tractor.machine"), angle, std::numbers::pi / 2),
+                                     slope_world(angle, std::numbers::pi / 2));
+  ASSERT_TRUE(run(*m, parked(), steps_for(*m, 4.0)));
+  const int i = m->sensors->index("cabin.roll");
+  ASSERT_GE(i, 0);
+  const double reading = m->sensors->value(static_cast<std::size_t>(i));
+  std::printf("side slope %.2f deg: inclinometer %.3f deg, cabin roll %.3f deg\n", angle / kDeg, reading / kDeg,
+              roll_of(*m) / kDeg);
+  EXPECT_NEAR(std::abs(reading), angle, 0.5 * kDeg);
+  EXPECT_NEAR(std::abs(reading), std::abs(roll_of(*m)), 0.15 * kDeg);
 }
 
 // The same content and the same inputs give a bit-identical state.

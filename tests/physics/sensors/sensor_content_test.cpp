@@ -26,7 +26,8 @@ const std::vector<std::pair<std::string, std::string>> kSignals = {
     {"fuel.level", "1"},                {"engine.coolant_temperature", "K"},
     {"wheel.rear_left.speed", "rad/s"}, {"wheel.rear_right.speed", "rad/s"},
     {"wheel.rear_left.radius", "m"},    {"wheel.rear_right.radius", "m"},
-    {"hydraulics.pump_line.pressure", "Pa"},
+    {"hydraulics.pump_line.pressure", "Pa"}, {"brake.parking", "1"},
+    {"brake.pedal", "1"},
 };
 
 struct Tractor {
@@ -83,8 +84,8 @@ TEST(SensorContent, TractorSensorsResolveAndRead) {
   tr.bodies[3].p_WBcm = Vec3(13.5, -3, 0.6);
   const Mat3 Rb = Eigen::AngleAxisd(30 * kDeg, Vec3::UnitZ()).toRotationMatrix();  // the bucket level
   tr.bodies[13].R_WB = Rb;
-  tr.bodies[13].p_WBcm = Vec3(15, -3, 0.0) - Rb * Vec3(0.55, 0, -0.35) + Vec3(0, 0, 1.0);
-  tr.signals = {1200 * std::numbers::pi / 30, 2, 0.6, 363.15, 3.0, 3.2, 0.78, 0.76, 150e5};
+  tr.bodies[13].p_WBcm = Vec3(15, -3, 0.0) - Rb * Vec3(0.8, 0, -0.55) + Vec3(0, 0, 1.0);  // the cutting edge 1 m up
+  tr.signals = {1200 * std::numbers::pi / 30, 2, 0.6, 363.15, 3.0, 3.2, 0.78, 0.76, 150e5, 1.0, 0.25};
   set.reset(tr.inputs(0.0, h));
   for (int n = 1; n <= 20000; ++n) set.sample(tr.inputs(n * h, h));  // 26 s: every filter settled
   auto value = [&](const char* name) {
@@ -100,7 +101,9 @@ TEST(SensorContent, TractorSensorsResolveAndRead) {
   EXPECT_NEAR(value("hydraulics.pressure"), 150e5, 3e5);
   EXPECT_NEAR(value("cabin.roll"), 5 * kDeg, 0.3 * kDeg);
   EXPECT_NEAR(value("cabin.pitch"), 0.0, 0.3 * kDeg);
-  EXPECT_NEAR(value("bucket.height"), 1.0 - (0.6 - 0.6 * std::cos(5 * kDeg)), 0.03);
+  EXPECT_NEAR(value("bucket.height"), 1.0 - (0.6 - 0.57 * std::cos(5 * kDeg)), 0.03);  // axle point 0.57 m below its centre
+  EXPECT_EQ(value("brake.parking"), 1.0);
+  EXPECT_NEAR(value("brake.pedal"), 0.25, 0.01);
   EXPECT_NEAR(value("bucket.tilt"), 0.0, 0.5 * kDeg);
   EXPECT_EQ(value("bucket.mass"), 0.0);
   EXPECT_TRUE(set.placeholder(static_cast<std::size_t>(set.index("bucket.mass"))));
