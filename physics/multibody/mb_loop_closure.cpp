@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "physics/multibody/mb_kinematics.h"
+#include "physics/multibody/mb_mass_matrix.h"
 
 namespace hudsim::physics {
 
@@ -203,6 +204,27 @@ void select_dynamic_rows(Model& m) {
     }
     if (!constant) m.dynamic_rows.push_back(row);
   }
+}
+
+double loop_mass_scale(const Model& m) {
+  const int nc = m.dynamic_row_count(), nv = m.nv;
+  if (nc == 0) return 0.0;
+  Workspace ws = make_workspace(m);
+  const std::vector<double> v0(nv, 0.0);  // the mass matrix depends on the positions only
+  fwd_position_base_to_tip(m, m.q0.data(), ws);
+  fwd_velocity_base_to_tip(m, v0.data(), ws);
+  mass_matrix_tip_to_base(m, ws);
+  closure_terms(m, ws, ClosureRows::kDynamic);
+  double m_min = 0.0;
+  for (int r = 0; r < nc; ++r) {
+    double s = 0.0;  // ~ (Phi_z Mz^-1 Phi_z^T)_rr
+    for (int i = 0; i < nv; ++i) {
+      const double p = ws.Phi_z[r * nv + i], d = ws.Mz[i * nv + i];
+      if (p != 0.0 && d > 0.0) s += p * p / d;
+    }
+    if (s > 0.0 && (m_min == 0.0 || 1.0 / s < m_min)) m_min = 1.0 / s;
+  }
+  return m_min;
 }
 
 double closure_error(const Model& m, const Workspace& ws) {

@@ -17,6 +17,10 @@ void closure_terms(const Model& m, Workspace& ws, ClosureRows which = ClosureRow
 // between two such bodies keeps its point row along n (when n is a world axis), its axis rows
 // with one vector along n and the other normal to it, and its line rows normal to n constant.
 void select_dynamic_rows(Model& m);
+// The model's mass scale for loop closure: the smallest effective mass of a dynamic closure row
+// at q0, 1 / sum_i Phi_z(r,i)^2 / Mz(i,i) (the diagonal estimate of 1 / (Phi_z Mz^-1 Phi_z^T)_rr;
+// kg for point and line rows, kg m^2 for axis rows). 0 without dynamic rows. Allocates (build time).
+double loop_mass_scale(const Model& m);
 // Largest |Phi| component (after closure_terms).
 double closure_error(const Model& m, const Workspace& ws);
 // Norm of Phi (after closure_terms).

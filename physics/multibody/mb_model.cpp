@@ -378,16 +378,27 @@ Model ModelBuilder::build() const {
     nx += static_cast<int>(e->state_count());
   }
   m.nx = nx;
-  // Penalty factor: scale with the heaviest body (1e7 for ~1 kg bodies, reference/semirecursive.md).
-  // ALI3-P: alpha h^2/4 = 1e4 kg, so that the projections (Mz + h^2/4 alpha Phi_z^T Phi_z) remove
-  // the constraint violations to ~1e-4 per pass and the multiplier iteration contracts fast.
-  double mmax = 1.0;
-  for (const Body& b : m.bodies) mmax = std::max(mmax, b.mass);
-  if (alpha_ > 0.0) m.loop.alpha = alpha_;
-  else if (m.loop.method == LoopMethod::kAli3p) m.loop.alpha = 4e4 * mmax / (m.h * m.h);
-  else m.loop.alpha = 1e7 * mmax;
-  if (!(m.loop.xi >= 0) || !(m.loop.omega >= 0)) throw std::invalid_argument("loop closure: xi and omega must be >= 0");
+  if (m.loop.method == LoopMethod::kAli3p && m.integrator != Integrator::kTrapezoidal)
+    throw std::invalid_argument(
+        "loop closure 'ali3p' needs the trapezoidal integrator (integrator = trapezoidal); with rk4 close the loop "
+        "by 'lagrange' or 'penalty'");
+  if (!(m.newton_tolerance > 0.0) || !std::isfinite(m.newton_tolerance) || m.max_newton_iterations < 1)
+    throw std::invalid_argument("Newton iterations: the tolerance must be positive and the iterations at least 1");
   select_dynamic_rows(m);
+  // Penalty factor from the model's own mass scale: the smallest effective mass of a closure row
+  // times 3e8 (1/s^2). The penalty's model error falls as 1 / alpha and its round-off grows with
+  // alpha: on the convergence tests' four-bars (mb_integrators_test.cpp) 3e8 m_loop leaves 5e-8
+  // rad on the gram-scale one (2.3e-3 kg: alpha 7e5) and 6e-8 rad on the metre-scale one (0.98 kg:
+  // alpha 3e8); a fixed alpha cannot serve both (1e7 leaves 1.5e-6 rad on the first). ALI3-P:
+  // h^2/4 alpha = 1e4 m_loop, so that the projections (Mz + h^2/4 alpha Phi_z^T Phi_z) remove the
+  // constraint violations to ~1e-4 per pass, the multiplier iteration contracts fast, and the
+  // tangent stays well conditioned at any mass and step.
+  m.loop.mass_scale = loop_mass_scale(m);
+  const double m_loop = m.loop.mass_scale > 0.0 ? m.loop.mass_scale : 1.0;
+  if (alpha_ > 0.0) m.loop.alpha = alpha_;
+  else if (m.loop.method == LoopMethod::kAli3p) m.loop.alpha = 4e4 * m_loop / (m.h * m.h);
+  else m.loop.alpha = 3e8 * m_loop;
+  if (!(m.loop.xi >= 0) || !(m.loop.omega >= 0)) throw std::invalid_argument("loop closure: xi and omega must be >= 0");
   return m;
 }
 

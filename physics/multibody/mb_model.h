@@ -100,7 +100,11 @@ struct PointLoad {
 
 struct LoopSettings {
   LoopMethod method = LoopMethod::kPenalty;
-  double alpha = 1e7;  // penalty factor
+  // Penalty factor. By default (ModelBuilder::set_loop with alpha <= 0) from the model's own mass
+  // scale m_loop (loop_mass_scale, mb_loop_closure.h): penalty 3e8 m_loop (1/s^2), ALI3-P
+  // 4e4 m_loop / h^2 (h^2/4 alpha = 1e4 m_loop).
+  double alpha = 1e7;
+  double mass_scale = 0.0;  // m_loop at q0 (kg, or kg m^2 when the smallest is an axis row)
   double xi = 1.0;
   double omega = 10.0;
 };
@@ -127,6 +131,9 @@ class Model {
   LoopSettings loop;
   double h = 1.3e-3;
   int max_newton_iterations = 20;
+  // Relative stop test of the trapezoidal rule's iterations: the position correction h^2/4 |da|
+  // (max norm) at most newton_tolerance times the step's own displacement h |v| + h^2/4 |a|, so
+  // that the error the iterations leave grows with the distance travelled, not the step count.
   double newton_tolerance = 1e-10;
   double divergence_speed = 1e6;  // |v| beyond this (per coordinate) is reported as a divergence
 
