@@ -1,5 +1,6 @@
 #include "physics/multibody/mb_dynamics.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "physics/multibody/mb_articulated.h"
@@ -169,8 +170,55 @@ bool lagrange_dynamics(const Model& m, double* a, Workspace& ws) {
   return lagrange_solve<0>(m, a, ws);
 }
 
+bool ali3p_start_dynamics(const Model& m, double* a, Workspace& ws) {
+  const int nv = m.nv, nc = m.dynamic_row_count();
+  const double alpha_a = 0.25 * m.h * m.h * m.loop.alpha;
+  std::copy(ws.Mz.begin(), ws.Mz.end(), ws.A.begin());
+  add_constraint_stiffness(m, alpha_a, ws.Phi_z.data(), ws.A.data());
+  const int bad = ldlt_factor(ws.A.data(), nv, ws.tmp.data());
+  if (bad >= 0) {
+    ws.status = Status{Status::kSingular, m.v_body[bad], m.v_body[bad] - 1, -1, 0.0};
+    return false;
+  }
+  double* lambda = ws.tmp_c.data();
+  for (int c = 0; c < nc; ++c) lambda[c] = 0.0;
+  for (int i = 0; i < nv; ++i) a[i] = 0.0;
+  // The multiplier error contracts by 1 / (1 + alpha_a mu) per pass (mu: the nonzero eigenvalues
+  // of Phi_z Mz^-1 Phi_z^T, ~1 / m_loop and larger): a few passes reach round-off.
+  double prev = INFINITY;
+  for (int it = 0; it < 100; ++it) {
+    for (int i = 0; i < nv; ++i) ws.rhs[i] = ws.Qz[i];
+    // rhs = Qz - Phi_z^T (lambda + alpha_a bias)
+    for (int r = 0; r < nc; ++r) {
+      const double f = lambda[r] + alpha_a * ws.bias[r];
+      const double* row = ws.Phi_z.data() + r * nv;
+      for (int i = 0; i < nv; ++i) ws.rhs[i] -= f * row[i];
+    }
+    ldlt_solve(ws.A.data(), nv, ws.rhs.data());
+    double da = 0.0, amax = 0.0;
+    for (int i = 0; i < nv; ++i) {
+      da = std::max(da, std::abs(ws.rhs[i] - a[i]));
+      amax = std::max(amax, std::abs(ws.rhs[i]));
+      a[i] = ws.rhs[i];
+    }
+    for (int r = 0; r < nc; ++r) {
+      const double* row = ws.Phi_z.data() + r * nv;
+      double c = ws.bias[r];
+      for (int i = 0; i < nv; ++i) c += row[i] * a[i];
+      lambda[r] += alpha_a * c;
+    }
+    // converged to round-off, or no longer contracting at the level of round-off
+    if (da <= 1e-15 * amax || (it > 2 && da >= 0.5 * prev && da <= 1e-10 * amax)) break;
+    prev = da;
+  }
+  return true;
+}
+
 bool closed_loop_dynamics(const Model& m, double* a, Workspace& ws) {
-  if (m.loop.method == LoopMethod::kLagrange && m.dynamic_row_count() > 0) return lagrange_dynamics(m, a, ws);
+  if (m.dynamic_row_count() > 0) {
+    if (m.loop.method == LoopMethod::kLagrange) return lagrange_dynamics(m, a, ws);
+    if (m.loop.method == LoopMethod::kAli3p) return ali3p_start_dynamics(m, a, ws);
+  }
   return penalty_dynamics(m, a, ws);
 }
 

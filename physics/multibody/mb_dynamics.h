@@ -18,7 +18,15 @@ bool penalty_dynamics(const Model& m, double* a, Workspace& ws);
 //   Mz a = Qz - Phi_z^T lambda,  (Phi_z Mz^-1 Phi_z^T) lambda = Phi_z Mz^-1 Qz + bias + 2 xi om Phidot + om^2 Phi
 // (the Schur complement regularised by 1e-12 of its largest diagonal for redundant rows).
 bool lagrange_dynamics(const Model& m, double* a, Workspace& ws);
-// The model's closed-loop solve: lagrange_dynamics for LoopMethod::kLagrange, else penalty_dynamics.
+// ALI3-P's consistent accelerations at a state (the trapezoidal rule's start): the
+// acceleration-level augmented Lagrangian with the model's h^2/4 alpha = alpha_a,
+//   (Mz + alpha_a Phi_z^T Phi_z) a_k+1 = Qz - Phi_z^T (lambda_k + alpha_a bias),
+//   lambda_k+1 = lambda_k + alpha_a (Phi_z a_k+1 + bias),
+// iterated to round-off: Phi_z a + bias = 0 with Mz a = Qz - Phi_z^T lambda, also for a singular
+// Mz or redundant rows. Leaves lambda (the constraint-force multipliers) in ws.tmp_c.
+bool ali3p_start_dynamics(const Model& m, double* a, Workspace& ws);
+// The model's closed-loop solve: lagrange_dynamics for LoopMethod::kLagrange, ali3p_start_dynamics
+// for kAli3p, else penalty_dynamics.
 bool closed_loop_dynamics(const Model& m, double* a, Workspace& ws);
 bool forward_dynamics(const Model& m, double t, const double* q, const double* v, const double* x, double* a,
                       Workspace& ws);

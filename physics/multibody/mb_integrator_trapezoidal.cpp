@@ -15,7 +15,16 @@
 // with an increasing penalty; at most 1e4 alpha). It costs nothing per iteration (T is refactored
 // anyway); away from singular positions it acts only in the first step, where lambda starts at 0.
 // The projections keep the model's alpha.
+// Start: the step needs a_n consistent with the constraints. refresh_derivatives takes it (and
+// the multipliers) from the acceleration-level augmented Lagrangian (ali3p_start_dynamics) for
+// ALI3-P, from the Lagrange solve for kLagrange: a penalty solve with ALI3-P's large alpha is
+// badly conditioned and made the whole run first order.
+// Stop test (penalty, Lagrange and ALI3-P alike): h^2/4 |da| <= newton_tolerance (h |v| + h^2/4 |a|)
+// + 64 eps (1 + |q|), the round-off floor of the corrections. Relative to the step's own displacement, the error the iterations leave
+// adds up to newton_tolerance times the distance travelled, at any step; an absolute bound adds
+// up with the number of steps and stalled the error at ~1e-10 rad per step.
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -29,7 +38,11 @@
 namespace hudsim::physics {
 
 bool refresh_derivatives(const Model& m, State& s, Workspace& ws) {
+  // ALI3-P: consistent accelerations and their multipliers (ali3p_start_dynamics), so that the
+  // first step starts from the solution of the constrained equations, not from a penalty solve.
   if (!forward_dynamics(m, s.t, s.q.data(), s.v.data(), s.x.data(), s.a.data(), ws)) return false;
+  if (m.loop.method == LoopMethod::kAli3p)
+    std::copy(ws.tmp_c.begin(), ws.tmp_c.begin() + m.dynamic_row_count(), s.lambda.begin());
   std::copy(ws.xdot.begin(), ws.xdot.end(), ws.xd_prev.begin());
   s.derivatives_valid = true;
   return true;
@@ -54,6 +67,17 @@ double max_abs_diff(int n, const double* a, const double* b) {
   for (int i = 0; i < n; ++i) d = std::max(d, std::abs(a[i] - b[i]));
   return d;
 }
+double max_abs(int n, const double* a) {
+  double d = 0.0;
+  for (int i = 0; i < n; ++i) d = std::max(d, std::abs(a[i]));
+  return d;
+}
+
+// The scale of the stop test: the step's displacement h |v| + h^2/4 |a| (max norms), and the
+// round-off of the positions themselves (a smaller correction cannot change them).
+double step_scale(const Model& m, const State& s, const double* a, double h) {
+  return h * max_abs(m.nv, s.v.data()) + 0.25 * h * h * max_abs(m.nv, a);
+}
 
 }  // namespace
 
@@ -72,8 +96,14 @@ bool integrate_trapezoidal(const Model& m, State& s, Workspace& ws, double h) {
   const double alpha = m.loop.alpha;
   double alpha_it = alpha;      // penalty of this iteration (raised when the iteration stalls)
   double alpha_solved = alpha;  // penalty of the previous iteration's solve (its lambda update)
-  double prev_step = 0.0;
-  const double tol = m.newton_tolerance;
+  double prev_step = 0.0;       // ALI3-P: the previous increment (raising alpha)
+  double prev_increment = 0.0;  // the previous increment (the noise test)
+  const bool penalty = !ali3p && nc > 0 && m.loop.method == LoopMethod::kPenalty;
+  const double tol = m.newton_tolerance;  // relative (Model::newton_tolerance)
+  // Round-off floor of the corrections: the positions and closure values the iterations see carry
+  // errors of a few ulps, which the constraint terms amplify to ~10 ulps of a radian (metre) in
+  // h^2/4 da; below it the increments are noise (measured: 1-4e-15 on both test four-bars).
+  const double roundoff = 64.0 * DBL_EPSILON * (1.0 + max_abs(m.nq, s.q.data()));
   bool converged = false;
   int it = 0;
   for (; it < m.max_newton_iterations; ++it) {
@@ -113,12 +143,22 @@ bool integrate_trapezoidal(const Model& m, State& s, Workspace& ws, double h) {
         dmax = std::max(dmax, std::abs(ws.rhs[i]));
       }
       step_size = h2_4 * dmax;
-      // linear convergence slower than 1/4: the multiplier update stalls (see the header)
-      if (it > 0 && step_size > 0.25 * prev_step) alpha_it = std::min(10.0 * alpha_it, 1e4 * alpha);
+      // linear convergence slower than 1/4 well above round-off: the multiplier update stalls (see
+      // the header)
+      if (it > 0 && step_size > 0.25 * prev_step && step_size > 64.0 * roundoff)
+        alpha_it = std::min(10.0 * alpha_it, 1e4 * alpha);
       prev_step = step_size;
     }
     if (!std::isfinite(step_size)) break;
-    if (step_size <= tol) {
+    const double scale = step_scale(m, s, a, h);
+    // Round-off of the solves: penalty's alpha Phi_z^T Phi_z makes it ~eps alpha / m_loop of a
+    // (3e8 eps by default), and ALI3-P's raised penalty near singular positions (1e4 alpha) ~1e-13
+    // rad per step. Once the increments stop contracting below 1e-6 (penalty) or 1e-8 (ALI3-P)
+    // of the step's displacement they are that noise, and further iterations change nothing.
+    const double noise_level = penalty ? 1e-6 : ali3p ? 1e-8 : 0.0;
+    const bool noise = it >= 2 && step_size >= 0.5 * prev_increment && step_size <= noise_level * scale;
+    prev_increment = step_size;
+    if (step_size <= tol * scale + roundoff || noise) {
       converged = true;
       ++it;
       break;
