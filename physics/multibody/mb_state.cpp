@@ -84,7 +84,19 @@ std::string describe(const Model& m, const Status& s) {
   if (s.body >= 0 && s.body < m.body_count()) where += fmt::format(" (body '{}')", m.bodies[s.body].name);
   if (s.element >= 0 && s.element < static_cast<int>(m.elements.size()))
     where += fmt::format(" in element '{}'", m.elements[s.element]->name());
-  return fmt::format("t = {:.6g} s: {}{}", s.t, what, where);
+  std::string help;
+  if (s.code == Status::kSingular) {
+    if (s.joint >= 0)
+      help = fmt::format(
+          "; the bodies that joint moves have no mass or inertia along one of its coordinates (give them a "
+          "positive inertia about its axis, or lock the coordinate with a fixed joint)");
+    else
+      help = "; the loop-closure equations are degenerate here (check the cut joints' frames)";
+    if (!m.rows.empty() && m.loop.method != LoopMethod::kAli3p)
+      help += ", or close the loops by ALI3-P (integrator = trapezoidal, loop_closure = ali3p), which also "
+              "solves mass matrices that are singular only off the constraints";
+  }
+  return fmt::format("t = {:.6g} s: {}{}{}", s.t, what, where, help);
 }
 
 }  // namespace hudsim::physics
