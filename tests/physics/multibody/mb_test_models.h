@@ -7,6 +7,7 @@
 #include <string>
 
 #include "physics/physics.h"
+#include "tests/physics/multibody/mb_planar_four_bar_reference.h"
 
 namespace hudsim::physics::testing {
 
@@ -62,6 +63,36 @@ inline void add_rssr(ModelBuilder& b) {
   joint_at(b, "rocker_pivot", JointType::kRevolute, 0, rocker, D, Vec3::UnitX());
   cut_at(b, "ball_c", JointType::kSpherical, coupler, rocker, C, Vec3::UnitZ());
   b.set_gravity(Vec3(0, -9.81, 0));
+}
+
+// The solver's model of a PlanarFourBar at crank angle t2 and rate w2: bodies drawn in world
+// coordinates at that configuration in the plane rotated by `tilt` about world x, revolutes
+// normal to the plane (coordinates 0 there; the crank first, then the coupler relative to it,
+// then the rocker), the loop cut at the coupler-rocker joint, the spring and the crank torque of
+// the reference, gravity in the plane as the reference's plus g_normal along the plane normal
+// (carried by the joints only).
+inline ModelBuilder planar_four_bar_builder(const PlanarFourBar& r, double t2, double w2, double tilt = 0.0,
+                                            double g_normal = 0.0, const std::string& name = "planar_four_bar") {
+  const Mat3 R = Eigen::AngleAxisd(tilt, Vec3::UnitX()).toRotationMatrix();
+  auto W = [&](PlanarFourBar::Vec p) { return Vec3(R * Vec3(p.x, p.y, 0.0)); };
+  const Vec3 normal = R * Vec3::UnitZ();
+  const PlanarFourBar::Kinematics k = r.kinematics(t2);
+  ModelBuilder b(name);
+  int body[3];
+  const char* names[3] = {"crank", "coupler", "rocker"};
+  for (int i = 0; i < 3; ++i) {
+    const Mat3 I_plane = Vec3(0.6, 0.6, 1.0).asDiagonal() * r.inertia[i];  // only Izz acts in the plane
+    body[i] = b.add_body(names[i], r.mass[i], W(r.point(k, i, r.s[i], r.e[i]).p), R * I_plane * R.transpose());
+  }
+  joint_at(b, "crank_pivot", JointType::kRevolute, 0, body[0], W({0, 0}), normal, {}, {w2});
+  joint_at(b, "crank_coupler", JointType::kRevolute, body[0], body[1], W(k.A), normal, {}, {(k.t3p - 1.0) * w2});
+  joint_at(b, "rocker_pivot", JointType::kRevolute, 0, body[2], W({r.d, 0}), normal, {}, {k.t4p * w2});
+  cut_at(b, "coupler_rocker", JointType::kRevolute, body[1], body[2], W(k.B), normal);
+  if (r.stiffness > 0.0)
+    b.add_spring("spring", 0, W({r.sx, r.sy}), body[1], W(r.point(k, 1, r.sa, r.se).p), r.stiffness, 0.0, r.rest);
+  if (r.torque != 0.0) b.add_joint_force("drive", "crank_pivot", 0, r.torque);
+  b.set_gravity(R * Vec3(r.gx, r.gy, 0.0) + g_normal * normal);
+  return b;
 }
 
 // Total angular momentum about the world origin.

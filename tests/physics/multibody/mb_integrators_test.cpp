@@ -1,0 +1,238 @@
+// Convergence order of every integrator and loop-closure pair, on two four-bars built for it,
+// each against its own independent reference (mb_planar_four_bar_reference.h: one coordinate,
+// closed-form kinematics, RK4 + Richardson at a fine step):
+//   gram:  a fast crank-rocker of gram-scale links (2-50 g, inertias 4e-8..5e-6 kg m^2) with a
+//          stiff spring on the coupler and a small driving torque, 0.05 s, in the world xy plane;
+//   metre: a slow crank-rocker (links 0.5 / 1.7 / 1.2 m, ground 1.6 m, 2-5 kg) under gravity with
+//          a soft spring, 1 s, in a plane tilted 30 degrees about x (all three point rows of the cut
+//          stay in the dynamics, one of them redundant) with gravity partly across the plane.
+// The error is the crank angle at the end. RK4 must gain >= 12 per halving of the step and the
+// trapezoidal rule >= 3.5, until the error reaches round-off or the penalty's model error.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "physics/physics.h"
+#include "tests/physics/multibody/mb_planar_four_bar_reference.h"
+#include "tests/physics/multibody/mb_test_models.h"
+
+namespace {
+using namespace hudsim::physics;
+using hudsim::physics::testing::PlanarFourBar;
+
+struct Mechanism {
+  const char* name;
+  PlanarFourBar ref;
+  double t2_0, w2_0, duration;
+  double tilt;         // rotation of the mechanism's plane about world x (rad)
+  double g_normal;     // gravity component along the plane normal (m/s^2)
+  double reference;    // crank angle change at the end (set by reference_solution)
+};
+
+Mechanism gram_scale() {
+  Mechanism m{"gram", {}, 1.0, 12.0, 0.05, 0.0, 0.0, 0.0};
+  PlanarFourBar& r = m.ref;
+  r.a = 0.015, r.b = 0.05, r.c = 0.04, r.d = 0.05;
+  r.mass = {0.002, 0.01, 0.05};
+  r.inertia = {4e-8, 2.5e-6, 5e-6};
+  r.s = {0.008, 0.02, 0.025};
+  r.e = {0.0, 0.004, -0.003};
+  r.gx = 0.0, r.gy = -9.81;
+  r.torque = 2e-4;
+  r.stiffness = 2000.0;  // N/m on ~10 g: ~450 rad/s
+  r.sx = 0.0, r.sy = 0.05, r.sa = 0.03, r.se = 0.0;
+  const PlanarFourBar::Kinematics k = r.kinematics(m.t2_0);
+  const PlanarFourBar::Point S = r.point(k, 1, r.sa, r.se);
+  r.rest = std::hypot(S.p.x - r.sx, S.p.y - r.sy) - 0.004;  // 4 mm of pretension
+  return m;
+}
+
+Mechanism metre_scale() {
+  Mechanism m{"metre", {}, 0.5, 2.0, 1.0, 0.5235987755982988, -4.0, 0.0};
+  PlanarFourBar& r = m.ref;
+  r.a = 0.5, r.b = 1.7, r.c = 1.2, r.d = 1.6;
+  r.mass = {2.0, 5.0, 4.0};
+  r.inertia = {2.0 * 0.25 / 12, 5.0 * 1.7 * 1.7 / 12, 4.0 * 1.44 / 12};
+  r.s = {0.25, 0.85, 0.6};
+  r.e = {0.0, 0.05, 0.0};
+  r.gx = 0.0, r.gy = -9.81 * std::cos(m.tilt);  // the in-plane part of gravity (see below)
+  r.torque = 5.0;
+  r.stiffness = 200.0;
+  r.sx = 0.8, r.sy = 1.5, r.sa = 1.2, r.se = 0.0;
+  const PlanarFourBar::Kinematics k = r.kinematics(m.t2_0);
+  const PlanarFourBar::Point S = r.point(k, 1, r.sa, r.se);
+  r.rest = std::hypot(S.p.x - r.sx, S.p.y - r.sy) - 0.1;
+  return m;
+}
+
+// The reference crank-angle change: RK4 at 2^k steps, Richardson between k and k + 1, refined
+// until two successive estimates agree to 1e-12 rad.
+void reference_solution(Mechanism& m) {
+  double prev = NAN;
+  for (long n = 1 << 14;; n *= 2) {
+    const double t = m.ref.solve(m.t2_0, m.w2_0, m.duration, n)[0] - m.t2_0;
+    if (std::abs(t - prev) < 1e-12) {
+      m.reference = t;
+      return;
+    }
+    prev = t;
+    ASSERT_LT(n, 1L << 24) << m.name << ": the reference does not converge";
+  }
+}
+
+Model solver_model(const Mechanism& mech, Integrator integrator, LoopMethod loop, double h) {
+  ModelBuilder b = hudsim::physics::testing::planar_four_bar_builder(mech.ref, mech.t2_0, mech.w2_0, mech.tilt, mech.g_normal, mech.name);
+  b.set_integrator(integrator);
+  b.set_loop(loop);
+  b.set_step(h);
+  return b.build();
+}
+
+// Crank angle change - reference at the end of the run (signed).
+double crank_deviation(const Mechanism& mech, Integrator integrator, LoopMethod loop, double h) {
+  examples::Simulation sim(solver_model(mech, integrator, loop, h));
+  const long n = std::lround(mech.duration / h);
+  for (long i = 0; i < n; ++i) {
+    const Status st = sim.step();
+    if (!st.ok()) {
+      ADD_FAILURE() << mech.name << ": " << describe(sim.model(), st);
+      return INFINITY;
+    }
+  }
+  const int q = sim.model().joints[sim.model().find_joint("crank_pivot")].q_start;
+  return sim.state().q[q] - mech.reference;
+}
+double crank_error(const Mechanism& mech, Integrator integrator, LoopMethod loop, double h) {
+  return std::abs(crank_deviation(mech, integrator, loop, h));
+}
+
+const char* label(Integrator i, LoopMethod l) {
+  if (i == Integrator::kRk4) return l == LoopMethod::kLagrange ? "rk4+lagrange" : "rk4+penalty";
+  return l == LoopMethod::kLagrange ? "trap+lagrange" : l == LoopMethod::kAli3p ? "trap+ali3p" : "trap+penalty";
+}
+
+struct Pair {
+  Integrator integrator;
+  LoopMethod loop;
+};
+constexpr Pair kPairs[] = {{Integrator::kRk4, LoopMethod::kLagrange},
+                           {Integrator::kRk4, LoopMethod::kPenalty},
+                           {Integrator::kTrapezoidal, LoopMethod::kAli3p},
+                           {Integrator::kTrapezoidal, LoopMethod::kLagrange},
+                           {Integrator::kTrapezoidal, LoopMethod::kPenalty}};
+
+// Signed errors at h0, h0/2, h0/4, ... (n step sizes).
+std::vector<double> deviations(const Mechanism& m, Pair p, double h0, int n) {
+  std::vector<double> e;
+  for (int k = 0; k < n; ++k) e.push_back(crank_deviation(m, p.integrator, p.loop, h0 / (1 << k)));
+  std::printf("%-6s %-14s h0 %.3g:", m.name, label(p.integrator, p.loop), h0);
+  for (double x : e) std::printf(" %+.3e", x);
+  std::printf("\n");
+  return e;
+}
+
+// The observed order. Lagrange and ALI3-P converge to the exact solution: every halving whose
+// finer error is above round-off (`floor`) gains at least `ratio`. Penalty converges to its own
+// model, which differs from the exact one by a constant d: the error is C h^p + d, and the
+// differences between successive step sizes, C h^p (1 - 2^-p), gain the same 2^p per halving
+// whatever d is (as long as they are above round-off). Returns the halvings checked.
+int expect_order(const Mechanism& m, Pair p, const std::vector<double>& d, double ratio, double floor) {
+  std::vector<double> e;
+  if (p.loop == LoopMethod::kPenalty)
+    for (std::size_t k = 0; k + 1 < d.size(); ++k) e.push_back(std::abs(d[k] - d[k + 1]));
+  else
+    for (double x : d) e.push_back(std::abs(x));
+  int checked = 0;
+  for (std::size_t k = 0; k + 1 < e.size(); ++k) {
+    if (e[k + 1] <= floor) break;
+    ++checked;
+    EXPECT_GE(e[k] / e[k + 1], ratio) << m.name << " " << label(p.integrator, p.loop) << ": halving " << k;
+  }
+  EXPECT_GE(checked, 3) << m.name << " " << label(p.integrator, p.loop);
+  return checked;
+}
+
+class Convergence : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    gram_ = new Mechanism(gram_scale());
+    metre_ = new Mechanism(metre_scale());
+    reference_solution(*gram_);
+    reference_solution(*metre_);
+  }
+  static void TearDownTestSuite() {
+    delete gram_;
+    delete metre_;
+  }
+  static Mechanism* gram_;
+  static Mechanism* metre_;
+};
+Mechanism* Convergence::gram_ = nullptr;
+Mechanism* Convergence::metre_ = nullptr;
+
+TEST_F(Convergence, TheReferenceConservesEnergyWithoutTorque) {
+  for (const Mechanism* m : {gram_, metre_}) {
+    PlanarFourBar r = m->ref;
+    r.torque = 0.0;
+    const auto y = r.solve(m->t2_0, m->w2_0, m->duration, 1 << 15);
+    const double E0 = r.energy(m->t2_0, m->w2_0), E1 = r.energy(y[0], y[1]);
+    EXPECT_LT(std::abs(E1 - E0), 1e-11 * std::abs(E0)) << m->name;
+  }
+}
+
+// Step sizes: RK4 from where it is accurate (ratio ~18) to ~1e-9 rad, the trapezoidal rule down
+// to below 1e-8 rad; every size divides the duration. Penalty pairs start at larger steps and
+// take the differences, whose floor is the penalty's own: round-off of the penalty solve's
+// conditioning (see mb_model.cpp), ~5e-8 rad of either sign on the gram-scale four-bar and up to
+// ~2e-7 rad on the metre-scale one, where the sweep stops before it.
+struct Sweep {
+  double h0;
+  int sizes;
+};
+Sweep sweep(const Mechanism& m, Pair p) {
+  const bool gram = std::string(m.name) == "gram";
+  const bool rk4 = p.integrator == Integrator::kRk4, penalty = p.loop == LoopMethod::kPenalty;
+  if (gram) return rk4 ? Sweep{2.5e-3, penalty ? 5 : 6} : Sweep{penalty ? 2.5e-5 : 2e-5, penalty ? 5 : 6};
+  return rk4 ? Sweep{5e-2, penalty ? 5 : 6} : Sweep{2e-3, penalty ? 5 : 7};
+}
+double floor_of(Pair p) { return p.loop == LoopMethod::kPenalty ? 5e-8 : 2e-11; }
+
+TEST_F(Convergence, GramScaleEveryPairAtItsOrder) {
+  for (Pair p : kPairs) {
+    const Sweep w = sweep(*gram_, p);
+    const std::vector<double> d = deviations(*gram_, p, w.h0, w.sizes);
+    expect_order(*gram_, p, d, p.integrator == Integrator::kRk4 ? 12.0 : 3.5, floor_of(p));
+    if (p.loop != LoopMethod::kPenalty) EXPECT_LT(std::abs(d.back()), 1e-8) << label(p.integrator, p.loop);
+  }
+}
+
+TEST_F(Convergence, MetreScaleEveryPairAtItsOrder) {
+  for (Pair p : kPairs) {
+    const Sweep w = sweep(*metre_, p);
+    const std::vector<double> d = deviations(*metre_, p, w.h0, w.sizes);
+    expect_order(*metre_, p, d, p.integrator == Integrator::kRk4 ? 12.0 : 3.5, floor_of(p));
+    if (p.loop != LoopMethod::kPenalty) EXPECT_LT(std::abs(d.back()), 1e-8) << label(p.integrator, p.loop);
+  }
+}
+
+// The targets at h = 1e-6 s on the gram-scale mechanism.
+TEST_F(Convergence, GramScaleAtOneMicrosecond) {
+  const double h = 1e-6;
+  const struct {
+    Pair pair;
+    double limit;
+  } targets[] = {{{Integrator::kRk4, LoopMethod::kLagrange}, 1e-8},
+                 {{Integrator::kRk4, LoopMethod::kPenalty}, 1e-7},
+                 {{Integrator::kTrapezoidal, LoopMethod::kAli3p}, 2e-7},
+                 {{Integrator::kTrapezoidal, LoopMethod::kLagrange}, 2e-7}};
+  for (const auto& t : targets) {
+    const double e = crank_error(*gram_, t.pair.integrator, t.pair.loop, h);
+    std::printf("gram   %-14s h 1e-06: %.3e (target %.0e)\n", label(t.pair.integrator, t.pair.loop), e, t.limit);
+    EXPECT_LE(e, t.limit) << label(t.pair.integrator, t.pair.loop);
+  }
+}
+
+}  // namespace
