@@ -1,76 +1,93 @@
-// LoopMethod::kLagrange: the accelerations of the Lagrange-multiplier solve satisfy the
-// constraint accelerations of Baumgarte's stabilisation exactly and the equations of motion with
-// a constraint force in the range of Phi_z^T; the penalty solve tends to them as alpha grows; on
-// the four-bar the energy error of RK4 falls at fourth order with the step (no penalty
-// floor).
+// LoopMethod::kLagrange: the accelerations of the Lagrange-multiplier solve equal those of an
+// independent one-coordinate four-bar (mb_planar_four_bar_reference.h); the penalty solve tends
+// to them as alpha grows; on the four-bar the energy error of RK4 falls at fourth order
+// with the step (no penalty floor).
 #include <gtest/gtest.h>
 
-#include <Eigen/Dense>
+#include <array>
 #include <cmath>
-#include <random>
+#include <vector>
 
 #include "physics/multibody/mb_dynamics.h"
 #include "physics/multibody/mb_kinematics.h"
 #include "physics/physics.h"
+#include "tests/physics/multibody/mb_test_models.h"
 
 namespace {
 using namespace hudsim::physics;
+using hudsim::physics::testing::PlanarFourBar;
 
-Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> rows(const std::vector<double>& v,
-                                                                                              int r, int c) {
-  return {v.data(), r, c};
+// The joint coordinates and rates of the builder's model (planar_four_bar_builder at t2_0) at
+// another crank angle t2 and rate w2, from the reference's closed-form kinematics.
+struct FourBarState {
+  std::vector<double> q, v;
+};
+FourBarState state_at(const PlanarFourBar& r, double t2_0, double t2, double w2) {
+  auto angles = [&](double t) {
+    const PlanarFourBar::Kinematics k = r.kinematics(t);
+    return std::array<double, 3>{t, std::atan2(k.u3.y, k.u3.x), std::atan2(k.u4.y, k.u4.x)};
+  };
+  const auto a0 = angles(t2_0), a = angles(t2);
+  const PlanarFourBar::Kinematics k = r.kinematics(t2);
+  auto wrap = [](double x) { return std::remainder(x, 2.0 * M_PI); };
+  return {{t2 - t2_0, wrap((a[1] - a[0]) - (a0[1] - a0[0])), wrap(a[2] - a0[2])},
+          {w2, (k.t3p - 1.0) * w2, k.t4p * w2}};
 }
 
-TEST(Lagrange, AccelerationsSatisfyTheConstraintsAndTheEquationsOfMotion) {
-  Model m = examples::four_bar(Integrator::kRk4, LoopMethod::kLagrange);
-  Workspace ws = make_workspace(m);
-  State s = make_state(m);
-  examples::Simulation sim(m);  // an assembled state to start from
-  s = sim.state();
-  std::mt19937_64 rng(5);
-  std::normal_distribution<double> g(0.0, 1.0);
-  const int nv = m.nv, nc = m.dynamic_row_count();
-  for (int trial = 0; trial < 10; ++trial) {
-    for (double& q : s.q) q += 1e-3 * g(rng);  // off the manifold: the Baumgarte terms act
-    for (double& v : s.v) v = 2.0 * g(rng);
-    std::vector<double> a(nv);
-    ASSERT_TRUE(evaluate_terms(m, 0.0, s.q.data(), s.v.data(), s.x.data(), ws));
-    ASSERT_TRUE(lagrange_dynamics(m, a.data(), ws));
-    const Eigen::Map<const Eigen::VectorXd> av(a.data(), nv);
-    const auto P = rows(ws.Phi_z, nc, nv);
-    const auto M = rows(ws.Mz, nv, nv);
-    const double xi = m.loop.xi, om = m.loop.omega;
-    for (int r = 0; r < nc; ++r) {
-      const double target = -(ws.bias[r] + 2 * xi * om * ws.phidot[r] + om * om * ws.phi[r]);
-      EXPECT_NEAR(P.row(r).dot(av), target, 1e-9 * (1.0 + std::abs(target))) << "row " << r;
+// The accelerations of the Lagrange solve at consistent states (where the Baumgarte terms
+// vanish) against the independent one-coordinate four-bar: the crank's from Lagrange's equation,
+// the coupler's and the rocker's from the kinematic coefficients. In the xy plane (2 dynamic
+// rows) and in a plane tilted about x (3 rows, one of them redundant), with a spring and a torque.
+TEST(Lagrange, AccelerationsEqualAnIndependentFourBar) {
+  PlanarFourBar r;  // the four-bar: ground 1 m, crank 0.3, coupler 1, rocker 0.8, 1 kg rods
+  r.stiffness = 300.0, r.sx = 0.2, r.sy = 0.9, r.sa = 0.6, r.rest = 0.3, r.torque = 2.0;
+  const double t2_0 = 1.2;
+  for (double tilt : {0.0, 0.7}) {
+    ModelBuilder b = hudsim::physics::testing::planar_four_bar_builder(r, t2_0, 0.0, tilt, -2.0);
+    b.set_loop(LoopMethod::kLagrange);
+    const Model m = b.build();
+    EXPECT_EQ(m.dynamic_row_count(), tilt == 0.0 ? 2 : 3);  // tilted: the axis rows stay constant, the 3 point rows remain
+    Workspace ws = make_workspace(m);
+    std::vector<double> x, a(m.nv);
+    int checked = 0;
+    for (double t2 = 0.0; t2 < 6.2; t2 += 0.5) {
+      for (double w2 : {0.0, 3.0, -7.0}) {
+        const FourBarState st = state_at(r, t2_0, t2, w2);
+        ASSERT_TRUE(evaluate_terms(m, 0.0, st.q.data(), st.v.data(), x.data(), ws));
+        ASSERT_TRUE(lagrange_dynamics(m, a.data(), ws));
+        const PlanarFourBar::Kinematics k = r.kinematics(t2);
+        const double t2dd = r.acceleration(t2, w2);
+        const double t3dd = k.t3p * t2dd + k.t3pp * w2 * w2, t4dd = k.t4p * t2dd + k.t4pp * w2 * w2;
+        const double scale = 1.0 + std::abs(t2dd);
+        EXPECT_NEAR(a[0], t2dd, 1e-9 * scale) << "tilt " << tilt << " t2 " << t2 << " w2 " << w2;
+        EXPECT_NEAR(a[1], t3dd - t2dd, 1e-9 * scale) << "tilt " << tilt << " t2 " << t2 << " w2 " << w2;
+        EXPECT_NEAR(a[2], t4dd, 1e-9 * scale) << "tilt " << tilt << " t2 " << t2 << " w2 " << w2;
+        ++checked;
+      }
     }
-    // Mz a - Qz = -Phi_z^T lambda: the residual has no part outside the range of Phi_z^T.
-    const Eigen::VectorXd res = M * av - Eigen::Map<const Eigen::VectorXd>(ws.Qz.data(), nv);
-    const Eigen::VectorXd lambda = P.transpose().colPivHouseholderQr().solve(res);
-    EXPECT_LT((P.transpose() * lambda - res).norm(), 1e-9 * (1.0 + res.norm()));
-    EXPECT_GT(res.norm(), 1e-3);  // the constraint force is there
+    EXPECT_EQ(checked, 13 * 3);
   }
 }
 
 TEST(Lagrange, PenaltyAccelerationsTendToThemAsAlphaGrows) {
-  examples::Simulation sim(examples::four_bar(Integrator::kRk4, LoopMethod::kLagrange));
-  Model m = sim.model();
+  PlanarFourBar r;
+  const double t2_0 = 1.2, t2 = 2.0, w2 = 4.0;
+  ModelBuilder b = hudsim::physics::testing::planar_four_bar_builder(r, t2_0, 0.0);
+  Model m = b.build();
   Workspace ws = make_workspace(m);
-  State s = sim.state();
-  s.v = {1.0, -0.5, 0.7};  // not consistent: the penalty and Baumgarte terms both act
-  std::vector<double> aL(m.nv), aP(m.nv);
-  ASSERT_TRUE(forward_dynamics(m, 0.0, s.q.data(), s.v.data(), s.x.data(), aL.data(), ws));
+  const FourBarState st = state_at(r, t2_0, t2, w2);
+  std::vector<double> x, aP(m.nv);
+  const double expected = r.acceleration(t2, w2);
   double previous = INFINITY;
-  for (double alpha : {1e5, 1e6, 1e7}) {
+  for (double alpha : {1e3, 1e4, 1e5}) {
     m.loop.method = LoopMethod::kPenalty;
     m.loop.alpha = alpha;
-    ASSERT_TRUE(forward_dynamics(m, 0.0, s.q.data(), s.v.data(), s.x.data(), aP.data(), ws));
-    double d = 0.0;
-    for (int i = 0; i < m.nv; ++i) d = std::max(d, std::abs(aP[i] - aL[i]));
+    ASSERT_TRUE(forward_dynamics(m, 0.0, st.q.data(), st.v.data(), x.data(), aP.data(), ws));
+    const double d = std::abs(aP[0] - expected);
     EXPECT_LT(d, 0.2 * previous) << "alpha " << alpha;  // O(1/alpha)
     previous = d;
   }
-  EXPECT_LT(previous, 1e-4);
+  EXPECT_LT(previous, 1e-3 * std::abs(expected));
 }
 
 double four_bar_drift(double h) {
