@@ -113,7 +113,10 @@ struct MechanismDesc {
   double penalty_xi = 1.0;
   double penalty_omega = 10.0;  // rad/s
   int max_newton_iterations = 20;  // trapezoidal rule / ALI3-P
-  double newton_tolerance = 1e-10; // relative, on the position correction
+  // Relative: the iterations stop when the position correction h^2/4 |da| is at most this times
+  // the step's displacement h |v| + h^2/4 |a| (physics::Model::newton_tolerance).
+  double newton_tolerance = 1e-10;
+  SourceRef integrator_where, loop_closure_where;  // where the file sets them (or the mechanism block)
 
   bool empty() const { return bodies.empty() && joints.empty(); }
 };

@@ -102,6 +102,10 @@ const Section mechanism_section{
             .defaults("penalty"),
         prop("step", number(dims::time).at_least(1e-7), "integration step").defaults("1.3 ms"),
         prop("newton_iterations", integer(), "maximum Newton iterations (trapezoidal)").defaults("20"),
+        prop("newton_tolerance", number().at_least(1e-16),
+             "stop test of the trapezoidal rule's iterations, relative: the position correction h^2/4 |da| "
+             "at most this times the step's displacement h |v| + h^2/4 |a|")
+            .defaults("1e-10"),
         block("penalty", {}, penalty_section, "loop-closure parameters"),
         block("body", {label("name", name(), "body name")}, body_section, "a rigid body").many(),
         block("joint",
@@ -123,6 +127,16 @@ SourceRef where(const Block& b) {
   const SourceFile& f = b.session().sources.file(b.range().file);
   r.file = f.path;
   f.line_col(b.range().begin, r.line, r.column);
+  return r;
+}
+
+// The location of an entry (the block's own when the entry is absent).
+SourceRef where_entry(const Block& b, std::string_view key) {
+  SourceRef r;
+  const SourceRange range = b.where(key);
+  const SourceFile& f = b.session().sources.file(range.file);
+  r.file = f.path;
+  f.line_col(range.begin, r.line, r.column);
   return r;
 }
 
@@ -168,6 +182,16 @@ void lower_mechanism(Block& root, MachineDesc& machine) {
   d.loop_method = loop == "ali3p" ? LoopMethod::kAli3p : loop == "lagrange" ? LoopMethod::kLagrange : LoopMethod::kPenalty;
   d.step = mech.number("step");
   d.max_newton_iterations = mech.integer("newton_iterations");
+  d.newton_tolerance = mech.number("newton_tolerance");
+  if (d.max_newton_iterations < 1)
+    mech.error(mech.where("newton_iterations"), "the trapezoidal rule needs at least 1 Newton iteration", "E025");
+  d.integrator_where = where_entry(mech, "integrator");
+  d.loop_closure_where = where_entry(mech, "loop_closure");
+  if (d.loop_method == LoopMethod::kAli3p && d.integrator != IntegratorType::kTrapezoidal)
+    mech.error(mech.where("loop_closure"),
+               "loop_closure = ali3p needs integrator = trapezoidal (the solver has no ALI3-P with rk4); with rk4 "
+               "use lagrange or penalty",
+               "E029");
   Block pen = mech.child("penalty");
   if (pen.present()) {
     d.penalty_alpha = pen.number("alpha");

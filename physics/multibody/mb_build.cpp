@@ -39,6 +39,10 @@ JointType type(dsl::JointType t) {
 }  // namespace
 
 Model build_model(const dsl::MechanismDesc& d) {
+  if (d.loop_method == dsl::LoopMethod::kAli3p && d.integrator != dsl::IntegratorType::kTrapezoidal)
+    throw std::invalid_argument(where(d.loop_closure_where) +
+                                "loop_closure = ali3p needs integrator = trapezoidal (the solver has no ALI3-P with "
+                                "rk4); with rk4 use lagrange or penalty");
   ModelBuilder b(d.name.empty() ? "mechanism" : d.name);
   auto body = [&](const std::string& name, const dsl::SourceRef& w, const std::string& who) {
     if (name.empty() || name == "ground" || name == "world") return 0;
