@@ -1,6 +1,7 @@
 // hudsim simulate MODEL --duration T [--step H] [--integrator rk4|trapezoidal] [--loop penalty|ali3p|lagrange]
 //                 [--csv FILE] [--every N]
-// Simulates a mechanism-only machine file and writes a CSV: t, every joint coordinate (by joint
+// Simulates a mechanism-only machine file to exactly --duration (whole steps of h, then one
+// shorter step for the remainder) and writes a CSV: t, every joint coordinate (by joint
 // name; name.0, name.1, ... for multi-coordinate joints), energy, closure_error (norm of Phi).
 // Exit 0 on success, 2 on bad input, 3 on a numerical failure.
 #include <cmath>
@@ -29,6 +30,18 @@ int run_simulate(const Options& o) {
   if (o.loop == "penalty") d.loop_method = dsl::LoopMethod::kPenalty;
   if (o.loop == "ali3p") d.loop_method = dsl::LoopMethod::kAli3p;
   if (o.loop == "lagrange") d.loop_method = dsl::LoopMethod::kLagrange;
+  if (d.loop_method == dsl::LoopMethod::kAli3p && d.integrator != dsl::IntegratorType::kTrapezoidal &&
+      (!o.loop.empty() || !o.integrator.empty())) {
+    // the command line made the combination: name the option, and where the file sets the other
+    auto at = [](const dsl::SourceRef& w) { return w.file + ":" + std::to_string(w.line) + ":" + std::to_string(w.column); };
+    const std::string loop = o.loop.empty() ? "loop_closure = ali3p (" + at(d.loop_closure_where) + ")" : "--loop ali3p";
+    const std::string integ = o.integrator.empty() ? "integrator = rk4 (" + at(d.integrator_where) + ")" : "--integrator rk4";
+    std::fprintf(stderr,
+                 "hudsim simulate: error: %s needs the trapezoidal integrator, not %s: add --integrator trapezoidal, "
+                 "or close the loops with --loop lagrange or --loop penalty under rk4\n",
+                 loop.c_str(), integ.c_str());
+    return 2;
+  }
   auto model = build_mechanism(o.model, d);
   if (!model) return 2;
   const physics::Model& m = *model;
@@ -64,15 +77,31 @@ int run_simulate(const Options& o) {
     std::fprintf(out, ",%.12g,%.6g\n", E, err);
   };
   row();
-  const long steps = std::lround(o.duration / m.h);
+  // Whole steps of h, then one shorter step to land on the duration exactly (a remainder below
+  // 1e-9 h is round-off of duration / h and is not stepped).
+  const double ratio = o.duration / m.h;
+  long steps = static_cast<long>(std::floor(ratio + 1e-9));
+  const double rest = o.duration - static_cast<double>(steps) * m.h;
+  const bool short_step = rest > 1e-9 * m.h;
+  auto fail = [&](const physics::Model& mm, const physics::Status& st) {
+    std::fflush(out);
+    std::fprintf(stderr, "%s: numerical failure: %s\n", o.model.c_str(), physics::describe(mm, st).c_str());
+    return 3;
+  };
   for (long i = 1; i <= steps; ++i) {
     const physics::Status st = physics::step(m, s, ws);
-    if (!st.ok()) {
-      std::fflush(out);
-      std::fprintf(stderr, "%s: numerical failure: %s\n", o.model.c_str(), physics::describe(m, st).c_str());
-      return 3;
-    }
-    if (i % o.every == 0 || i == steps) row();
+    if (!st.ok()) return fail(m, st);
+    if (i % o.every == 0 || (i == steps && !short_step)) row();
+  }
+  if (short_step) {
+    // The same model with the last step's size; ALI3-P keeps h^2/4 alpha (its conditioning).
+    physics::Model last = m;
+    last.h = rest;
+    if (last.loop.method == physics::LoopMethod::kAli3p) last.loop.alpha *= (m.h / rest) * (m.h / rest);
+    const physics::Status st = physics::step(last, s, ws);
+    if (!st.ok()) return fail(last, st);
+    s.t = o.duration;  // the sum of the steps, up to round-off
+    row();
   }
   return 0;
 }
