@@ -55,12 +55,31 @@ add_test(NAME hudsim.simulate.four_bar COMMAND sh -c
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(hudsim.simulate.four_bar PROPERTIES LABELS tools
   PASS_REGULAR_EXPRESSION "^t,crank_pivot,crank_coupler,rocker_pivot,energy,closure_error")
-# Lagrange multipliers: after 10 s the energy still reads 10.689740x J (E0 = 10.6897406406 J).
+# Lagrange multipliers: the energy at t = 0 and after 10 s equals the closed form of the crank at
+# 90 degrees at rest: C = (x, y) from |C - (0, 0.3)| = 1 and |C - (1, 0)| = 0.8 gives
+# 1.09 y^2 - 0.219 y - 0.506775 = 0, y = (0.219 + sqrt(2.2575)) / 2.18, and with 1 kg rods
+# E = 9.81 (0.15 + (0.3 + y) / 2 + y / 2) = 9.81 (0.3 + y) = 10.68974 J (to 1e-9 at the start,
+# 1e-6 after 10 s). The last row is at exactly t = 10 s (7692 steps of 1.3 ms and a 0.4 ms one).
 add_test(NAME hudsim.simulate.four_bar_lagrange COMMAND sh -c
-  "$<TARGET_FILE:hudsim> simulate ${mech}/four_bar.machine --duration 10 --loop lagrange --csv simulate_four_bar_lagrange.csv --every 7692 && tail -n 1 simulate_four_bar_lagrange.csv"
+  "$<TARGET_FILE:hudsim> simulate ${mech}/four_bar.machine --duration 10 --loop lagrange --csv simulate_four_bar_lagrange.csv --every 7692 && awk -F, 'NR == 2 { e0 = $(NF - 1) } END { e = 9.81 * (0.3 + (0.219 + sqrt(2.2575)) / 2.18); d0 = e0 - e; d1 = $(NF - 1) - e; if (d0 < 0) d0 = -d0; if (d1 < 0) d1 = -d1; printf \"t_end %s E_closed %.10f dE0 %.2e dE %.2e\\n\", $1, e, d0, d1; if ($1 == 10 && d0 < 1e-9 && d1 < 1e-6) print \"energy OK\" }' simulate_four_bar_lagrange.csv"
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-set_tests_properties(hudsim.simulate.four_bar_lagrange PROPERTIES LABELS tools
-  PASS_REGULAR_EXPRESSION "^9\\.9996,[^,]+,[^,]+,[^,]+,10\\.689740[0-9]*,")
+set_tests_properties(hudsim.simulate.four_bar_lagrange PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION "energy OK")
+# simulate lands on the duration: 10 s at h = 1.3 ms ends at t = 10, not 9.9996.
+add_test(NAME hudsim.simulate.ends_at_duration COMMAND sh -c
+  "$<TARGET_FILE:hudsim> simulate ${mech}/four_bar.machine --duration 10 --step 1.3e-3 --every 1000000 | tail -n 1"
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(hudsim.simulate.ends_at_duration PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION "^10,")
+# ALI3-P exists only with the trapezoidal rule: the combination with rk4 is an error (exit 2) that
+# points at the file's loop_closure entry, or names the command-line option that made it.
+add_test(NAME hudsim.simulate.ali3p_with_rk4_in_the_file COMMAND sh -c
+  "sed 's/loop_closure = penalty/loop_closure = ali3p/' ${mech}/four_bar.machine > four_bar_rk4_ali3p.machine && $<TARGET_FILE:hudsim> simulate four_bar_rk4_ali3p.machine --duration 1 2>&1 >/dev/null; echo exit=$?"
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(hudsim.simulate.ali3p_with_rk4_in_the_file PROPERTIES LABELS tools
+  PASS_REGULAR_EXPRESSION "four_bar_rk4_ali3p.machine:10:5: error\\[E029\\]: loop_closure = ali3p needs integrator = trapezoidal.*exit=2")
+add_test(NAME hudsim.simulate.ali3p_with_rk4_from_the_command_line COMMAND sh -c
+  "$<TARGET_FILE:hudsim> simulate ${mech}/four_bar.machine --duration 1 --loop ali3p 2>&1 >/dev/null; echo exit=$?")
+set_tests_properties(hudsim.simulate.ali3p_with_rk4_from_the_command_line PROPERTIES LABELS tools
+  PASS_REGULAR_EXPRESSION "error: --loop ali3p needs the trapezoidal integrator, not integrator = rk4 \\(.*four_bar.machine:9:5\\).*exit=2")
 add_test(NAME hudsim.simulate.numerical_failure COMMAND sh -c
   "$<TARGET_FILE:hudsim> simulate ${mech}/spring_mass.machine --duration 1000 --step 0.9 > /dev/null; test $? -eq 3")
 set_tests_properties(hudsim.simulate.numerical_failure PROPERTIES LABELS tools)
