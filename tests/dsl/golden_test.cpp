@@ -1,8 +1,11 @@
 // Golden diagnostics: each tests/dsl/golden/<name>.in is one or more content files; the full text
 // of the diagnostics is compared with <name>.out. A case file holds its files after lines
-// `--- path` (the first file is the one loaded). HUDSIM_UPDATE_GOLDENS=1 rewrites the .out files.
+// `--- path` (the first file is the one loaded). Only HUDSIM_UPDATE_GOLDENS=1 rewrites the .out
+// files (and the case reports itself skipped, as the HUD snapshots do, never passed); any other
+// value, 0 included, compares.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -58,6 +61,11 @@ const bool probe_registered = register_schema<WorldDesc>(
 
 }  // namespace
 
+bool updating_goldens() {
+  const char* v = std::getenv("HUDSIM_UPDATE_GOLDENS");
+  return v != nullptr && std::string(v) == "1";
+}
+
 std::string run_golden_case(const std::string& text) {
   Session session;
   session.set_filesystem(false);
@@ -79,9 +87,22 @@ std::string run_golden_case(const std::string& text) {
   return session.diags.render_text();
 }
 
+TEST(Golden, OnlyTheValueOneUpdates) {
+  const char* saved = std::getenv("HUDSIM_UPDATE_GOLDENS");
+  const std::string restore = saved ? saved : "";
+  for (const char* v : {"0", "", "yes", "true", "01"}) {
+    setenv("HUDSIM_UPDATE_GOLDENS", v, 1);
+    EXPECT_FALSE(updating_goldens()) << "HUDSIM_UPDATE_GOLDENS='" << v << "'";
+  }
+  setenv("HUDSIM_UPDATE_GOLDENS", "1", 1);
+  EXPECT_TRUE(updating_goldens());
+  if (saved) setenv("HUDSIM_UPDATE_GOLDENS", restore.c_str(), 1);
+  else unsetenv("HUDSIM_UPDATE_GOLDENS");
+}
+
 TEST(Golden, AllCases) {
   fs::path dir = fs::path(HUDSIM_TESTS_DIR) / "dsl" / "golden";
-  bool update = std::getenv("HUDSIM_UPDATE_GOLDENS") != nullptr;
+  const bool update = updating_goldens();
   int cases = 0;
   std::set<std::string> codes_seen;
   std::vector<fs::path> inputs;
@@ -105,7 +126,7 @@ TEST(Golden, AllCases) {
       codes_seen.insert(actual.substr(p + 8, 4));
   }
   EXPECT_GE(cases, 40);
-  if (update) return;
+  if (update) GTEST_SKIP() << "HUDSIM_UPDATE_GOLDENS=1 rewrote " << cases << " golden files; run again without it";
   // Every error code the loader can report has at least one golden case (W1xx: hudlint tests).
   for (const auto& c : diagnostic_codes()) {
     if (c.code[0] == 'E') {
