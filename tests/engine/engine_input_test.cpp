@@ -111,21 +111,59 @@ TEST(InputFile, ErrorsGiveFileLineColumnAndMessage) {
   EXPECT_EQ(error_of(std::string_view("t,brake\n0,\0\n", 12)), "in.csv:2:3: error: unexpected NUL byte (binary file?)");
 }
 
-TEST(InputFile, GarbageNeverCrashes) {
-  // Every prefix of a valid file and a few mangled variants either parse or throw TextError.
+TEST(InputFile, EveryPrefixAndMangledVariantHasTheOutcomeDerivedByHand) {
+  // Every prefix of a valid file, and two mangled variants of it. Expected by hand: a prefix
+  // parses exactly when its lines after the header are complete data rows (the last one may lack
+  // its newline) and there is at least one; it then holds those rows. Replacing the last
+  // character by ',' (variant 1) always leaves an extra empty field, an empty column name or a
+  // bad token, and a 0xff byte (variant 2, on top of variant 1) is in no valid token: both fail
+  // with a located error.
   const std::string good = "hold = linear\nt, throttle, brake, gear_up\n0, 0.1, 0, 0\n1.5, 0.2, 1, 1\n";
+  const std::string rows[2] = {"0, 0.1, 0, 0", "1.5, 0.2, 1, 1"};
+  const std::size_t data_start = good.find("0, 0.1");
+  int parsed = 0, failed = 0;
   for (std::size_t n = 0; n <= good.size(); ++n) {
     std::string text = good.substr(0, n);
+    // the hand-derived outcome of the unmangled prefix
+    std::size_t expected_rows = 0;
+    bool expect_ok = false;
+    if (n >= data_start) {
+      const std::string data = text.substr(data_start);
+      const std::size_t nl = data.find('\n');
+      const std::string first = data.substr(0, nl), rest = nl == std::string::npos ? "" : data.substr(nl + 1);
+      const std::string second = rest.substr(0, rest.find('\n'));
+      expect_ok = first == rows[0] && (second.empty() || second == rows[1]);
+      expected_rows = second.empty() ? 1 : 2;
+    }
     for (int variant = 0; variant < 3; ++variant) {
       if (variant == 1 && n > 0) text[n - 1] = ',';
       if (variant == 2 && n > 0) text[n / 2] = '\xff';
+      const bool ok = variant == 0 ? expect_ok : false;
       try {
-        parse_input_table(text, "g.csv");
-      } catch (const TextError&) {
+        const InputTable t = parse_input_table(text, "g.csv");
+        ++parsed;
+        ASSERT_TRUE(ok) << "variant " << variant << " parsed: '" << text << "'";
+        EXPECT_EQ(t.hold, HoldMode::kLinear);
+        ASSERT_EQ(t.rows(), expected_rows) << text;
+        ASSERT_EQ(t.fields.size(), 3u);
+        EXPECT_EQ(t.times[0], 0.0);
+        EXPECT_EQ(t.value(0, 0), 0.1);
+        if (expected_rows == 2) {
+          EXPECT_EQ(t.times[1], 1.5);
+          EXPECT_EQ(t.value(1, 0), 0.2);
+          EXPECT_EQ(t.value(1, 2), 1.0);
+        }
+      } catch (const TextError& e) {
+        ++failed;
+        EXPECT_FALSE(ok) << "variant " << variant << " failed: '" << text << "': " << e.what();
+        EXPECT_EQ(std::string(e.what()).rfind("g.csv:", 0), 0u) << e.what();
+        EXPECT_NE(std::string(e.what()).find(": error: "), std::string::npos) << e.what();
       }
     }
   }
-  SUCCEED();
+  // four prefixes parse: the first row with or without its newline, both rows with or without
+  EXPECT_EQ(parsed, 4);
+  EXPECT_EQ(parsed + failed, 3 * static_cast<int>(good.size() + 1));
 }
 
 TEST(InputFile, MissingFileIsAClearError) {
