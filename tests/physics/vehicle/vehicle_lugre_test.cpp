@@ -33,9 +33,21 @@ TEST(LuGre, StribeckCurve) {
   EXPECT_DOUBLE_EQ(stribeck(p, 3.0, 0.5), 0.5 * stribeck(p, 3.0));
 }
 
+// The steady state by hand: zdot = 0 in Eq (21) + patch gives z = v_r / (sigma0 |v_r| / g + kappa R|omega|),
+// and Eq (20) with zdot = 0 gives mu = sigma0 z + sigma2 v_r, g from Eq (22). Written here from the
+// parameters, without the library's stribeck() or lugre_steady_mu().
+double steady_mu_by_hand(const LuGreParams& p, double vr, double roll, double friction) {
+  if (vr == 0.0) return 0.0;  // no slip: the bristles, starting undeflected, stay so
+  const double g = friction * (p.mu_c + (p.mu_s - p.mu_c) * std::exp(-std::sqrt(std::abs(vr) / p.v_s)));
+  return p.sigma0 * vr / (p.sigma0 * std::abs(vr) / g + p.kappa * std::abs(roll)) + p.sigma2 * vr;
+}
+
 // Steady-state force of the simulated ODE vs the closed form over slips -1..1, with and without
 // the patch term, on two surfaces.
 TEST(LuGre, SteadyStateMatchesClosedFormOverSlips) {
+  // One point worked on paper: slip 0.1 at 5 m/s (v_r = 0.5, R omega = 5.5), kappa 8, default
+  // parameters: g = 0.5 + 0.4 exp(-0.2) = 0.82749230, mu = 20 / (20 / g + 44) + 0.0009 = 0.29428673.
+  EXPECT_NEAR(simulate_mu(LuGreParams{}, 0.5, 5.5), 0.29428673, 1e-8);
   for (double kappa : {0.0, 8.0}) {
     LuGreParams p;
     p.kappa = kappa;
@@ -45,7 +57,7 @@ TEST(LuGre, SteadyStateMatchesClosedFormOverSlips) {
         const double v = 5.0;                // vehicle speed
         const double roll = v * (1.0 + slip);  // R omega
         const double vr = roll - v;
-        const double expected = lugre_steady_mu(p, vr, roll, friction);
+        const double expected = steady_mu_by_hand(p, vr, roll, friction);
         const double mu = simulate_mu(p, vr, roll, friction);
         EXPECT_NEAR(mu, expected, 1e-9 + 1e-7 * std::abs(expected)) << "kappa " << kappa << " slip " << slip;
         // The friction limit: |mu| <= theta mu_s + sigma2 |v_r|.
