@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -168,16 +169,17 @@ TEST(VehicleElement, GovernedIdleSpeedUnderPumpLoad) {
     Scene s(d);
     s.rig.pump_torque = load;
     s.run(4.0);
-    // Closed form: u(w) T_full(w) - f1 w - f0 = load with u = gain (w_idle - w) (throttle 0).
-    double lo = 50.0, hi = d.engine.idle_speed;
-    for (int i = 0; i < 200; ++i) {
-      const double w = 0.5 * (lo + hi);
-      const double u = s.vehicle->engine_fuel_command(0.0, w);
-      const double net = s.vehicle->engine_indicated_torque(u, w) - s.vehicle->engine_friction_torque(w) -
-                         s.vehicle->engine_static_friction() - load;
-      (net > 0 ? lo : hi) = w;
-    }
-    const double expected = 0.5 * (lo + hi);
+    // Closed form by hand, from the description's numbers: below 800 rpm (the full-load curve's
+    // first row) the curve is clamped at T0 = 380 N m, the throttle is 0, so the governor's
+    // command is u = gain (w_idle - w), and the steady speed solves
+    //   gain (w_idle - w) T0 - f1 w - f0 = load  ->  w = (gain w_idle T0 - f0 - load) / (gain T0 + f1).
+    const double T0 = d.engine.full_load_torque.y.front(), gain = d.engine.idle_gain;
+    const double expected = (gain * d.engine.idle_speed * T0 - d.engine.friction_static - load) /
+                            (gain * T0 + d.engine.friction_viscous);
+    ASSERT_EQ(T0, 380.0);
+    ASSERT_EQ(d.engine.friction_quadratic, 0.0);
+    ASSERT_LT(expected, d.engine.full_load_torque.x.front());  // on the clamped part of the curve
+    ASSERT_LT(gain * (d.engine.idle_speed - expected), 1.0);    // the command is not saturated
     EXPECT_NEAR(s.signal("engine.speed"), expected, 1e-3) << "load " << load;
     // Droop of the proportional governor: below 40 rpm at 250 N m.
     EXPECT_GT(s.signal("engine.speed"), d.engine.idle_speed - 40.0 * kPi / 30.0);
@@ -248,12 +250,38 @@ TEST(VehicleElement, FuelUsedEqualsIntegralOfTheMap) {
   Scene s(d);
   s.rig.pump_torque = 150.0;
   const double m0 = s.rig.x[static_cast<std::size_t>(s.vehicle->fuel_index())];
-  // Integrate the map along the trajectory with the trapezoidal rule, independently of the element.
-  const Table2 bsfc(d.fuel.bsfc, "bsfc");
+  // Integrate the map along the trajectory with the trapezoidal rule, from the engine speed alone:
+  // the governor, the clamped piecewise-linear full-load curve and the bilinear BSFC map are
+  // written out here from the description's numbers (no table or command of the element).
+  auto lerp_index = [](const std::vector<double>& x, double v, std::size_t& i, double& w) {
+    i = 0;
+    while (i + 2 < x.size() && v >= x[i + 1]) ++i;
+    w = std::clamp((v - x[i]) / (x[i + 1] - x[i]), 0.0, 1.0);  // clamped outside the axis
+  };
+  auto full_load = [&](double w) {
+    std::size_t i;
+    double f;
+    lerp_index(d.engine.full_load_torque.x, w, i, f);
+    return d.engine.full_load_torque.y[i] + f * (d.engine.full_load_torque.y[i + 1] - d.engine.full_load_torque.y[i]);
+  };
+  auto bsfc = [&](double w, double T) {
+    std::size_t i, j;
+    double fw, fT;
+    lerp_index(d.fuel.bsfc.x, w, i, fw);
+    lerp_index(d.fuel.bsfc.y, T, j, fT);
+    const std::size_t n = d.fuel.bsfc.y.size();
+    const auto& v = d.fuel.bsfc.v;
+    const double lo = v[i * n + j] + fT * (v[i * n + j + 1] - v[i * n + j]);
+    const double hi = v[(i + 1) * n + j] + fT * (v[(i + 1) * n + j + 1] - v[(i + 1) * n + j]);
+    return lo + fw * (hi - lo);
+  };
+  ASSERT_TRUE(d.engine.throttle_map.x.empty());  // the pedal is the fuel command
   auto map_rate = [&] {
-    const double w = s.rig.x[0];
-    const double u = s.vehicle->engine_fuel_command(s.rig.inputs.throttle, w);
-    const double T = u * Table1(d.engine.full_load_torque, "T")(w);
+    const double w = s.signal("engine.speed");
+    const double idle = std::clamp(d.engine.idle_gain * (d.engine.idle_speed - w), 0.0, 1.0);
+    const double limiter = std::clamp((d.engine.rev_limit - w) / d.engine.rev_limit_band, 0.0, 1.0);
+    const double u = std::max(std::clamp(s.rig.inputs.throttle, 0.0, 1.0), idle) * limiter;
+    const double T = u * full_load(w);
     return bsfc(w, T) * T * w;
   };
   double integral = 0.0, prev = map_rate();
