@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "physics/multibody/joint_common.h"
 #include "physics/physics.h"
@@ -104,8 +105,10 @@ TEST(Validation, DoublePendulumConservesEnergy) {
       ASSERT_TRUE(sim.step().ok());
       dE = std::max(dE, std::abs(sim.energy() - E0));
     }
-    // RK4: 1e-5 J of ~20 J; trapezoidal: bounded oscillation, 5e-3 J
-    EXPECT_LT(dE, integ == Integrator::kRk4 ? 1e-5 : 2e-2) << static_cast<int>(integ);
+    std::printf("double pendulum %s: dE %.3e J\n", integ == Integrator::kRk4 ? "rk4" : "trapezoidal", dE);
+    // Measured over 10 s at h = 1.3 ms: RK4 8.0e-7 J; trapezoidal (second order, a bounded
+    // oscillation) 7.4e-3 J. The bounds keep a margin of less than 3.
+    EXPECT_LT(dE, integ == Integrator::kRk4 ? 2e-6 : 1e-2) << static_cast<int>(integ);
   }
 }
 
@@ -228,7 +231,7 @@ TEST(Validation, NFourBarPassesSingularPositionsLikeItsOneDofReference) {
     }
     b.set_gravity(Vec3(0, -9.81, 0));
     b.set_integrator(loop == LoopMethod::kAli3p ? Integrator::kTrapezoidal : Integrator::kRk4);
-    // Penalty (default alpha, 1e7 mmax) and Lagrange multipliers: Baumgarte omega = 500 rad/s
+    // Penalty (default alpha, 3e8 m_loop) and Lagrange multipliers: Baumgarte omega = 500 rad/s
     // (omega h = 0.65). With the default 10 rad/s (time constant 0.1 s) the closure error of the
     // first crossing (1e-5) is still there at the next one, where the run diverges.
     if (loop != LoopMethod::kAli3p) b.set_loop(loop, 0.0, 1.0, 500.0);
@@ -301,7 +304,12 @@ TEST(Validation, BricardMechanismMovesWithOneDofAndConservesEnergy) {
       moved = std::max(moved, std::abs(sim.state().q[0]));
     }
     EXPECT_GT(moved, 0.5) << "the mechanism moves";
-    EXPECT_LT(dE, loop == LoopMethod::kPenalty ? 5e-4 : 5e-2) << "loop " << static_cast<int>(loop);
+    std::printf("bricard loop %d: dE %.3e J closure %.3e\n", static_cast<int>(loop), dE, err);
+    // Measured over 10 s at h = 1.3 ms: penalty (RK4) 9.9e-6 J, ALI3-P (trapezoidal, second
+    // order) 1.2e-3 J, Lagrange (RK4) 2.5e-3 J: with the redundant rows of this mechanism the
+    // regularised multiplier solve loses energy where penalty does not (open; see README).
+    const double bound = loop == LoopMethod::kPenalty ? 2e-5 : loop == LoopMethod::kAli3p ? 2.5e-3 : 5e-3;
+    EXPECT_LT(dE, bound) << "loop " << static_cast<int>(loop);
     EXPECT_LT(err, 1e-6) << "loop " << static_cast<int>(loop);
   }
 }
