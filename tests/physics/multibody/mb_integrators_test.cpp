@@ -10,6 +10,7 @@
 // trapezoidal rule >= 3.5, until the error reaches round-off or the penalty's model error.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -215,6 +216,26 @@ TEST_F(Convergence, MetreScaleEveryPairAtItsOrder) {
     const std::vector<double> d = deviations(*metre_, p, w.h0, w.sizes);
     expect_order(*metre_, p, d, p.integrator == Integrator::kRk4 ? 12.0 : 3.5, floor_of(p));
     if (p.loop != LoopMethod::kPenalty) EXPECT_LT(std::abs(d.back()), 1e-8) << label(p.integrator, p.loop);
+  }
+}
+
+// The metre-scale crank-rocker without its torque (conservative) over 10 s at the real-time step
+// h = 1.3 ms: the trapezoidal rule's energy error stays a bounded oscillation with ALI3-P and
+// Lagrange closure. Measured: ALI3-P 6.6e-4 J, Lagrange 2.8e-3 J, with E0 = 55.8 J.
+TEST_F(Convergence, MetreScaleTrapezoidalEnergyAtTheRealTimeStep) {
+  Mechanism m = *metre_;
+  m.ref.torque = 0.0;
+  for (LoopMethod loop : {LoopMethod::kAli3p, LoopMethod::kLagrange}) {
+    examples::Simulation sim(solver_model(m, Integrator::kTrapezoidal, loop, 1.3e-3));
+    const double E0 = sim.energy();
+    double dE = 0.0;
+    for (int i = 0; i < 7692; ++i) {
+      ASSERT_TRUE(sim.step().ok());
+      if (i % 10 == 0) dE = std::max(dE, std::abs(sim.energy() - E0));
+    }
+    std::printf("metre  trap+%-9s h 1.3e-3, 10 s: energy error %.3e J of E0 %.4g J\n",
+                loop == LoopMethod::kAli3p ? "ali3p" : "lagrange", dE, E0);
+    EXPECT_LT(dE, 1e-2);
   }
 }
 
