@@ -19,10 +19,12 @@
 // the multipliers) from the acceleration-level augmented Lagrangian (ali3p_start_dynamics) for
 // ALI3-P, from the Lagrange solve for kLagrange: a penalty solve with ALI3-P's large alpha is
 // badly conditioned and made the whole run first order.
-// Stop test (penalty, Lagrange and ALI3-P alike): h^2/4 |da| <= newton_tolerance (h |v| + h^2/4 |a|)
-// + 64 eps (1 + |q|), the round-off floor of the corrections. Relative to the step's own displacement, the error the iterations leave
-// adds up to newton_tolerance times the distance travelled, at any step; an absolute bound adds
-// up with the number of steps and stalled the error at ~1e-10 rad per step.
+// Stop test (penalty, Lagrange and ALI3-P alike):
+//   h^2/4 |da| <= newton_tolerance (h |v| + h^2/4 |a|) + 64 eps (1 + |q|)
+// (max norms; the last term is the round-off floor of the corrections). Relative to the step's
+// own displacement, the error the iterations leave adds up to newton_tolerance times the distance
+// travelled, at any step; an absolute bound adds up with the number of steps (it stalled the
+// error at ~1e-10 rad per step). It costs iterations: see README (speed).
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
@@ -73,8 +75,7 @@ double max_abs(int n, const double* a) {
   return d;
 }
 
-// The scale of the stop test: the step's displacement h |v| + h^2/4 |a| (max norms), and the
-// round-off of the positions themselves (a smaller correction cannot change them).
+// The scale of the stop test: the step's displacement h |v| + h^2/4 |a| (max norms).
 double step_scale(const Model& m, const State& s, const double* a, double h) {
   return h * max_abs(m.nv, s.v.data()) + 0.25 * h * h * max_abs(m.nv, a);
 }
