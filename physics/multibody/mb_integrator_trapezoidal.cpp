@@ -46,6 +46,7 @@ bool refresh_derivatives(const Model& m, State& s, Workspace& ws) {
   if (m.loop.method == LoopMethod::kAli3p)
     std::copy(ws.tmp_c.begin(), ws.tmp_c.begin() + m.dynamic_row_count(), s.lambda.begin());
   std::copy(ws.xdot.begin(), ws.xdot.end(), ws.xd_prev.begin());
+  ws.a_older_valid = false;
   s.derivatives_valid = true;
   return true;
 }
@@ -90,7 +91,18 @@ bool integrate_trapezoidal(const Model& m, State& s, Workspace& ws, double h) {
   std::copy(s.a.begin(), s.a.end(), ws.a_prev.begin());
   std::copy(s.x.begin(), s.x.end(), ws.x_prev.begin());
   std::copy(ws.xd_prev.begin(), ws.xd_prev.end(), ws.xdot.begin());
-  double* a = s.a.data();  // guess: a_n
+  double* a = s.a.data();
+  // Guess: a_n, or for the penalty and Lagrange iterations a_n extrapolated linearly from the
+  // previous step (the first increment ~h a' smaller: one iteration fewer on smooth motion).
+  // ALI3-P keeps a_n: its multiplier iteration starts from the previous step's lambda.
+  if (ws.a_older_valid && !(m.loop.method == LoopMethod::kAli3p && nc > 0))
+    for (int i = 0; i < nv; ++i) {
+      const double an = a[i];
+      a[i] = 2.0 * an - ws.a_older[i];
+      ws.a_older[i] = an;
+    }
+  else
+    std::copy(a, a + nv, ws.a_older.begin());
   const double t1 = s.t + h;
   const double h2_4 = 0.25 * h * h;
   const bool ali3p = m.loop.method == LoopMethod::kAli3p && nc > 0;
@@ -207,6 +219,7 @@ bool integrate_trapezoidal(const Model& m, State& s, Workspace& ws, double h) {
   normalize_positions(m, s.q.data());
   std::copy(ws.xdot.begin(), ws.xdot.end(), ws.xd_prev.begin());
   s.derivatives_valid = true;
+  ws.a_older_valid = true;  // a_older holds a_n of this step
   return true;
 }
 

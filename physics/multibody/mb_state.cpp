@@ -59,6 +59,7 @@ Workspace make_workspace(const Model& m) {
   ws.a_prev.assign(nv, 0.0);
   ws.x_prev.assign(nx, 0.0);
   ws.a_iter.assign(nv, 0.0);
+  ws.a_older.assign(nv, 0.0);
   ws.q_save.assign(nq, 0.0);
   ws.v_save.assign(nv, 0.0);
   ws.a_save.assign(nv, 0.0);
