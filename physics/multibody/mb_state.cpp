@@ -59,6 +59,7 @@ Workspace make_workspace(const Model& m) {
   ws.a_prev.assign(nv, 0.0);
   ws.x_prev.assign(nx, 0.0);
   ws.a_iter.assign(nv, 0.0);
+  ws.a_older.assign(nv, 0.0);
   ws.q_save.assign(nq, 0.0);
   ws.v_save.assign(nv, 0.0);
   ws.a_save.assign(nv, 0.0);
@@ -87,7 +88,19 @@ std::string describe(const Model& m, const Status& s) {
     where += fmt::format(" in element '{}'", m.elements[s.element]->name());
   if (s.code == Status::kElementFailed && s.element >= 0 && s.element < static_cast<int>(m.elements.size()))
     where += fmt::format(": {}", m.elements[s.element]->step_failure());
-  return fmt::format("t = {:.6g} s: {}{}", s.t, what, where);
+  std::string help;
+  if (s.code == Status::kSingular) {
+    if (s.joint >= 0)
+      help = fmt::format(
+          "; the bodies that joint moves have no mass or inertia along one of its coordinates (give them a "
+          "positive inertia about its axis, or lock the coordinate with a fixed joint)");
+    else
+      help = "; the loop-closure equations are degenerate here (check the cut joints' frames)";
+    if (!m.rows.empty() && m.loop.method != LoopMethod::kAli3p)
+      help += ", or close the loops by ALI3-P (integrator = trapezoidal, loop_closure = ali3p), which also "
+              "solves mass matrices that are singular only off the constraints";
+  }
+  return fmt::format("t = {:.6g} s: {}{}{}", s.t, what, where, help);
 }
 
 }  // namespace hudsim::physics
