@@ -106,7 +106,7 @@ set_tests_properties(hudsim.simulate.box_on_ground PROPERTIES LABELS tools
 add_test(NAME hudsim.simulate.tractor COMMAND sh -c
   "$<TARGET_FILE:hudsim> simulate ${HUDSIM_SOURCE_DIR}/content/machines/tractor.machine --duration 2 --every 1000 | tail -n 1"
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-set_tests_properties(hudsim.simulate.tractor PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION "^1\\.9[0-9]*,")
+set_tests_properties(hudsim.simulate.tractor PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION "^2,")
 add_test(NAME hudsim.run.compact COMMAND hudsim run ${HUDSIM_SOURCE_DIR}/content/scenarios/compact.scenario --duration 8)
 set_tests_properties(hudsim.run.compact PROPERTIES LABELS tools
   PASS_REGULAR_EXPRESSION "ran the machine 'Compact tractor with front loader'.*state hash: 0x[0-9a-f]+")
