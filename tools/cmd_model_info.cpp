@@ -109,8 +109,13 @@ int run_model_info(const Options& o) {
                      mc.visuals.size());
     j += "  \"servos\": " + names(desc->controls.servos) + ",\n";
     j += "  \"controls\": " + json_list(mc.controls.routes(), [](const auto& r) { return js(r.describe); }) + ",\n";
-    j += "  \"sensors\": " + json_list(desc->sensors.sensors, [](const dsl::SensorDesc& x) {
-           return fmt::format("{{\"name\": {}, \"unit\": {}}}", js(x.name), js(x.unit));
+    std::vector<std::size_t> sensor_ids;
+    for (std::size_t i = 0; mc.sensors && i < mc.sensors->size(); ++i) sensor_ids.push_back(i);
+    j += "  \"sensors\": " + json_list(sensor_ids, [&](std::size_t i) {
+           const dsl::SensorDesc& x = desc->sensors.sensors[i];
+           return fmt::format("{{\"name\": {}, \"unit\": {}, \"measured\": {}, \"placeholder\": {}, \"describe\": {}}}",
+                              js(x.name), js(x.unit), mc.sensors->measured(i) ? "true" : "false",
+                              mc.sensors->placeholder(i) ? "true" : "false", js(mc.sensors->describe(i)));
          }) + ",\n";
     j += "  \"element_signals\": " + json_list(mc.signals, [](const physics::ElementSignal& x) { return js(x.name); }) + "\n";
     j += "}\n";
@@ -151,10 +156,11 @@ int run_model_info(const Options& o) {
   if (!mc.visuals.empty()) std::printf("visual meshes: %zu\n", mc.visuals.size());
   for (const auto& s2 : desc->controls.servos) std::printf("servo %s on joint %s\n", s2.name.c_str(), s2.joint.c_str());
   for (const auto& r : mc.controls.routes()) std::printf("control %s\n", r.describe.c_str());
-  if (!desc->sensors.sensors.empty()) {
-    std::printf("sensors (%zu):", desc->sensors.sensors.size());
-    for (const auto& x : desc->sensors.sensors) std::printf(" %s", x.name.c_str());
-    std::printf("\n");
+  if (mc.sensors && mc.sensors->size()) {
+    std::printf("sensors (%zu):\n", mc.sensors->size());
+    for (std::size_t i = 0; i < mc.sensors->size(); ++i)
+      std::printf("  %-20s %s%s\n", mc.sensors->name(i).c_str(), mc.sensors->describe(i).c_str(),
+                  mc.sensors->placeholder(i) ? "  [PLACEHOLDER]" : "");
   }
   return 0;
 }

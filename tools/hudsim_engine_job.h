@@ -130,12 +130,18 @@ inline int run_engine_job(const EngineJob& job) {
              job.realtime ? "paced in real time" : "headless (as fast as possible)", sim.input().describe());
   if (!content.world.sand.empty())
     fmt::print("note: the world's sand pile is not simulated yet (the sand field is a later issue); the ground is rigid.\n");
+  // Values in the sensors' display units (rpm, km/h, deg, ...), element signals in SI.
+  std::vector<double> factor;
   std::string header = fmt::format("{:>7}", "t (s)");
-  for (const auto& n : followed) header += fmt::format(" {:>14}", n);
+  for (const auto& n : followed) {
+    const dsl::SensorDesc* d = content.machine.sensors.find(n);
+    factor.push_back(d && d->unit_factor != 0.0 ? d->unit_factor : 1.0);
+    header += fmt::format(" {:>16}", d && !d->unit.empty() ? n + " (" + d->unit + ")" : n);
+  }
   fmt::print("what it did (every {:.4g} s):\n{}\n", 1.0 / sim.scheduler().effective_rate("summary"), header);
   for (std::size_t row = 0; row < summary->rows(); ++row) {
     std::string line = fmt::format("{:7.2f}", summary->time(row));
-    for (std::size_t c = 0; c < followed.size(); ++c) line += fmt::format(" {:14.4g}", summary->value(row, c));
+    for (std::size_t c = 0; c < followed.size(); ++c) line += fmt::format(" {:16.4g}", summary->value(row, c) / factor[c]);
     fmt::print("{}\n", line);
   }
   std::string systems;

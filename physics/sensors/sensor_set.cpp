@@ -155,8 +155,9 @@ SensorSet::SensorSet(const dsl::SensorCatalogue& catalogue, const SensorResolver
       case MeasureKind::kConstant:
       case MeasureKind::kPlaceholder: break;
     }
-    s.wraps = s.kind == MeasureKind::kHeading || s.kind == MeasureKind::kAngle ||
-              (s.kind == MeasureKind::kInclinometer && m.tilt == dsl::TiltAxis::kRoll);
+    // An inclinometer reads within -180..180 deg and is not unwrapped: a violent jolt that swings
+    // the specific force past the horizontal must not leave the filtered reading a turn away.
+    s.wraps = s.kind == MeasureKind::kHeading || s.kind == MeasureKind::kAngle;
     const dsl::ProcessingDesc& p = d.processing;
     if (p.filter < 0 || p.rate < 0 || p.latency < 0 || p.noise < 0 || p.quantum < 0)
       fail("negative processing setting (filter, rate, latency, noise, quantum)");

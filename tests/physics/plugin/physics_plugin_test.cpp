@@ -104,3 +104,28 @@ TEST(MachinePlugin, BoxRestsOnItsFloor) {
 
 }  // namespace
 }  // namespace hudsim::physics
+
+namespace hudsim::physics {
+namespace {
+// The tractor through the plugin: every joint signal on the bus is the state's coordinate.
+TEST(MachinePlugin, PublishesTheTractorsJointCoordinates) {
+  dsl::Session s;
+  dsl::MachineDesc desc;
+  ASSERT_TRUE(dsl::load_machine(s, std::string(HUDSIM_CONTENT_DIR) + "/machines/tractor.machine", desc));
+  MachinePlugin plugin;
+  plugin.load(desc, dsl::WorldDesc{});
+  engine::SignalBus bus;
+  plugin.register_signals(bus);
+  for (int i = 0; i < 50; ++i) ASSERT_TRUE(plugin.step(plugin.model().h).ok);
+  plugin.publish_signals(bus);
+  for (const Joint& j : plugin.model().joints) {
+    if (j.nq != 1) continue;
+    const auto id = bus.find("joint." + j.name + ".position");
+    ASSERT_TRUE(id.has_value()) << j.name;
+    EXPECT_EQ(bus.get(*id), plugin.state().q[static_cast<std::size_t>(j.q_start)]) << j.name;
+  }
+  const auto steer = bus.find("joint.steer_left.position");
+  EXPECT_LT(std::abs(bus.get(*steer)), 0.01);
+}
+}  // namespace
+}  // namespace hudsim::physics
