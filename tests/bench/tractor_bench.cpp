@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "dsl/dsl.h"
+#include "physics/contact/contact_broadphase.h"
 #include "physics/machine/machine.h"
 #include "physics/multibody/mb_dynamics.h"
 #include "physics/multibody/mb_forces.h"
@@ -70,7 +71,7 @@ double median_us(F&& f, int calls, int reps = 7) {
 }
 
 struct Stages {
-  double step, kinematics, mass_matrix, closure, solve, total_eval;
+  double step, kinematics, mass_matrix, closure, solve, total_eval, signals = 0, sensors = 0, broadphase = 0;
   std::vector<std::pair<std::string, double>> elements;  // evaluate() of each element
   std::vector<std::pair<std::string, double>> hooks;     // begin_step + end_step of each element
 };
@@ -94,6 +95,23 @@ Stages measure(Machine& m) {
     evaluate_terms(model, st.t, st.q.data(), st.v.data(), st.x.data(), ws);  // the solve overwrites its inputs
     closed_loop_dynamics(model, a.data(), ws);
   }, 5000) - median_us([&] { evaluate_terms(model, st.t, st.q.data(), st.v.data(), st.x.data(), ws); }, 5000);
+  s.signals = median_us([&] { update_signals(m); }, 5000);
+  if (m.sensors) s.sensors = median_us([&] { m.sensors->sample(sensor_inputs(m)); }, 5000);
+  if (m.contact) {  // the ODE broadphase alone, on the contact element's boxes where they are now
+    const auto& boxes = m.contact->model().boxes;
+    std::vector<char> is_static_c;
+    for (const auto& b : boxes) is_static_c.push_back(b.body == kGround);
+    std::unique_ptr<bool[]> is_static(new bool[boxes.size()]);
+    for (std::size_t i = 0; i < boxes.size(); ++i) is_static[i] = is_static_c[i] != 0;
+    contact::Broadphase bp(std::span<const bool>(is_static.get(), boxes.size()));
+    std::vector<contact::ProxyPair> pairs;
+    pairs.reserve(64);
+    const auto world = m.contact->world_boxes();
+    s.broadphase = median_us([&] {
+      for (std::size_t i = 0; i < world.size(); ++i) bp.set_aabb(i, world[i].p, world[i].aabb_half());
+      bp.collide(pairs);
+    }, 5000);
+  }
   fwd_position_base_to_tip(model, st.q.data(), ws);
   fwd_velocity_base_to_tip(model, st.v.data(), ws);
   const ElementContext ctx = element_context(model, st.t, st.q.data(), st.v.data(), ws);
@@ -120,8 +138,13 @@ void print(const char* title, const Stages& s) {
   std::printf("    mass matrix R^T M R and Qz          %8.3f us\n", s.mass_matrix);
   std::printf("    loop-closure terms                  %8.3f us\n", s.closure);
   std::printf("    penalty solve (LDL^T)               %8.3f us\n", s.solve);
-  for (const auto& [name, us] : s.elements) std::printf("    element %-27s %8.3f us\n", name.c_str(), us);
-  std::printf("  once per step, each element's begin_step + end_step:\n");
+  for (const auto& [name, us] : s.elements) {
+    std::printf("    element %-27s %8.3f us%s\n", name.c_str(), us,
+                name == "vehicle" ? "  (tires and driveline)" : name == "contact" ? "  (broad + narrow phase)" : "");
+    if (name == "contact") std::printf("      of which the ODE broadphase     %8.3f us\n", s.broadphase);
+  }
+  std::printf("  once per step: element signals %.3f us, sensors %.3f us; each element's begin_step + end_step:\n",
+              s.signals, s.sensors);
   for (const auto& [name, us] : s.hooks) std::printf("    element %-27s %8.3f us\n", name.c_str(), us);
 }
 
