@@ -185,6 +185,11 @@ class Block {
   int file_ = -1;
 };
 
+// The file, line and column of a block's entry, for descriptions that keep their source (physics
+// messages name it). Defined in schema_mechanism.cpp.
+struct SourceRef;
+SourceRef source_ref(const Block& b);
+
 // Value helpers for expressions already checked against a Type.
 uint32_t colour_value(const Expr& x);  // 0xRRGGBB for #rrggbb or a colour name
 const std::vector<std::pair<std::string_view, uint32_t>>& colour_names();

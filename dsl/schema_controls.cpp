@@ -60,13 +60,6 @@ const Section controls_section{
            "one route")
          .many()}};
 
-SourceRef where_of(const Block& b) {
-  SourceRef r;
-  const SourceFile& f = b.session().sources.file(b.range().file);
-  r.file = f.path;
-  f.line_col(b.range().begin, r.line, r.column);
-  return r;
-}
 
 void lower_controls(Block& root, MachineDesc& m) {
   for (Block s : root.child("actuators").all("servo")) {
@@ -83,7 +76,7 @@ void lower_controls(Block& root, MachineDesc& m) {
     d.stiffness = s.number("stiffness");
     d.damping = s.number("damping");
     d.max_torque = s.number("max_torque");
-    d.where = where_of(s);
+    d.where = source_ref(s);
     for (const auto& other : m.controls.servos)
       if (other.name == d.name) s.error(s.key_range(), fmt::format("servo '{}' is declared twice", d.name), "E014");
     m.controls.servos.push_back(d);
@@ -102,7 +95,7 @@ void lower_controls(Block& root, MachineDesc& m) {
     d.gain = c.number("gain");
     d.dead_zone = c.number("dead_zone");
     d.expo = c.number("expo");
-    d.where = where_of(c);
+    d.where = source_ref(c);
     if (d.target == ControlRouteDesc::Target::kServo) {
       bool found = false;
       for (const auto& s : m.controls.servos) found = found || s.name == d.name;

@@ -122,13 +122,7 @@ const Section mechanism_section{
 
 Vec3d vec3(const std::vector<double>& v) { return {v.size() > 0 ? v[0] : 0, v.size() > 1 ? v[1] : 0, v.size() > 2 ? v[2] : 0}; }
 
-SourceRef where(const Block& b) {
-  SourceRef r;
-  const SourceFile& f = b.session().sources.file(b.range().file);
-  r.file = f.path;
-  f.line_col(b.range().begin, r.line, r.column);
-  return r;
-}
+SourceRef where(const Block& b) { return source_ref(b); }
 
 // The location of an entry (the block's own when the entry is absent).
 SourceRef where_entry(const Block& b, std::string_view key) {
@@ -290,4 +284,12 @@ const bool registered = register_schema<MachineDesc>(
     {block("mechanism", {}, mechanism_section, "the machine's multibody model")}, &lower_mechanism);
 
 }  // namespace
+SourceRef source_ref(const Block& b) {
+  SourceRef r;
+  const SourceFile& f = b.session().sources.file(b.range().file);
+  r.file = f.path;
+  f.line_col(b.range().begin, r.line, r.column);
+  return r;
+}
+
 }  // namespace hudsim::dsl

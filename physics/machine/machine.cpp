@@ -176,14 +176,7 @@ struct Assembly {
 
   void finish() {
     Model& model = m.model;
-    model.elements = elements;
-    model.element_state_start.clear();
-    int nx = 0;
-    for (const auto& e : model.elements) {
-      model.element_state_start.push_back(nx);
-      nx += static_cast<int>(e->state_count());
-    }
-    model.nx = nx;
+    set_elements(model, elements);
     m.state = make_state(model);
     m.ws = make_workspace(model);
     const AssemblyResult a = assemble(model, m.state, m.ws);

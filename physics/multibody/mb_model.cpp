@@ -153,6 +153,17 @@ void ModelBuilder::add_point_load(std::string name, int body, const Vec3& p_B, c
   loads_.push_back(PointLoad{std::move(name), body, p_B, f_W, t_W});
 }
 
+void set_elements(Model& m, std::vector<std::shared_ptr<ForceElement>> elements) {
+  m.elements = std::move(elements);
+  m.element_state_start.clear();
+  int nx = 0;
+  for (const auto& e : m.elements) {
+    m.element_state_start.push_back(nx);
+    nx += static_cast<int>(e->state_count());
+  }
+  m.nx = nx;
+}
+
 void ModelBuilder::add_element(std::shared_ptr<ForceElement> e) { m_.elements.push_back(std::move(e)); }
 void ModelBuilder::set_gravity(const Vec3& g) { m_.gravity_W = g; }
 void ModelBuilder::set_integrator(Integrator i) { m_.integrator = i; }
@@ -371,13 +382,7 @@ Model ModelBuilder::build() const {
                                   std::to_string(f.coordinate));
     m.joint_forces.push_back(JointForce{f.name, m.joints[j].v_start + f.coordinate, f.value});
   }
-  m.element_state_start.clear();
-  int nx = 0;
-  for (const auto& e : m.elements) {
-    m.element_state_start.push_back(nx);
-    nx += static_cast<int>(e->state_count());
-  }
-  m.nx = nx;
+  set_elements(m, m.elements);
   if (m.loop.method == LoopMethod::kAli3p && m.integrator != Integrator::kTrapezoidal)
     throw std::invalid_argument(
         "loop closure 'ali3p' needs the trapezoidal integrator (integrator = trapezoidal); with rk4 close the loop "

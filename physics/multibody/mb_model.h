@@ -155,6 +155,9 @@ class Model {
   std::vector<std::string> coordinate_names() const;
 };
 
+// Replaces the model's force elements (in evaluation order) and lays out their states in State::x.
+void set_elements(Model& m, std::vector<std::shared_ptr<ForceElement>> elements);
+
 // Builds a model in C++ (the API build_model() uses for descriptions). Poses of frames are given
 // in the author's body frames (origin anywhere; centre of mass at `com`).
 class ModelBuilder {
