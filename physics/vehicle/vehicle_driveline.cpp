@@ -247,6 +247,28 @@ void Driveline::set_capacities(const ActuatorInputs& in, bool engine_running, do
   }
 }
 
+// Locks device d if the constraint torque it would carry under tau is within its capacity
+// (projecting the speeds onto the new constraints); otherwise it slips against that torque.
+void Driveline::try_stick(int d, const ShaftVec& tau, std::span<double> x, DrivelineHost& host) {
+  Device& dev = devices_[static_cast<std::size_t>(d)];
+  dev.locked = true;
+  RowMat A;
+  build_rows(A);
+  RowVec lambda;
+  constraint_torques(A, tau, lambda);
+  // This device's row is among the device rows at the end, in device order.
+  int row = static_cast<int>(A.rows()) - locked_count();
+  for (int k = 0; k < d; ++k) row += devices_[static_cast<std::size_t>(k)].locked ? 1 : 0;
+  if (std::abs(lambda(row)) <= dev.capacity) {
+    rebuild_projection();
+    project(x, host);
+    dev.dir = 0.0;
+  } else {
+    dev.locked = false;
+    dev.dir = -sign(lambda(row));
+  }
+}
+
 void Driveline::begin_step_devices(bool changed, bool engine_running, std::span<double> x, DrivelineHost& host) {
   for (auto& d : devices_)
     if (d.locked && d.capacity <= 0.0) {
@@ -272,23 +294,7 @@ void Driveline::begin_step_devices(bool changed, bool engine_running, std::span<
       host.shaft_torques(tau);
       tau_ready = true;
     }
-    dev.locked = true;
-    RowMat A;
-    build_rows(A);
-    RowVec lambda;
-    constraint_torques(A, tau, lambda);
-    // This device's row is among the device rows at the end, in device order.
-    int count = 0;
-    for (int k = 0; k <= d; ++k) count += devices_[static_cast<std::size_t>(k)].locked ? 1 : 0;
-    const int row = static_cast<int>(A.rows()) - locked_count() + count - 1;
-    if (std::abs(lambda(row)) <= dev.capacity) {
-      rebuild_projection();
-      project(x, host);
-      dev.dir = 0.0;
-    } else {
-      dev.locked = false;
-      dev.dir = -sign(lambda(row));
-    }
+    try_stick(d, tau, x, host);
   }
 }
 
@@ -328,21 +334,7 @@ void Driveline::end_step_devices(const ShaftVec& tau, bool engine_running, std::
     const double rel = relative_speed(d, x);
     const bool crossed = dev.dir != 0.0 && rel * dev.dir <= 0.0;
     if (!crossed && std::abs(rel) >= eps_) continue;
-    dev.locked = true;
-    RowMat A;
-    build_rows(A);
-    RowVec lambda;
-    constraint_torques(A, tau, lambda);
-    int row = static_cast<int>(A.rows()) - locked_count();
-    for (int k = 0; k < d; ++k) row += devices_[static_cast<std::size_t>(k)].locked ? 1 : 0;
-    if (std::abs(lambda(row)) <= dev.capacity) {
-      rebuild_projection();
-      project(x, host);
-      dev.dir = 0.0;
-    } else {
-      dev.locked = false;
-      dev.dir = -sign(lambda(row));
-    }
+    try_stick(d, tau, x, host);
   }
   // Keep the speeds on the constraints (removes round-off drift).
   project(x, host);

@@ -127,6 +127,7 @@ class Driveline {
   void constraint_torques(const RowMat& A, const ShaftVec& tau, RowVec& lambda) const;
   double relative_speed(int d, std::span<const double> s) const;
   int locked_count() const;
+  void try_stick(int d, const ShaftVec& tau, std::span<double> x, DrivelineHost& host);
 
   int shafts_ = 3;
   ShaftVec inertia_, inv_inertia_;
