@@ -122,6 +122,18 @@ class Compiler {
         info.what = "abs(" + info.what + ")";
         return emit(n);
       }
+      case ExprKind::Distance: {
+        const PlaceInfo* p = place(x.args[0], "distance to");
+        if (!p) return fail();
+        CondNode n;
+        n.op = CondOp::Signal;
+        n.slot = signal_slot(place_distance_signal(p->name));
+        info.dim = dims::length;
+        info.dimensional = true;
+        info.what = fmt::format("the distance to {} '{}'", p->kind, p->name);
+        info.unit = "m";
+        return emit(n);
+      }
       case ExprKind::Neg: {
         int a = numeric(x.args[0], info);
         if (a < 0) return -1;
@@ -311,8 +323,45 @@ class Compiler {
     return emit(n);
   }
 
+  const PlaceInfo* place(const Expr& name, std::string_view what) {
+    for (const auto& p : scope_.places)
+      if (p.name == name.text) return &p;
+    std::vector<std::string_view> names;
+    for (const auto& p : scope_.places) names.push_back(p.name);
+    Diagnostic& d = diags_.error("E022", name.range, fmt::format("unknown place '{}' after '{}'", name.text, what));
+    auto near = nearest(name.text, names);
+    if (!near.empty()) d.help(fmt::format("did you mean '{}'?", near));
+    if (names.empty()) d.note("places are the zones and sand piles of the scenario's world; this one has none");
+    else d.note(fmt::format("places of the world: {}", fmt::join(names, ", ")));
+    return nullptr;
+  }
+
+  int inside(const Expr& x) {
+    const PlaceInfo* p = place(x.args[0], "in " + x.text);
+    if (!p) return fail();
+    if (x.text != "place" && x.text != p->kind) {
+      diags_.error("E024", x.range, fmt::format("'{}' is a {}, not a {}", p->name, p->kind, x.text))
+          .help(fmt::format("write `in {} {}`", p->kind, p->name));
+      return fail();
+    }
+    CondNode s;
+    s.op = CondOp::Signal;
+    s.slot = signal_slot(place_inside_signal(p->name));
+    int a = emit(s);
+    CondNode half;
+    half.op = CondOp::Const;
+    half.k = 0.5;
+    int b = emit(half);
+    CondNode n;
+    n.op = CondOp::Gt;
+    n.a = a;
+    n.b = b;
+    return emit(n);
+  }
+
   int boolean(const Expr& x) {
     switch (x.kind) {
+      case ExprKind::Inside: return inside(x);
       case ExprKind::Compare: return compare(x);
       case ExprKind::In: return in_range(x);
       case ExprKind::Deadband: return deadband(x);
@@ -413,6 +462,9 @@ std::string source_text(const Diagnostics& diags, const Expr& x) {
 }
 
 }  // namespace
+
+std::string place_inside_signal(std::string_view place) { return fmt::format("place.{}.inside", place); }
+std::string place_distance_signal(std::string_view place) { return fmt::format("place.{}.distance", place); }
 
 bool compile_condition(const Expr& x, const ConditionScope& scope, Diagnostics& diags, ConditionProgram& out) {
   out = ConditionProgram{};

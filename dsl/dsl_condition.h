@@ -66,12 +66,25 @@ struct SignalInfo {
   std::string unit;  // display unit, for messages
 };
 
+// A place of the world a condition can name: `in zone dump`, `distance to pile`. The scenario
+// runtime publishes, from the vehicle's position sensor (vehicle.x, vehicle.y), the signals
+// place.<name>.inside (1 inside the place's rectangle, else 0) and place.<name>.distance (m, from
+// the vehicle to the nearest point of the rectangle; 0 inside).
+struct PlaceInfo {
+  std::string name;
+  std::string kind;  // "zone" or "pile"
+};
+std::string place_inside_signal(std::string_view place);
+std::string place_distance_signal(std::string_view place);
+
 struct ConditionScope {
   // Looks a signal up (nullptr: no catalogue; every name is accepted as a signal of unknown range).
   std::function<SignalInfo(std::string_view)> signal;
   std::vector<std::string_view> signal_names;  // for "did you mean"
   // Named conditions visible here (name -> expression).
   std::vector<std::pair<std::string, const Expr*>> named;
+  // Places of the world (scenarios only; empty elsewhere: `in zone` is then an error).
+  std::vector<PlaceInfo> places;
 };
 
 // Compiles a checked condition expression. Errors (E022 unknown name, E023 unknown signal, E024

@@ -30,6 +30,8 @@ const char* expr_kind_name(ExprKind k) {
     case ExprKind::For: return "condition";
     case ExprKind::Deadband: return "condition";
     case ExprKind::Latch: return "condition";
+    case ExprKind::Inside: return "condition";
+    case ExprKind::Distance: return "distance";
   }
   return "value";
 }
@@ -617,7 +619,39 @@ class Parser {
       x.range = r.to(x.range);
       return x;
     }
+    if (at_ident("in")) {  // in zone dump: the vehicle is inside a place of the world
+      SourceRange r = cur_range();
+      ++pos_;
+      Expr x = make(ExprKind::Inside, r);
+      x.text = place_kind("in");
+      x.args.push_back(place_name("in " + x.text));
+      x.range = r.to(x.args[0].range);
+      return x;
+    }
     return parse_cmp(depth);
+  }
+  // After `in`: the place kind word (zone, pile or place).
+  std::string place_kind(std::string_view after) {
+    if (at(Tok::Ident) && (cur().text == "zone" || cur().text == "pile" || cur().text == "place")) {
+      std::string k = cur().text;
+      ++pos_;
+      return k;
+    }
+    error("E009", cur_range(), fmt::format("expected 'zone', 'pile' or 'place' after '{}', got {}", after, describe(cur())))
+        .help("write e.g. `in zone dump` (the vehicle is inside the world's zone 'dump')");
+    throw SyntaxError{};
+  }
+  // The name of a place of the world (`in zone dump`, `distance to pile`).
+  Expr place_name(std::string_view after) {
+    if (!at(Tok::Ident) || is_keyword(cur().text) || cur().newline_before) {
+      error("E009", cur_range(), fmt::format("expected the name of a zone or pile after '{}', got {}", after, describe(cur())))
+          .help("places are the world's `zone` and `sand` entries, by name");
+      throw SyntaxError{};
+    }
+    Expr x = make(ExprKind::Name, cur_range());
+    x.text = cur().text;
+    ++pos_;
+    return x;
   }
   Expr parse_cmp(int depth) {
     Expr lhs = parse_range(depth);
@@ -807,6 +841,13 @@ class Parser {
           Expr x = make(ExprKind::Bool, r);
           x.number = (t.text == "true" || t.text == "on") ? 1.0 : 0.0;
           x.text = t.text;
+          return x;
+        }
+        if (t.text == "distance" && at_ident("to") && !cur().newline_before) {  // distance to pile
+          ++pos_;
+          Expr x = make(ExprKind::Distance, r);
+          x.args.push_back(place_name("distance to"));
+          x.range = r.to(x.args[0].range);
           return x;
         }
         if (at(Tok::LParen) && !cur().newline_before) {

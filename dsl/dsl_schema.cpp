@@ -235,6 +235,7 @@ bool is_condition_kind(ExprKind k) {
   switch (k) {
     case ExprKind::Compare: case ExprKind::In: case ExprKind::Not: case ExprKind::And: case ExprKind::Or:
     case ExprKind::For: case ExprKind::Deadband: case ExprKind::Latch: case ExprKind::Name: case ExprKind::Bool:
+    case ExprKind::Inside:
       return true;
     default: return false;
   }

@@ -301,7 +301,10 @@ bool lower_tree(Session& session, int index, ContentTree& out) {
     ok = session.lower(out.machine_file, out.machine) && ok;
     session.sensors = &out.machine.sensors;
   }
-  if (out.world_file >= 0) ok = session.lower(out.world_file, out.world) && ok;
+  if (out.world_file >= 0) {
+    ok = session.lower(out.world_file, out.world) && ok;
+    session.world = &out.world;
+  }
   bool hud_ok = out.hud_file >= 0 && session.lower(out.hud_file, out.hud);
   ok = (out.hud_file < 0 || hud_ok) && ok;
   session.hud = hud_ok ? &out.hud : nullptr;  // gauge names are checked only against a HUD that loaded
@@ -322,6 +325,7 @@ bool load_scenario(Session& session, const std::string& path, ContentTree& out) 
   bool ok = lower_tree(session, index, out);
   session.sensors = nullptr;  // they point into `out`
   session.hud = nullptr;
+  session.world = nullptr;
   return ok;
 }
 
@@ -344,6 +348,7 @@ int load_any(Session& session, const std::string& path, ContentTree& out) {
   }
   session.sensors = nullptr;  // they point into `out`
   session.hud = nullptr;
+  session.world = nullptr;
   return index;
 }
 

@@ -38,6 +38,7 @@ class Session {
   // the sensor catalogue of the machine in use and the HUD layout of the scenario.
   const SensorCatalogue* sensors = nullptr;
   const HudLayout* hud = nullptr;
+  const WorldDesc* world = nullptr;  // the scenario's world: its zones and piles are places
   // A ConditionScope over `sensors` (every signal name accepted when there is no catalogue).
   ConditionScope condition_scope() const;
 

@@ -48,6 +48,8 @@ enum class ExprKind {
   For,       // args = {condition, duration}
   Deadband,  // args = {comparison or in, width}
   Latch,     // args = {enter, leave}
+  Inside,    // `in zone dump`: text = the place kind written (zone, pile, place), args = {name}
+  Distance,  // `distance to pile`: args = {name}; a length (m)
 };
 const char* expr_kind_name(ExprKind k);
 

@@ -34,7 +34,8 @@ const Section rule_section{
               "highlight a gauge (default green)")
             .many(),
         entry("blink", {label("gauge", name(), "a gauge of the HUD")}, "make a gauge blink").many(),
-        prop("message", text(), "a short message shown while the condition holds"),
+        prop("message", text(), "a short message shown in the HUD's message area while the condition holds"),
+        prop("cue", name(), "a named sound played each time the condition begins to hold"),
     }};
 
 const Section task_section{
@@ -49,8 +50,69 @@ const Section task_section{
             .many(),
         block("when", {}, rule_section, "a rule: `when <condition> { ... }`").with_when().many(),
         entry("done", {}, "the task is finished when this holds: `done when <condition>`").with_when(),
+        entry("next", {label("task", name(), "the task to go to")},
+              "where to go when the task is done: `next <task> when <condition>` (the first that holds; "
+              "otherwise the next task in the file)")
+            .with_when()
+            .many(),
+        prop("message", text(), "a message shown in the HUD's message area during the whole task"),
+        prop("cue", name(), "a named sound played when the task begins"),
         prop("advances", boolean(), "finishing this task moves the scenario toward its goal").defaults("off"),
         prop("time_limit", number(dims::time).at_least(0.0), "time allowed for this task (0: none)").defaults("0 s"),
+    }};
+
+const Section alarm_section{
+    "alarm",
+    "An alarm: `alarm <name> when <condition> { priority = warning  message = ... }`.",
+    {
+        prop("priority", one_of({"info", "warning", "danger"}), "the banner's colour and precedence").defaults("warning"),
+        prop("message", text(), "banner text").required(),
+        prop("detail", text(), "a second, smaller line"),
+        prop("image", path(), "an icon (PNG) shown with the banner"),
+        prop("latched", boolean(), "stay until acknowledged (alarm_ack), even after the condition clears").defaults("off"),
+    }};
+
+const Section score_term_section{
+    "penalty",
+    "A penalty or bonus: `penalty <name> when <condition> { points = 2  per = occurrence }`.",
+    {
+        prop("points", number().at_least(0.0), "points per occurrence, per second, or once at the end").required(),
+        prop("per", one_of({"occurrence", "second", "end"}),
+             "occurrence: each time the condition begins to hold; second: per second it holds; end: once, if "
+             "it holds when the run ends")
+            .defaults("occurrence"),
+        prop("max", number().at_least(0.0), "cap on the term's total points (0: none)").defaults("0"),
+    }};
+
+const Section metric_section{
+    "metric",
+    "A measured term: `metric delivered { signal = sand.moved  points = 1  every = 100 kg }`.",
+    {
+        prop("signal", signal(), "the signal measured").required(),
+        prop("points", any_quantity(), "points per `every` of the measure (negative: a cost)").required(),
+        prop("every", any_quantity(), "the amount of the measure that earns `points`, in the signal's unit").required(),
+        prop("of", one_of({"value", "increase", "decrease"}),
+             "the measure: the signal's value at the end, its increase or its decrease over the run")
+            .defaults("value"),
+    }};
+
+const Section scoring_section{
+    "scoring",
+    "The score: an initial score, penalties, bonuses, metrics, and the pass mark.",
+    {
+        prop("initial", number(), "the score at the start").defaults("0"),
+        prop("pass", number(), "the run passes when it reaches the goal with a score >= pass").defaults("0"),
+        block("penalty", {label("name", name(), "the penalty's name")}, score_term_section,
+              "points lost: `penalty <name> when <condition> { points = ... }`")
+            .with_when()
+            .many(),
+        block("bonus", {label("name", name(), "the bonus's name")}, score_term_section,
+              "points won: `bonus <name> when <condition> { points = ... }`")
+            .with_when()
+            .many(),
+        block("metric", {label("name", name(), "the metric's name")}, metric_section,
+              "points from a measure at the end of the run")
+            .many(),
     }};
 
 const Section breakdown_section{
@@ -85,7 +147,7 @@ class ScenarioLowering {
       if (int w = session_.import_of(index, Kind::World); w >= 0) s_.world_file = session_.loaded(w).canonical;
       if (int h = session_.import_of(index, Kind::Hud); h >= 0) s_.hud_file = session_.loaded(h).canonical;
     }
-    scope_ = session_.condition_scope();
+    scope_ = scenario_scope(session_);
     // Named conditions first: later conditions may use them by name.
     for (Block c : root_.all("condition")) {
       std::string name = c.label_text(0);
@@ -114,7 +176,24 @@ class ScenarioLowering {
       unique(s_.breakdowns, d.name, b, "breakdown");
       s_.breakdowns.push_back(std::move(d));
     }
+    for (Block a : root_.all("alarm")) {
+      AlarmDesc d;
+      d.name = a.label_text(0);
+      if (const Expr* w = a.when()) compile(*w, d.when);
+      const std::string p = a.text("priority");
+      d.priority = p == "danger" ? AlarmPriority::danger : p == "info" ? AlarmPriority::info : AlarmPriority::warning;
+      d.message = a.text("message");
+      d.detail = a.text("detail");
+      d.image = a.path("image");
+      d.latched = a.boolean("latched");
+      d.pos = pos_of(a);
+      unique(s_.alarms, d.name, a, "alarm");
+      s_.alarms.push_back(std::move(d));
+    }
+    if (Block sc = root_.child("scoring"); sc.present()) scoring(sc);
+    for (Block t : root_.all("task")) task_names_.push_back(t.label_text(0));
     for (Block t : root_.all("task")) s_.tasks.push_back(task(t));
+
     if (root_.has("repeat_from")) {
       std::string from = root_.text("repeat_from");
       for (size_t i = 0; i < s_.tasks.size(); ++i)
@@ -138,6 +217,99 @@ class ScenarioLowering {
   }
 
   void compile(const Expr& x, ConditionProgram& out) { compile_condition(x, scope_, session_.diags, out); }
+
+  // The built-in scenario signals and the world's places join the machine's sensors.
+  static ConditionScope scenario_scope(const Session& session) {
+    ConditionScope scope = session.condition_scope();
+    auto sensors = scope.signal;
+    scope.signal = [sensors](std::string_view name) {
+      for (const auto& b : scenario_signals())
+        if (b.name == name) {
+          SignalInfo info;
+          info.known = true;
+          info.dim = b.dim;
+          info.lo = b.lo;
+          info.hi = b.hi;
+          info.unit = b.unit;
+          return info;
+        }
+      return sensors ? sensors(name) : SignalInfo{};
+    };
+    if (!scope.signal_names.empty())
+      for (const auto& b : scenario_signals()) scope.signal_names.push_back(b.name);
+    if (session.world) {
+      for (const auto& z : session.world->zones) scope.places.push_back({z.name, "zone"});
+      for (const auto& p : session.world->sand) scope.places.push_back({p.name, "pile"});
+    }
+    return scope;
+  }
+
+  void scoring(Block& sc) {
+    ScoringDesc& d = s_.scoring;
+    d.present = true;
+    d.initial = sc.number("initial");
+    d.pass = sc.number("pass");
+    for (const char* kind : {"penalty", "bonus"})
+      for (Block b : sc.all(kind)) {
+        ScoreTermDesc t;
+        t.kind = std::string_view(kind) == "penalty" ? ScoreTermDesc::Kind::penalty : ScoreTermDesc::Kind::bonus;
+        t.name = b.label_text(0);
+        if (const Expr* w = b.when()) compile(*w, t.when);
+        t.points = b.number("points");
+        const std::string per = b.text("per");
+        t.per = per == "second" ? ScoreTermDesc::Per::second
+                : per == "end"  ? ScoreTermDesc::Per::end
+                                : ScoreTermDesc::Per::occurrence;
+        t.max = b.number("max");
+        t.pos = pos_of(b);
+        unique(d.terms, t.name, b, "score term");
+        d.terms.push_back(std::move(t));
+      }
+    for (Block b : sc.all("metric")) {
+      ScoreTermDesc t;
+      t.kind = ScoreTermDesc::Kind::metric;
+      t.name = b.label_text(0);
+      t.signal = b.text("signal");
+      t.points = b.number("points");
+      t.every = b.number("every");
+      const Expr* every = b.expr("every");
+      if (every) t.every_text = every->has_unit ? fmt::format("{} {}", every->written, every->text) : fmt::format("{}", every->written);
+      const std::string of = b.text("of");
+      t.of = of == "increase" ? ScoreTermDesc::Of::increase
+             : of == "decrease" ? ScoreTermDesc::Of::decrease
+                                : ScoreTermDesc::Of::value;
+      t.pos = pos_of(b);
+      metric_units(b, t);
+      unique(d.terms, t.name, b, "score term");
+      d.terms.push_back(std::move(t));
+    }
+  }
+
+  // A metric's `every` must have the dimension of its signal, and must not be zero.
+  void metric_units(const Block& b, const ScoreTermDesc& t) {
+    const Expr* every = b.expr("every");
+    const Expr* sig = b.expr("signal");
+    if (!every || !sig) return;
+    SignalInfo info = scope_.signal ? scope_.signal(t.signal) : SignalInfo{};
+    if (scope_.signal && !info.known) {
+      Diagnostic& d = session_.diags.error("E023", sig->range, fmt::format("unknown signal '{}'", t.signal));
+      auto near = nearest(t.signal, scope_.signal_names);
+      if (!near.empty()) d.help(fmt::format("did you mean '{}'?", near));
+      return;
+    }
+    if (info.known && every->kind == ExprKind::Number && (every->has_unit || !info.dim.dimensionless()) &&
+        every->dim != info.dim) {
+      session_.diags
+          .error("E024", every->range,
+                 fmt::format("incompatible units: '{}' is {}, but every = {} is {}", t.signal,
+                             info.dim.dimensionless() ? "dimensionless" : info.dim.name(), t.every_text,
+                             every->dim.dimensionless() ? "dimensionless" : every->dim.name()))
+          .help(fmt::format("write the amount in the signal's unit, e.g. `every = 1 {}`",
+                            info.unit.empty() ? info.dim.si_unit() : info.unit));
+      return;
+    }
+    if (t.every == 0.0) session_.diags.error("E025", every->range, "a metric's `every` cannot be zero");
+  }
 
   // Checks a gauge name against the HUD the scenario imports.
   void gauge(const Expr* x) {
@@ -194,9 +366,27 @@ class ScenarioLowering {
         rule.highlight.push_back(h);
       }
       rule.message = r.text("message");
+      rule.cue = r.text("cue");
       rule.pos = pos_of(r);
       d.rules.push_back(std::move(rule));
     }
+    for (Block n : t.all("next")) {
+      NextDesc x;
+      x.task = n.label_text(0);
+      if (const Expr* w = n.when()) compile(*w, x.when);
+      x.pos = pos_of(n);
+      for (size_t i = 0; i < task_names_.size(); ++i)
+        if (task_names_[i] == x.task && x.index < 0) x.index = static_cast<int>(i);
+      if (x.index < 0) {
+        std::vector<std::string_view> names(task_names_.begin(), task_names_.end());
+        Diagnostic& e = n.error(n.label(0) ? n.label(0)->range : n.range(), fmt::format("no task named '{}'", x.task), "E022");
+        auto near = nearest(x.task, names);
+        if (!near.empty()) e.help(fmt::format("did you mean '{}'?", near));
+      }
+      d.next.push_back(std::move(x));
+    }
+    d.message = t.text("message");
+    d.cue = t.text("cue");
     Block done = t.child("done");
     if (const Expr* w = done.when()) compile(*w, d.done);
     d.advances_goal = t.boolean("advances");
@@ -208,9 +398,12 @@ class ScenarioLowering {
   ScenarioDesc& s_;
   Session& session_;
   ConditionScope scope_;
+  std::vector<std::string> task_names_;  // every task, in file order (for `next`)
 };
 
 void lower_scenario(Block& root, ScenarioDesc& s) { ScenarioLowering(root, s).run(); }
+
+constexpr double kHuge = 1e300;
 
 const bool registered = register_schema<ScenarioDesc>(
     "scenario", "The scenario: goal, limits, conditions, breakdowns, tasks.",
@@ -222,6 +415,11 @@ const bool registered = register_schema<ScenarioDesc>(
         with_labels(prop("condition", condition(), "a named condition, usable by name in later conditions"),
                     {label("name", name(), "the condition's name")})
             .many(),
+        block("alarm", {label("name", name(), "the alarm's name")}, alarm_section,
+              "an alarm in the HUD's banner slot: `alarm <name> when <condition> { ... }`")
+            .with_when()
+            .many(),
+        block("scoring", {}, scoring_section, "the score: initial, penalties, bonuses, metrics, pass mark"),
         block("breakdown", {label("name", name(), "the breakdown's name")}, breakdown_section,
               "a failure: `breakdown <name> when <condition> { ... }`")
             .with_when()
@@ -233,4 +431,16 @@ const bool registered = register_schema<ScenarioDesc>(
     &lower_scenario);
 
 }  // namespace
+
+std::span<const ScenarioSignal> scenario_signals() {
+  static const ScenarioSignal table[] = {
+      {"time", dims::time, 0.0, kHuge, "s", "the scenario clock: time since the run began"},
+      {"task.time", dims::time, 0.0, kHuge, "s", "time since the current task began"},
+      {"task.index", dims::none, 0.0, kHuge, "1", "index of the current task in the file (0 = first)"},
+      {"score", dims::none, -kHuge, kHuge, "1", "the score so far"},
+      {"cycles", dims::none, 0.0, kHuge, "1", "times the task list has started again (repeat_from)"},
+  };
+  return table;
+}
+
 }  // namespace hudsim::dsl

@@ -35,6 +35,7 @@ struct StepContext {
   Registry* registry = nullptr;
   SignalBus* bus = nullptr;
   Controls* controls = nullptr;
+  bool* stop = nullptr;   // a system sets *stop = true to end the run after this step
 };
 
 // A system: a named function over the registry and the bus. update() must not allocate.

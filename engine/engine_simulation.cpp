@@ -114,12 +114,14 @@ void Simulation::step_loop() {
   ctx.registry = &registry_;
   ctx.bus = &bus_;
   ctx.controls = &controls_;
+  ctx.stop = &stop_;
+  stop_ = false;
   // One clock reading per step: a step's end is the next step's start (headless), or the wait for
   // the boundary returns the time it read (paced).
   clock_.start();
   wall_start_ = clock_.boundary(0);
   auto began = wall_start_;
-  for (std::int64_t n = 0; n < prepared_ && !failed_; ++n) {
+  for (std::int64_t n = 0; n < prepared_ && !failed_ && !stop_; ++n) {
     if (paced) {
       const auto late = clock_.wait_for_boundary(n);
       timer_.record_lateness(late);
@@ -145,6 +147,7 @@ RunResult Simulation::finish() {
   r.sim_time = static_cast<double>(step_) * config_.h;
   r.timing = timer_.summarize(config_.mode, config_.h, wall_s_, static_cast<double>(r.steps) * config_.h);
   r.state_hash = state_hash();
+  r.stopped = stop_;
   if (recorder_.overflowed() && r.ok) {
     r.ok = false;
     r.message = "the controls recorder ran out of its reserved room (internal error)";

@@ -46,6 +46,7 @@ struct RunResult {
   double sim_time = 0.0;    // s: total_steps * h
   TimingSummary timing;
   std::uint64_t state_hash = 0;
+  bool stopped = false;     // a system ended the run early (StepContext::stop)
 };
 
 class Simulation {
@@ -107,6 +108,7 @@ class Simulation {
   MonoClock::time_point wall_start_{};
   double wall_s_ = 0.0;
   bool failed_ = false;
+  bool stop_ = false;
   std::string failure_;
 };
 

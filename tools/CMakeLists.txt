@@ -1,7 +1,7 @@
 # Programs: every program is built into build/bin/.
 # hudsim = hudsim.cpp + one file per subcommand (cmd_*.cpp).
 file(GLOB HUDSIM_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(hudsim hudsim.cpp ${HUDSIM_COMMANDS})
+add_executable(hudsim hudsim.cpp scenario_job.cpp ${HUDSIM_COMMANDS})
 target_link_libraries(hudsim PRIVATE hudsim_engine hudsim_physics_plugin hudsim_hud hudsim_dsl CLI11::CLI11 spdlog::spdlog)
 target_compile_definitions(hudsim PRIVATE HUDSIM_CONTENT_DIR="${HUDSIM_SOURCE_DIR}/content")
 target_include_directories(hudsim PRIVATE ${HUDSIM_SOURCE_DIR})
@@ -34,13 +34,13 @@ endif()
 # Command-line checks of hudsim (the main job, record + replay, bad arguments exit 2).
 add_test(NAME hudsim.main_job COMMAND hudsim)
 set_tests_properties(hudsim.main_job PROPERTIES LABELS tools
-  PASS_REGULAR_EXPRESSION "ran the machine 'Tractor with front loader'.*what it did.*state hash: 0x[0-9a-f]+")
+  PASS_REGULAR_EXPRESSION "hudsim: (success|time_limit|goal_missed|breakdown \\([a-z_]+\\)) after [0-9.]+ s simulated.*score")
 add_test(NAME hudsim.record_replay COMMAND sh -c
-  "$<TARGET_FILE:hudsim> run --duration 5 --record hudsim_test.rec && $<TARGET_FILE:hudsim> replay hudsim_test.rec"
+  "$<TARGET_FILE:hudsim> run --until 5 --record hudsim_test.rec --quiet; $<TARGET_FILE:hudsim> replay hudsim_test.rec"
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(hudsim.record_replay PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION "replay OK")
-foreach(bad "run --duration -1" "run --bogus" "run --input /nonexistent.csv" "replay" "no-such-command"
-            "run --input ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt" "replay ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt")
+foreach(bad "run --duration -1" "run --bogus" "run --driver /nonexistent.csv" "replay" "no-such-command"
+            "run --driver ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt" "replay ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt")
   string(REPLACE "${CMAKE_CURRENT_SOURCE_DIR}/" "" name "${bad}")
   string(MAKE_C_IDENTIFIER "${name}" name)
   add_test(NAME hudsim.bad_args.${name} COMMAND sh -c "$<TARGET_FILE:hudsim> ${bad}; test $? -eq 2")
@@ -107,9 +107,9 @@ add_test(NAME hudsim.simulate.tractor COMMAND sh -c
   "$<TARGET_FILE:hudsim> simulate ${HUDSIM_SOURCE_DIR}/content/machines/tractor.machine --duration 2 --every 1000 | tail -n 1"
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(hudsim.simulate.tractor PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION "^2,")
-add_test(NAME hudsim.run.compact COMMAND hudsim run ${HUDSIM_SOURCE_DIR}/content/scenarios/compact.scenario --duration 8)
+add_test(NAME hudsim.run.compact COMMAND hudsim run ${HUDSIM_SOURCE_DIR}/content/scenarios/compact.scenario --until 8)
 set_tests_properties(hudsim.run.compact PROPERTIES LABELS tools
-  PASS_REGULAR_EXPRESSION "ran the machine 'Compact tractor with front loader'.*state hash: 0x[0-9a-f]+")
+  PASS_REGULAR_EXPRESSION "on the machine 'Compact tractor with front loader'.*state hash: 0x[0-9a-f]+")
 foreach(bad "simulate /nonexistent.machine --duration 1"
             "simulate ${HUDSIM_SOURCE_DIR}/content/machines/tractor.machine --world ${HUDSIM_SOURCE_DIR}/content/worlds/sand_yard.world --duration 1" "simulate ${mech}/four_bar.machine --duration -1"
             "simulate ${mech}/four_bar.machine --duration 1 --integrator euler"

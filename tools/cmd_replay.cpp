@@ -3,6 +3,7 @@
 
 #include "tools/hudsim_commands.h"
 #include "tools/hudsim_engine_job.h"
+#include "tools/scenario_job.h"
 
 namespace {
 
@@ -14,7 +15,7 @@ const bool registered = hudsim::tools::register_command([](CLI::App& app) -> hud
   return [sub, path]() -> std::optional<int> {
     if (!sub->parsed()) return std::nullopt;
     try {
-      return hudsim::tools::replay_recording(*path);
+      return hudsim::tools::replay_scenario_recording(*path);
     } catch (const hudsim::engine::TextError& e) {
       fmt::print(stderr, "{}\n", e.what());
       return 2;

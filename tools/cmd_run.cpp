@@ -1,38 +1,44 @@
-// `hudsim run`: run the engine headless or paced in real time, from the built-in driver or an input
-// file, optionally recording the controls of every step.
+// `hudsim run [SCENARIO]`: runs a scenario (its tasks, breakdowns, goal, score and HUD) headless as
+// fast as possible or paced in real time, driven by the autopilot or a controls file.
 #include <memory>
 
 #include "tools/hudsim_commands.h"
 #include "tools/hudsim_engine_job.h"
+#include "tools/scenario_job.h"
 
 namespace {
 
 const bool registered = hudsim::tools::register_command([](CLI::App& app) -> hudsim::tools::CommandRun {
-  auto* sub = app.add_subcommand("run", "Run the machine and world of a scenario (default: the tractor in the sand "
-                                        "yard) driven by an input file; print what it did, the timing summary and "
-                                        "the final state hash");
-  auto job = std::make_shared<hudsim::tools::EngineJob>();
-  sub->add_option("--duration", job->duration, "Simulated time in s")
-      ->check(hudsim::tools::number_in(1e-3, 86400.0))
+  auto* sub = app.add_subcommand("run", "Run a scenario (default: the sand-moving task) headless with the autopilot "
+                                        "or a controls file; print its outcome, score and timing");
+  auto job = std::make_shared<hudsim::tools::ScenarioJob>();
+  auto seed = std::make_shared<std::int64_t>(-1);
+  sub->add_option("SCENARIO", job->scenario, "Scenario file (default: content/scenarios/default.scenario)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--driver", job->driver,
+                  "'autopilot' (the built-in expert driver) or a time-stamped controls file (CSV 't,<control>,...'; "
+                  "see engine/engine_input.h)")
       ->capture_default_str();
+  sub->add_option("--report", job->report, "Write the run's report (summary, signals, recording, plots) to this folder");
+  sub->add_option("--frames", job->frames, "Write the HUD frames (PNG, at the HUD rate) to this folder");
+  sub->add_option("--until,--duration", job->until, "End the run at this simulated time in s at the latest "
+                                                    "(default: the scenario's time limit)")
+      ->check(hudsim::tools::number_in(1e-3, 86400.0));
+  sub->add_option("--seed", *seed, "Seed of the sensors' noise (default: the machine's)")
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 62));
   sub->add_flag("--realtime", job->realtime, "Pace every step to real time (default: as fast as possible)");
-  sub->add_option("SCENARIO", job->scenario, "Scenario file whose machine and world run")
-      ->check(CLI::ExistingFile)
-      ->capture_default_str();
-  sub->add_option("--input", job->input, "Input file (CSV 't,<control>,...'; see engine/engine_input.h)")
-      ->check(CLI::ExistingFile)
-      ->capture_default_str();
   sub->add_option("--record", job->record, "Write the controls of every step to this recording file");
-  sub->add_option("--signals", job->signals, "Write every signal as CSV to this file");
-  sub->add_option("--signal-rate", job->signal_rate, "Sampling rate of --signals in Hz")
-      ->check(hudsim::tools::number_in(0.01, 1000.0))
-      ->capture_default_str();
-  return [sub, job]() -> std::optional<int> {
+  sub->add_flag("--quiet", job->quiet, "Print only the outcome line");
+  return [sub, job, seed]() -> std::optional<int> {
     if (!sub->parsed()) return std::nullopt;
+    if (*seed >= 0) job->seed = static_cast<std::uint64_t>(*seed);
     try {
-      return hudsim::tools::run_engine_job(*job);
+      return hudsim::tools::run_scenario_job(*job);
     } catch (const hudsim::engine::TextError& e) {
       fmt::print(stderr, "{}\n", e.what());
+      return 2;
+    } catch (const hudsim::engine::SignalBindError& e) {
+      fmt::print(stderr, "hudsim: error: {}\n", e.what());
       return 2;
     } catch (const std::invalid_argument& e) {  // content diagnostics
       fmt::print(stderr, "{}", e.what());
