@@ -29,6 +29,10 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+namespace hudsim::test {  // for the other tests of this program (engine_scenario_test.cpp)
+void set_alloc_counting(bool on) { g_counting = on; }
+long alloc_count() { return g_allocations.load(); }
+}  // namespace hudsim::test
 
 namespace hudsim::engine {
 namespace {
