@@ -256,11 +256,20 @@ struct GaugeDesc {
   int line = 0, column = 0;
 };
 
+// Where the scenario runtime draws what it says: the message area (the task's title and one
+// message) and the banner slot (the breakdown that ended the run, or the most important alarm).
+struct HudSlot {
+  HudVec2 at{0.5, 0.5};  // centre (area fractions)
+  double size = 0.1;     // height (area heights)
+};
+
 struct HudLayout {
   std::string name;
   std::string source_file;
   HudViewing viewing;
   HudPalette palette;
+  HudSlot messages{{0.5, 0.07}, 0.05};
+  HudSlot alarms{{0.5, 0.42}, 0.12};
   std::vector<GaugeDesc> gauges;
 
   bool empty() const { return gauges.empty(); }

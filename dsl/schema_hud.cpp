@@ -63,6 +63,22 @@ const Section palette_section{
         prop("face_alpha", number().between(0.0, 1.0), "opacity of the dark face behind dials").defaults("0.34"),
     }};
 
+const Section messages_section{
+    "messages",
+    "The message area: the current task's title and one message of the scenario (the first holding rule's).",
+    {
+        prop("at", vec(2), "centre of the area (fractions of the HUD area)").defaults("(0.5, 0.07)"),
+        prop("size", number().between(0.01, 0.5), "height of the two lines (HUD area heights)").defaults("0.05"),
+    }};
+
+const Section alarms_section{
+    "alarms",
+    "The banner slot: the breakdown that ended the run, or the most important alarm, in its priority's colour.",
+    {
+        prop("at", vec(2), "centre of the banner (fractions of the HUD area)").defaults("(0.5, 0.42)"),
+        prop("size", number().between(0.02, 0.5), "height of the banner (HUD area heights)").defaults("0.12"),
+    }};
+
 const Section gauge_section{
     "gauge",
     "One gauge, image, message, sign or banner. Keys a kind does not use are reported.",
@@ -436,6 +452,12 @@ void lower_hud(Block& root, HudLayout& L) {
     if (const Expr* bg = v.expr("backgrounds"); bg && bg->kind == ExprKind::List)
       for (const auto& c : bg->args) L.viewing.worst_backgrounds.push_back(rgb(colour_value(c)));
   }
+  for (auto [key, slot] : {std::pair{"messages", &L.messages}, std::pair{"alarms", &L.alarms}}) {
+    Block b = root.child(key);
+    auto at = b.vector("at");
+    if (at.size() == 2) slot->at = {at[0], at[1]};
+    slot->size = b.number("size");
+  }
   if (Block p = root.child("palette"); true) {
     L.palette.primary = rgb(p.colour("primary"));
     L.palette.recommended = rgb(p.colour("recommended"));
@@ -508,6 +530,9 @@ const bool registered = register_schema<HudLayout>(
     {
         block("viewing", {}, viewing_section, "viewing geometry").optional_block(),
         block("palette", {}, palette_section, "colours and strokes").optional_block(),
+        block("messages", {}, messages_section, "where the scenario's task title and message are drawn")
+            .optional_block(),
+        block("alarms", {}, alarms_section, "where the scenario's breakdown or alarm banner is drawn").optional_block(),
         block("gauge",
               {label("name", name(), "the gauge's name (scenarios show, hide and highlight it by name)"),
                label("kind", one_of({"analog", "inclinometer", "bar", "arc", "digital", "image", "text", "gear",

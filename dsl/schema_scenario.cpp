@@ -222,7 +222,8 @@ class ScenarioLowering {
   static ConditionScope scenario_scope(const Session& session) {
     ConditionScope scope = session.condition_scope();
     auto sensors = scope.signal;
-    scope.signal = [sensors](std::string_view name) {
+    if (sensors)  // without a catalogue every name is accepted
+      scope.signal = [sensors](std::string_view name) {
       for (const auto& b : scenario_signals())
         if (b.name == name) {
           SignalInfo info;
@@ -233,7 +234,7 @@ class ScenarioLowering {
           info.unit = b.unit;
           return info;
         }
-      return sensors ? sensors(name) : SignalInfo{};
+      return sensors(name);
     };
     if (!scope.signal_names.empty())
       for (const auto& b : scenario_signals()) scope.signal_names.push_back(b.name);

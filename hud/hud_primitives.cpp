@@ -672,12 +672,43 @@ void build_static(const HudModel& m, double aspect, std::span<const std::uint8_t
     if (m.cacheable(i) && visible_in(m, i, visible)) build_gauge(m, i, aspect, nullptr, Part::statics, out);
 }
 
+// The scenario's message area (title, message) and banner slot, drawn over the gauges. Their
+// primitives carry the gauge numbers gauge_count() (messages) and gauge_count() + 1 (banner).
+static void build_runtime(const HudModel& m, double aspect, const FrameInput& in, DrawList& out) {
+  const dsl::HudLayout& L = m.layout();
+  const int n = static_cast<int>(m.gauge_count());
+  if (!in.title.empty() || !in.message.empty()) {
+    Builder b{out, L.palette, n};
+    const double s = L.messages.size;
+    const Vec2 c{L.messages.at.x * aspect, L.messages.at.y};
+    b.text(std::string(in.title), {c.x, c.y - 0.22 * s}, 0.42 * s, L.palette.primary, HAnchor::center,
+           VAnchor::middle, 0.9);
+    b.text(std::string(in.message), {c.x, c.y + 0.30 * s}, 0.50 * s, L.palette.warning, HAnchor::center,
+           VAnchor::middle);
+  }
+  if (in.banner.active && (!in.banner.blink || std::fmod(std::max(0.0, in.time), 1.0) < 0.7)) {
+    Builder b{out, L.palette, n + 1};
+    dsl::GaugeDesc g;
+    g.name = "alarms";
+    g.at = L.alarms.at;
+    g.size = L.alarms.size;
+    dsl::BannerDesc d;
+    d.text = std::string(in.banner.text);
+    d.detail = std::string(in.banner.detail);
+    d.image = std::string(in.banner.image);
+    d.priority = in.banner.priority;
+    g.body = d;
+    banner_dynamic(b, g, d, aspect);
+  }
+}
+
 void build_dynamic(const HudModel& m, double aspect, const FrameInput& in, DrawList& out) {
   out.aspect = aspect;
   for (std::size_t i = 0; i < m.gauge_count(); ++i) {
     if (!gauge_shown(m, i, in)) continue;
     build_gauge(m, i, aspect, &in, m.cacheable(i) ? Part::dynamics : Part::both, out);
   }
+  build_runtime(m, aspect, in, out);
 }
 
 void build_frame(const HudModel& m, double aspect, const FrameInput& in, DrawList& out) {

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -77,6 +78,14 @@ class HudModel {
 
 enum class Highlight : std::uint8_t { none, recommended, warning, danger, primary };
 
+// The banner the scenario runtime shows in the layout's banner slot.
+struct RuntimeBanner {
+  bool active = false;
+  std::string_view text, detail, image;  // image: a resolved path (preload it into the renderer)
+  dsl::BannerPriority priority = dsl::BannerPriority::warning;
+  bool blink = false;  // blinks at 1 Hz (70 % on) until acknowledged
+};
+
 // Everything a frame depends on besides the layout. Per-gauge spans of another length than the
 // layout's gauge count are ignored; non-finite values are drawn as 0 (conditions on them never hold).
 struct FrameInput {
@@ -85,6 +94,8 @@ struct FrameInput {
   std::span<const std::uint8_t> visible;   // one per gauge (0/1) from the scenario; empty: layout's
   std::span<const Highlight> highlight;    // one per gauge; empty: none
   std::span<const double> displayed;   // one per gauge: damped value shown (NeedleFilter); empty: raw
+  std::string_view title, message;     // the scenario's message area (empty: not drawn)
+  RuntimeBanner banner;                // the scenario's banner slot
 };
 
 // Is gauge i shown in this frame (scenario visibility AND its shown_when condition)?

@@ -41,6 +41,8 @@ class HudRenderer {
  public:
   explicit HudRenderer(const HudModel& model, std::string font_path = HUDSIM_FONT);
   const HudModel& model() const { return *model_; }
+  // Loads an image that FrameInput may name (the scenario's breakdown and alarm images).
+  void preload_image(const std::string& path) { raster_.preload_image(path); }
 
   // The HUD layer (premultiplied BGRA) of a frame; valid until the next call.
   const cv::Mat& render(const FrameInput& in, cv::Size size);

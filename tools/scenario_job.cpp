@@ -84,6 +84,10 @@ class HudSystem final : public engine::System {
     values_.resize(ids_.size());
     highlight_.resize(model_.gauge_count());
     if (!frames_.empty()) std::filesystem::create_directories(frames_);
+    for (const auto& b : rt.scenario().breakdowns)
+      if (!b.image.empty()) renderer_.preload_image(b.image);
+    for (const auto& a : rt.scenario().alarms)
+      if (!a.image.empty()) renderer_.preload_image(a.image);
   }
   void update(const engine::StepContext& ctx) override {
     const auto began = std::chrono::steady_clock::now();
@@ -101,6 +105,18 @@ class HudSystem final : public engine::System {
     in.time = t;
     if (rt_.visible().size() == model_.gauge_count()) in.visible = rt_.visible();
     in.highlight = highlight_;
+    in.title = rt_.title();
+    in.message = rt_.message();
+    if (const engine::BannerState& b = rt_.banner(); b.active) {
+      in.banner.active = true;
+      in.banner.text = *b.text;
+      in.banner.detail = *b.detail;
+      in.banner.image = *b.image;
+      in.banner.priority = b.priority == dsl::AlarmPriority::danger    ? dsl::BannerPriority::danger
+                           : b.priority == dsl::AlarmPriority::warning ? dsl::BannerPriority::warning
+                                                                       : dsl::BannerPriority::info;
+      in.banner.blink = b.blink;
+    }
     const cv::Mat& layer = renderer_.render(in, {1280, 720});
     *ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
     ++*count_;

@@ -149,7 +149,7 @@ TEST(LintHud, AtMostFourColours) {
 }
 
 TEST(LintHud, BlinkRates) {
-  HudLayout L = default_layout();
+  HudLayout L = banner_layout();
   L.gauges[static_cast<std::size_t>(L.index_of("rollover"))].blink = {6.0, 0.5};
   L.gauges[static_cast<std::size_t>(L.index_of("out_of_fuel"))].blink = {4.0, 0.5};
   auto f = with_code(lint_hud(L), "W116");
@@ -163,7 +163,7 @@ TEST(LintHud, RedNeedsASecondCue) {
   std::get<AnalogDialDesc>(g.body).critical[0].cue = CriticalCue::none;
   auto f = with_code(lint_hud(single(g)), "W117");
   ASSERT_EQ(f.size(), 1u);
-  HudLayout L = default_layout();
+  HudLayout L = banner_layout();
   L.gauges[static_cast<std::size_t>(L.index_of("rollover"))].blink = {};
   EXPECT_EQ(with_code(lint_hud(L), "W117").size(), 1u);
 }

@@ -20,13 +20,20 @@ TEST(SchemaHud, DefaultLayoutLoadsClean) {
       << session.diags.render_text();
   EXPECT_EQ(session.diags.warning_count(), 0) << session.diags.render_text();
   EXPECT_EQ(L.name, "Tractor front loader");
-  EXPECT_EQ(L.gauges.size(), 11u);
+  EXPECT_EQ(L.gauges.size(), 9u);
   EXPECT_TRUE(lint_hud(L).empty());
+  // The scenario's message area and banner slot, placed by the layout.
+  EXPECT_DOUBLE_EQ(L.messages.at.y, 0.62);
+  EXPECT_DOUBLE_EQ(L.messages.size, 0.06);
+  EXPECT_DOUBLE_EQ(L.alarms.at.x, 0.5);
+  EXPECT_DOUBLE_EQ(L.alarms.size, 0.12);
 }
 
 TEST(SchemaHud, DefaultLayoutMatchesTheTestLayout) {
   HudLayout file = load_default_hud(), code = default_layout();
   ASSERT_EQ(file.gauges.size(), code.gauges.size());
+  EXPECT_DOUBLE_EQ(file.messages.at.y, code.messages.at.y);
+  EXPECT_DOUBLE_EQ(file.alarms.at.y, code.alarms.at.y);
   for (const auto& c : code.gauges) {
     const GaugeDesc* f = file.find(c.name);
     ASSERT_NE(f, nullptr) << c.name;
@@ -65,6 +72,28 @@ TEST(SchemaHud, ValuesAreSiAndUnitsComeFromTheText) {
   ASSERT_EQ(gear.gears.size(), 6u);
   EXPECT_EQ(gear.gears[0].label, "R");
   EXPECT_DOUBLE_EQ(gear.gears[0].value, -1.0);
+  EXPECT_GT(L.find("lift")->line, 0);
+}
+
+// A banner gauge shown by its own condition (a layout used without a scenario).
+TEST(SchemaHud, BannerGaugesShownByTheirCondition) {
+  Session session;
+  const std::string path = std::string(HUDSIM_CONTENT_DIR) + "/hud/banners_test.hud";
+  session.add_virtual_file(path, R"(hudsim 1 hud
+import "../machines/tractor.machine"
+hud "banners" {
+  gauge rollover banner when (abs(cabin.roll) >= 20 deg) {
+    at = (0.5, 0.42)  size = 0.12  priority = danger  blink = 1 Hz  duty = 0.7
+    text = "ROLLOVER"
+  }
+  gauge out_of_fuel banner when (fuel.level <= 1 %) {
+    at = (0.5, 0.42)  size = 0.12  priority = danger  blink = 1 Hz  duty = 0.7
+    text = "OUT OF FUEL"
+  }
+}
+)");
+  HudLayout L;
+  ASSERT_TRUE(load_hud(session, path, L)) << session.diags.render_text();
   const GaugeDesc* rollover = L.find("rollover");
   ASSERT_TRUE(rollover->shown_when.has_value());
   EXPECT_EQ(rollover->shown_when->signal, "cabin.roll");
@@ -75,7 +104,6 @@ TEST(SchemaHud, ValuesAreSiAndUnitsComeFromTheText) {
   EXPECT_NEAR(oof->shown_when->band.hi, 0.01, 1e-12);
   EXPECT_DOUBLE_EQ(oof->blink.frequency_hz, 1.0);
   EXPECT_EQ(std::get<BannerDesc>(oof->body).priority, BannerPriority::danger);
-  EXPECT_GT(L.find("lift")->line, 0);
 }
 
 }  // namespace

@@ -55,7 +55,7 @@ Vec2 needle_tip(const DrawList& l) {
 bool same(dsl::HudColor a, dsl::HudColor b) { return a == b; }
 
 TEST(HudModel, BindsEachSignalOnceInOrderOfFirstUse) {
-  HudModel m(default_layout());
+  HudModel m(banner_layout());
   ASSERT_GE(m.signals().size(), 9u);
   EXPECT_EQ(m.signals()[0], "engine.speed");
   EXPECT_EQ(m.signals()[1], "vehicle.speed");
@@ -190,7 +190,7 @@ TEST(Highlight, DrawsARingInTheRequestedColour) {
 }
 
 TEST(Visibility, MaskConditionsAndBrakeThreshold) {
-  HudModel m(default_layout());
+  HudModel m(banner_layout());
   const std::size_t fuel_banner = static_cast<std::size_t>(m.layout().index_of("out_of_fuel"));
   const std::size_t roll_banner = static_cast<std::size_t>(m.layout().index_of("rollover"));
   const std::size_t brake = static_cast<std::size_t>(m.layout().index_of("brake"));

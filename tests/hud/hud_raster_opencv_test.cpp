@@ -39,6 +39,8 @@ struct Frame {
   std::map<std::string, double> values;
   double time = 0.0;
   std::vector<std::pair<std::string, Highlight>> highlights;
+  std::string title, message;  // the scenario's message area
+  RuntimeBanner banner;        // the scenario's banner slot
 };
 
 // Renders `layout` at `area` over sky and soil, side by side.
@@ -52,6 +54,10 @@ cv::Mat render_pair(const dsl::HudLayout& layout, const Frame& f, cv::Size area)
   in.values = v;
   in.time = f.time;
   in.highlight = hl;
+  in.title = f.title;
+  in.message = f.message;
+  in.banner = f.banner;
+  if (!f.banner.image.empty()) renderer.preload_image(std::string(f.banner.image));
   const cv::Mat& layer = renderer.render(in, area);
   cv::Mat a = sky(area), b = soil(area), out;
   composite_over(layer, a, {0, 0, area.width, area.height});
@@ -169,6 +175,11 @@ struct HudCase {
 
 void PrintTo(const HudCase& c, std::ostream* os) { *os << c.name; }
 
+const std::string& fuel_pump_path() {
+  static const std::string p = std::string(HUDSIM_CONTENT_DIR) + "/images/fuel.png";
+  return p;
+}
+
 std::vector<HudCase> hud_cases() {
   auto base = [](std::map<std::string, double> over) {
     std::map<std::string, double> v{{"engine.speed", 1400 * kRpm}, {"vehicle.speed", 8 * kKmh}, {"cabin.roll", 2 * kDeg},
@@ -195,10 +206,28 @@ std::vector<HudCase> hud_cases() {
       {"default_roll_limit",
        {base({{"cabin.roll", 20 * kDeg}, {"engine.speed", 1000 * kRpm}, {"vehicle.speed", 0}, {"gear", 0},
               {"brake.pedal", 1.0}}),
-        0.1}},
+        0.1,
+        {},
+        "Carry the load to the dump zone",
+        "",
+        {true, "ROLLOVER", "The tractor tipped over: keep the bucket low when turning on a slope.", "",
+         dsl::BannerPriority::danger, true}}},
       {"default_out_of_fuel",
        {base({{"fuel.level", 0.005}, {"engine.speed", 0}, {"vehicle.speed", 0}, {"gear", 0}, {"brake.pedal", 1.0}}),
-        0.1}},
+        0.1,
+        {},
+        "Drive to the sand pile",
+        "",
+        {true, "OUT OF FUEL", "The tank is empty: the engine stopped.", fuel_pump_path(), dsl::BannerPriority::danger,
+         true}}},
+      {"default_task_message",
+       {base({{"engine.speed", 2300 * kRpm}, {"vehicle.speed", 6 * kKmh}, {"gear", 1}}),
+        0.1,
+        {{"tach", Highlight::danger}},
+        "Drive to the sand pile",
+        "Ease off the throttle",
+        {true, "ENGINE HOT", "Coolant above 105 \u00b0C: ease off and let it cool", "", dsl::BannerPriority::warning,
+         false}}},
   };
 }
 
@@ -305,7 +334,7 @@ TEST(Composite, HudAreaFromViewing) {
 
 // Broken inputs never crash: NaN and infinite values, short per-gauge spans, absurd sizes.
 TEST(HudRenderer, BadInputsAreSafe) {
-  HudModel model(default_layout());
+  HudModel model(banner_layout());
   HudRenderer r(model);
   std::vector<double> v(model.signals().size(), std::nan(""));
   v[0] = std::numeric_limits<double>::infinity();

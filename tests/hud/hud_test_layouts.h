@@ -152,7 +152,8 @@ inline dsl::GaugeDesc banner(std::string name, std::string text, std::string det
 inline std::string fuel_pump_png() { return std::string(HUDSIM_CONTENT_DIR) + "/images/fuel_pump.png"; }
 
 // The paper's HUD (Table 1): tachometer, speedometer, roll inclinometer, gear indicator, fuel gauge,
-// bucket height, tilt and weight, gear and brake signs, out-of-fuel and rollover banners.
+// bucket height, tilt and weight, gear and brake signs; the scenario's message area and banner slot
+// (content/hud/default.hud).
 inline dsl::HudLayout default_layout() {
   dsl::HudLayout L;
   L.name = "default";
@@ -165,6 +166,15 @@ inline dsl::HudLayout default_layout() {
   L.gauges.push_back(height_bar({0.80, 0.60}, 0.36));
   L.gauges.push_back(tilt_arc({0.925, 0.52}, 0.22));
   L.gauges.push_back(weight_digital({0.925, 0.78}, 0.08));
+  L.messages = {{0.5, 0.62}, 0.06};
+  L.alarms = {{0.5, 0.42}, 0.12};
+  return L;
+}
+
+// The default layout with two banner gauges shown by their own conditions (out of fuel, rollover):
+// the banner kind, for layouts without a scenario.
+inline dsl::HudLayout banner_layout() {
+  dsl::HudLayout L = default_layout();
   {
     auto g = banner("out_of_fuel", "OUT OF FUEL", "Breakdown: the engine stopped", dsl::BannerPriority::danger,
                     {0.5, 0.42}, 0.12);
