@@ -84,6 +84,8 @@ std::string TimingSummary::format() const {
                      step.count, h * 1e3, us(step.min_ns), us(step.median_ns), us(step.p99_ns), us(step.max_ns),
                      us(static_cast<std::int64_t>(step.mean_ns)));
   out += fmt::format("overruns of h: {} of {} steps\n", overruns, step.count);
+  if (frame_work_s > 0)
+    out += fmt::format("HUD and recording systems (timed apart from the steps): {:.3f} s in all\n", frame_work_s);
   if (mode == ClockMode::kRealTime) {
     out += fmt::format("real-time pacing: lateness after the step boundary min {}, median {}, p99 {}, max {}; "
                        "{} steps started more than h/10 late\n",

@@ -51,6 +51,7 @@ struct TimingSummary {
   std::int64_t overruns = 0;      // steps whose compute time exceeded h
   DurationStats lateness;         // real-time mode: how late each step started after its boundary
   std::int64_t late_starts = 0;   // real-time mode: steps started more than h/10 after their boundary
+  double frame_work_s = 0.0;      // time in the HUD and recording systems (not part of the step time)
   double wall_s = 0.0;            // wall time of the whole run
   double sim_s = 0.0;             // simulated time
   // Multi-line human-readable summary.

@@ -194,6 +194,20 @@ void ScenarioRuntime::end(double t, Outcome o, int breakdown) {
 
 void ScenarioRuntime::finish(double t, Outcome o) { end(t, o); }
 
+void ScenarioRuntime::enter_task(int index, double t) {
+  if (index < 0 || index >= static_cast<int>(tasks_.size())) return;
+  started_ = true;
+  start_task(index, t);
+}
+
+void ScenarioRuntime::preview(double t) {
+  publish(t);
+  const double* v = bus_.values().data();
+  if (task_ >= 0)
+    for (auto& r : tasks_[static_cast<std::size_t>(task_)].rules) r.when.update(v, t);
+  update_hud(t);
+}
+
 bool ScenarioRuntime::passed() const {
   if (outcome_ != Outcome::kSuccess) return false;
   return !scenario_.scoring.present || score_ >= scenario_.scoring.pass;

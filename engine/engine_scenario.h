@@ -98,6 +98,12 @@ class ScenarioRuntime final : public System {
   // between two updates.
   void note_controls(const Controls& c) { ack_pending_ = ack_pending_ || c.alarm_ack; }
 
+  // Previews (hudsnap --task): make `index` the current task with fresh conditions, then evaluate its
+  // rules over the bus at time t and update the HUD state only (no breakdowns, goal, limits, alarms
+  // or score).
+  void enter_task(int index, double t);
+  void preview(double t);
+
   // Ends the run now with this outcome (used when the physics fails or the duration runs out:
   // kGoalMissed if the goal was not reached). Finalises the score. Does nothing after an end.
   void finish(double t, Outcome outcome);

@@ -66,6 +66,26 @@ void Scheduler::run_step(const StepContext& ctx) {
   }
 }
 
+void Scheduler::run_step_until(const StepContext& ctx, Stage last) {
+  for (auto& e : entries_) {
+    if (e.decl.stage > last) break;  // entries are in stage order
+    if (e.period == 1 || ctx.step % e.period == e.decl.phase) {
+      e.system->update(ctx);
+      ++e.runs;
+    }
+  }
+}
+
+void Scheduler::run_step_after(const StepContext& ctx, Stage last) {
+  for (auto& e : entries_) {
+    if (e.decl.stage <= last) continue;
+    if (e.period == 1 || ctx.step % e.period == e.decl.phase) {
+      e.system->update(ctx);
+      ++e.runs;
+    }
+  }
+}
+
 const Scheduler::Entry& Scheduler::entry(std::string_view name) const {
   for (const auto& e : entries_)
     if (e.decl.name == name) return e;

@@ -84,6 +84,10 @@ class Scheduler {
 
   // Runs the systems due at ctx.step, in declared order. Does not allocate.
   void run_step(const StepContext& ctx);
+  // The same in two parts: the systems of stages up to `last` (the loop integration: input, physics,
+  // sensors, scenario), then the later ones (HUD, recording).
+  void run_step_until(const StepContext& ctx, Stage last);
+  void run_step_after(const StepContext& ctx, Stage last);
 
   std::size_t size() const { return entries_.size(); }
   std::int64_t period(std::string_view name) const;

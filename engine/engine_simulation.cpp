@@ -116,6 +116,7 @@ void Simulation::step_loop() {
   ctx.controls = &controls_;
   ctx.stop = &stop_;
   stop_ = false;
+  frame_work_ = {};
   // One clock reading per step: a step's end is the next step's start (headless), or the wait for
   // the boundary returns the time it read (paced).
   clock_.start();
@@ -129,9 +130,14 @@ void Simulation::step_loop() {
     }
     ctx.step = step_;
     ctx.t = static_cast<double>(step_) * config_.h;
-    scheduler_.run_step(ctx);
+    // The step time is the loop integration (input, physics, sensors, scenario: the paper's Fig. 11);
+    // the HUD and recording systems are timed apart (in `play` they run on the drawing thread).
+    scheduler_.run_step_until(ctx, Stage::kScenario);
+    const auto integrated = MonoClock::now();
+    timer_.record(integrated - began);
+    scheduler_.run_step_after(ctx, Stage::kScenario);
     const auto ended = MonoClock::now();
-    timer_.record(ended - began);
+    frame_work_ += ended - integrated;
     began = ended;
     if (!failed_) ++step_;
   }
@@ -146,6 +152,7 @@ RunResult Simulation::finish() {
   r.total_steps = step_;
   r.sim_time = static_cast<double>(step_) * config_.h;
   r.timing = timer_.summarize(config_.mode, config_.h, wall_s_, static_cast<double>(r.steps) * config_.h);
+  r.timing.frame_work_s = std::chrono::duration<double>(frame_work_).count();
   r.state_hash = state_hash();
   r.stopped = stop_;
   if (recorder_.overflowed() && r.ok) {

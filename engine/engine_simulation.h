@@ -107,6 +107,7 @@ class Simulation {
   std::int64_t run_start_ = 0;
   MonoClock::time_point wall_start_{};
   double wall_s_ = 0.0;
+  MonoClock::duration frame_work_{};
   bool failed_ = false;
   bool stop_ = false;
   std::string failure_;

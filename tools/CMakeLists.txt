@@ -14,7 +14,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hudlint.cpp)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hudsnap.cpp)
   add_executable(hudsnap hudsnap.cpp)
-  target_link_libraries(hudsnap PRIVATE hudsim_dsl hudsim_hud opencv_highgui CLI11::CLI11)
+  target_link_libraries(hudsnap PRIVATE hudsim_engine hudsim_dsl hudsim_hud opencv_highgui CLI11::CLI11)
   target_compile_definitions(hudsnap PRIVATE HUDSIM_CONTENT_DIR="${HUDSIM_SOURCE_DIR}/content")
   target_include_directories(hudsnap PRIVATE ${HUDSIM_SOURCE_DIR})
   # Command-line checks: frames are written; an unknown signal is a file:line:col error (exit 2).
@@ -27,6 +27,16 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hudsnap.cpp)
   add_test(NAME hudsnap.unknown_signal
            COMMAND hudsnap ${HUDSIM_SOURCE_DIR}/content/hud/default.hud --signals ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_bad.csv
                    --out ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_frames)
+  # The instructor's preview of a task: the task's gauges, highlights and messages.
+  add_test(NAME hudsnap.task_preview
+           COMMAND hudsnap ${HUDSIM_SOURCE_DIR}/content/scenarios/default.scenario --task approach
+                   --signals ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_ok.csv --out ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_task --size 640x360)
+  set_tests_properties(hudsnap.task_preview PROPERTIES PASS_REGULAR_EXPRESSION "2 frames written")
+  add_test(NAME hudsnap.unknown_task
+           COMMAND hudsnap ${HUDSIM_SOURCE_DIR}/content/scenarios/default.scenario --task aproach
+                   --signals ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_ok.csv --out ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_task)
+  set_tests_properties(hudsnap.unknown_task PROPERTIES
+                       PASS_REGULAR_EXPRESSION "--task: the scenario has no task 'aproach' \\(its tasks: approach, lower")
   set_tests_properties(hudsnap.unknown_signal PROPERTIES
                        PASS_REGULAR_EXPRESSION "hudsnap_bad.csv:1:7: error: unknown signal 'engine.sped'; did you mean 'engine.speed'")
 endif()

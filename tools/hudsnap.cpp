@@ -3,6 +3,11 @@
 //   hudsnap SCENARIO|LAYOUT.hud --signals FILE --out DIR [--size WxH]
 //           [--background IMAGE|sky|soil|horizon|transparent]
 //   hudsnap SCENARIO|LAYOUT.hud --preview [--size WxH]
+//   hudsnap SCENARIO --task NAME [--signals FILE --out DIR | --preview]
+//
+// With --task, the HUD is drawn as that task of the scenario shows it: its gauges shown and hidden,
+// its highlights, blinks, title and messages (its rules evaluated on the signals of each frame), so
+// a lesson can be checked before anyone drives it. The preview has a task slider as well.
 //
 // Signals files hold one frame per row: `time` plus signal values in SI units (rad/s, m, kg,
 // fraction). A CSV column may name its unit in brackets (`engine.speed [rpm]`); a JSON file is an
@@ -28,6 +33,7 @@
 #include "dsl/dsl.h"
 #include "hud/hud.h"
 #include "hud/hud_signals_file.h"
+#include "tools/scenario_hud.h"
 
 namespace {
 
@@ -82,9 +88,8 @@ cv::Mat background(const std::string& spec, cv::Size size) {
   return img;
 }
 
-bool load_layout(const std::string& path, dsl::HudLayout& layout) {
+bool load_layout(const std::string& path, dsl::ContentTree& tree) {
   dsl::Session session;
-  dsl::ContentTree tree;
   int index = dsl::load_any(session, path, tree);
   bool ok = index >= 0 && !session.diags.has_errors();
   if (session.diags.error_count() + session.diags.warning_count() > 0)
@@ -94,8 +99,40 @@ bool load_layout(const std::string& path, dsl::HudLayout& layout) {
     std::fprintf(stderr, "%s: error: neither a scenario nor a hud layout (it has no HUD to draw)\n", path.c_str());
     return false;
   }
-  layout = std::move(tree.hud);
   return true;
+}
+
+// The scenario's runtime over a bus of the machine's sensors, held at one task (hudsnap --task).
+struct TaskView {
+  engine::SignalBus bus;
+  std::unique_ptr<engine::ScenarioRuntime> rt;
+  std::vector<engine::SignalId> ids;  // per HudModel signal
+  std::vector<hud::Highlight> highlight;
+  TaskView(const dsl::ContentTree& tree, const hud::HudModel& model) {
+    for (const auto& d : tree.machine.sensors.sensors) bus.add({d.name, "1", ""});
+    rt = std::make_unique<engine::ScenarioRuntime>(tree.scenario, tree.world, tree.hud, bus);
+    bus.freeze();
+    for (const auto& n : model.signals()) {
+      auto id = bus.find(n);
+      ids.push_back(id ? *id : engine::SignalId{});
+    }
+  }
+  void show(int task, std::span<const double> values, double t, std::size_t gauges, hud::FrameInput& in) {
+    if (rt->task() != task) rt->enter_task(task, t);
+    for (std::size_t i = 0; i < ids.size() && i < values.size(); ++i)
+      if (ids[i].valid()) bus.set(ids[i], values[i]);
+    rt->preview(t);
+    tools::fill_frame(*rt, gauges, t, highlight, in);
+  }
+};
+
+int task_index(const dsl::ScenarioDesc& sc, const std::string& name, const std::string& file) {
+  std::string names;
+  for (std::size_t i = 0; i < sc.tasks.size(); ++i) {
+    if (sc.tasks[i].name == name) return static_cast<int>(i);
+    names += (names.empty() ? "" : ", ") + sc.tasks[i].name;
+  }
+  throw BadInput(fmt::format("{}: error: --task: the scenario has no task '{}' (its tasks: {})", file, name, names));
 }
 
 // The range a slider sweeps for a signal: that of the first gauge reading it.
@@ -114,7 +151,8 @@ std::pair<double, double> slider_range(const hud::HudModel& m, int slot) {
   return {0.0, 1.0};
 }
 
-int preview(const hud::HudModel& model, cv::Size size, int max_frames) {
+int preview(const hud::HudModel& model, cv::Size size, int max_frames, TaskView* view, const dsl::ScenarioDesc* sc,
+            int first_task) {
   const std::string win = "hudsnap: " + model.layout().name;
   if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") && !std::getenv("QT_QPA_PLATFORM")) {
     std::fprintf(stderr, "hudsnap: error: --preview needs a display (DISPLAY is not set)\n");
@@ -136,7 +174,14 @@ int preview(const hud::HudModel& model, cv::Size size, int max_frames) {
     cv::createTrackbar(model.signals()[s], win, nullptr, steps);
     cv::setTrackbarPos(model.signals()[s], win, pos[s]);
   }
+  if (view && sc && !sc->tasks.empty()) {
+    cv::createTrackbar("task", win, nullptr, static_cast<int>(sc->tasks.size()) - 1);
+    cv::setTrackbarPos("task", win, std::max(0, first_task));
+  }
   hud::HudRenderer renderer(model);
+  if (sc)
+    for (const auto& b : sc->breakdowns)
+      if (!b.image.empty()) renderer.preload_image(b.image);
   hud::NeedleFilter filter(model);
   std::vector<double> values(model.signals().size());
   cv::Mat bg = background("sky", size), frame;
@@ -153,6 +198,7 @@ int preview(const hud::HudModel& model, cv::Size size, int max_frames) {
     in.values = values;
     in.displayed = filter.displayed();
     in.time = now - t0;
+    if (view && sc && !sc->tasks.empty()) view->show(cv::getTrackbarPos("task", win), values, in.time, model.gauge_count(), in);
     bg.copyTo(frame);
     hud::composite_over(renderer.render(in, size), frame, {0, 0, size.width, size.height});
     cv::imshow(win, frame);
@@ -169,6 +215,7 @@ int run(int argc, char** argv) {
   std::string input, signals, out_dir, size_text = "1280x720", bg_spec;
   bool show_preview = false;
   int preview_frames = 0;
+  std::string task;
   app.add_option("SCENARIO", input, "a scenario (its HUD) or a .hud layout file")->required();
   app.add_option("--signals", signals, "CSV or JSON file: time plus signal values, one frame per row");
   app.add_option("--out", out_dir, "folder for the PNG frames");
@@ -176,6 +223,7 @@ int run(int argc, char** argv) {
   app.add_option("--background", bg_spec, "image under the HUD, or sky, soil, horizon, transparent (default: plain)");
   app.add_flag("--preview", show_preview, "open a window with a slider per signal");
   app.add_option("--preview-frames", preview_frames, "close the preview after N frames (0: when closed)");
+  app.add_option("--task", task, "draw the HUD as this task of the scenario shows it (highlights, blinks, messages)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -183,10 +231,18 @@ int run(int argc, char** argv) {
   }
   try {
     cv::Size size = parse_size(size_text);
-    dsl::HudLayout layout;
-    if (!load_layout(input, layout)) return 2;
-    hud::HudModel model(std::move(layout));
-    if (show_preview) return preview(model, size, preview_frames);
+    dsl::ContentTree tree;
+    if (!load_layout(input, tree)) return 2;
+    hud::HudModel model(tree.hud);
+    std::unique_ptr<TaskView> view;
+    int task_no = -1;
+    if (!task.empty()) {
+      if (tree.scenario_file < 0) throw BadInput(fmt::format("{}: error: --task needs a scenario (this is a HUD layout)", input));
+      task_no = task_index(tree.scenario, task, input);
+    }
+    if (tree.scenario_file >= 0 && (task_no >= 0 || show_preview)) view = std::make_unique<TaskView>(tree, model);
+    if (show_preview)
+      return preview(model, size, preview_frames, view.get(), tree.scenario_file >= 0 ? &tree.scenario : nullptr, task_no);
     if (signals.empty() || out_dir.empty()) throw BadInput("give --signals FILE and --out DIR (or --preview)");
     std::ifstream f(signals, std::ios::binary);
     if (!f) throw BadInput(fmt::format("{}: error: cannot read the signals file", signals));
@@ -196,11 +252,14 @@ int run(int argc, char** argv) {
     const bool transparent = bg_spec == "transparent";
     cv::Mat bg = transparent ? cv::Mat() : background(bg_spec, size);
     hud::HudRenderer renderer(model);
+    for (const auto& b : tree.scenario.breakdowns)
+      if (!b.image.empty()) renderer.preload_image(b.image);
     cv::Rect area = hud::hud_area(model.layout().viewing, size);
     for (std::size_t k = 0; k < rows.size(); ++k) {
       hud::FrameInput in;
       in.values = rows[k].values;
       in.time = rows[k].time;
+      if (view) view->show(task_no, rows[k].values, rows[k].time, model.gauge_count(), in);
       std::string name = (std::filesystem::path(out_dir) / fmt::format("frame_{:04d}.png", k)).string();
       bool ok;
       if (transparent) {

@@ -12,6 +12,7 @@
 #include "hud/hud.h"
 #include "physics/plugin/physics_plugin.h"
 #include "tools/hudsim_engine_job.h"
+#include "tools/scenario_hud.h"
 
 namespace hudsim::tools {
 
@@ -62,15 +63,6 @@ engine::AutopilotConfig autopilot_config(const ScenarioContent& content) {
 
 namespace {
 
-hud::Highlight highlight_of(std::uint32_t rgb) {
-  if (rgb == 0) return hud::Highlight::none;
-  const int r = (rgb >> 16) & 0xff, g = (rgb >> 8) & 0xff, b = rgb & 0xff;
-  if (g > r && g > b) return hud::Highlight::recommended;
-  if (r > 160 && g < 80) return hud::Highlight::danger;
-  if (r > 160 && g >= 80) return hud::Highlight::warning;
-  return hud::Highlight::primary;
-}
-
 // Renders the HUD as the scenario shows it, at the HUD rate; optionally writes every frame.
 class HudSystem final : public engine::System {
  public:
@@ -92,31 +84,11 @@ class HudSystem final : public engine::System {
   void update(const engine::StepContext& ctx) override {
     const auto began = std::chrono::steady_clock::now();
     for (std::size_t i = 0; i < ids_.size(); ++i) values_[i] = ids_[i].valid() ? ctx.bus->get(ids_[i]) : 0.0;
-    const auto rgb = rt_.highlight_rgb();
-    const auto blink = rt_.blinking();
     const double t = static_cast<double>(ctx.step + 1) * ctx.h;
-    const bool phase_on = std::fmod(t * 2.0, 1.0) < 0.6;  // scenario blinks at 2 Hz
-    for (std::size_t g = 0; g < highlight_.size() && g < rgb.size(); ++g) {
-      highlight_[g] = highlight_of(rgb[g]);
-      if (blink[g]) highlight_[g] = phase_on ? hud::Highlight::warning : hud::Highlight::none;
-    }
     hud::FrameInput in;
     in.values = values_;
     in.time = t;
-    if (rt_.visible().size() == model_.gauge_count()) in.visible = rt_.visible();
-    in.highlight = highlight_;
-    in.title = rt_.title();
-    in.message = rt_.message();
-    if (const engine::BannerState& b = rt_.banner(); b.active) {
-      in.banner.active = true;
-      in.banner.text = *b.text;
-      in.banner.detail = *b.detail;
-      in.banner.image = *b.image;
-      in.banner.priority = b.priority == dsl::AlarmPriority::danger    ? dsl::BannerPriority::danger
-                           : b.priority == dsl::AlarmPriority::warning ? dsl::BannerPriority::warning
-                                                                       : dsl::BannerPriority::info;
-      in.banner.blink = b.blink;
-    }
+    fill_frame(rt_, model_.gauge_count(), t, highlight_, in);
     const cv::Mat& layer = renderer_.render(in, {1280, 720});
     *ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
     ++*count_;
