@@ -1,8 +1,9 @@
 # Programs: every program is built into build/bin/.
+add_subdirectory(report)
 # hudsim = hudsim.cpp + one file per subcommand (cmd_*.cpp).
 file(GLOB HUDSIM_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(hudsim hudsim.cpp ${HUDSIM_COMMANDS})
-target_link_libraries(hudsim PRIVATE hudsim_engine hudsim_physics_plugin hudsim_hud hudsim_dsl CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(hudsim PRIVATE hudsim_engine hudsim_physics_plugin hudsim_hud hudsim_dsl hudsim_report CLI11::CLI11 spdlog::spdlog)
 target_compile_definitions(hudsim PRIVATE HUDSIM_CONTENT_DIR="${HUDSIM_SOURCE_DIR}/content")
 target_include_directories(hudsim PRIVATE ${HUDSIM_SOURCE_DIR})
 
