@@ -6,6 +6,7 @@
 #include <cstring>
 #include <fmt/format.h>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 
 #include "engine/engine_text.h"
@@ -57,20 +58,45 @@ void ControlsRecorder::record(std::int64_t step, const Controls& c) {
   ++steps_;
 }
 
+namespace {
+// Free text on one line: no line breaks, no comment sign.
+std::string one_line(std::string s) {
+  for (auto& c : s)
+    if (c == '\n' || c == '\r' || c == '#' || c == '\0') c = ' ';
+  return s;
+}
+}  // namespace
+
 std::string format_recording(const Recording& r) {
-  std::string out = "hudsim-recording 1\n";
+  std::string out = fmt::format("hudsim-recording {}\n", kRecordingVersion);
   out += fmt::format("plugin {}\n", r.plugin);
   out += fmt::format("h {}\n", format_exact(r.h));
   out += fmt::format("steps {}\n", r.steps);
-  std::string source = r.source;
-  for (auto& c : source)
-    if (c == '\n' || c == '\r' || c == '#') c = ' ';
-  out += fmt::format("source {}\n", source);
+  out += fmt::format("source {}\n", one_line(r.source));
   out += fmt::format("hash 0x{:016x}\n", r.state_hash);
+  out += fmt::format("program {}\n", one_line(r.program));
+  out += fmt::format("build {}\n", one_line(r.build));
+  for (const auto& f : r.content) out += fmt::format("content 0x{:016x} {}\n", f.hash, one_line(f.path));
   out += "controls\n";
   const auto fields = control_fields();
   for (const auto& c : r.changes) out += fmt::format("{} {} {}\n", c.step, fields[c.field].name, format_exact(c.value));
   out += "end\n";
+  const SignalTrace& t = r.trace;
+  if (t.every > 0 && !t.names.empty()) {
+    out += fmt::format("trace {}", t.every);
+    for (const auto& n : t.names) out += ' ' + n;
+    out += '\n';
+    const std::size_t n = t.names.size();
+    for (std::size_t row = 0; row < t.rows() && (row + 1) * n <= t.values.size(); ++row) {
+      out += fmt::format("{}", t.steps[row]);
+      for (std::size_t c = 0; c < n; ++c) {
+        out += ' ';
+        out += format_exact(t.values[row * n + c]);
+      }
+      out += '\n';
+    }
+    out += "end\n";
+  }
   return out;
 }
 
@@ -107,6 +133,55 @@ struct Lines {
 
 }  // namespace
 
+namespace {
+
+std::optional<std::uint64_t> parse_hex64(std::string_view hex) {
+  if (hex.size() > 2 && hex[0] == '0' && (hex[1] == 'x' || hex[1] == 'X')) hex.remove_prefix(2);
+  if (hex.empty() || hex.size() > 16) return std::nullopt;
+  std::uint64_t value = 0;
+  for (char c : hex) {
+    const int d = (c >= '0' && c <= '9') ? c - '0' : (c >= 'a' && c <= 'f') ? c - 'a' + 10 : (c >= 'A' && c <= 'F') ? c - 'A' + 10 : -1;
+    if (d < 0) return std::nullopt;
+    value = value * 16 + static_cast<std::uint64_t>(d);
+  }
+  return value;
+}
+
+// `trace EVERY NAME...` (already split in w), rows `STEP VALUE...`, then `end`. False when the
+// file ends before the trace's `end`.
+template <class Fail>
+bool parse_trace(Lines& lines, std::string_view& line, std::vector<TextField>& w, Recording& r, const Fail& fail) {
+  SignalTrace& t = r.trace;
+  if (w.size() < 3) fail(w[0].col, "expected 'trace EVERY SIGNAL...'");
+  const auto every = parse_int(w[1].text);
+  if (!every || *every < 1 || *every > std::max<std::int64_t>(r.steps, 1))
+    fail(w[1].col, fmt::format("the trace's period must be a step count from 1 to {}, got '{}'", std::max<std::int64_t>(r.steps, 1), w[1].text));
+  t.every = *every;
+  for (std::size_t i = 2; i < w.size(); ++i) {
+    for (const auto& n : t.names)
+      if (n == w[i].text) fail(w[i].col, fmt::format("signal '{}' appears twice in the trace", w[i].text));
+    t.names.emplace_back(w[i].text);
+  }
+  const std::size_t n = t.names.size();
+  while (lines.next(line)) {
+    split_words(line, w);
+    if (w.size() == 1 && w[0].text == "end") return true;
+    if (w.size() != n + 1) fail(w[0].col, fmt::format("expected a step and {} values or 'end', got {} fields", n, w.size()));
+    const auto step = parse_int(w[0].text);
+    if (!step || *step < 0 || *step > r.steps) fail(w[0].col, fmt::format("expected a step count from 0 to {}, got '{}'", r.steps, w[0].text));
+    if (!t.steps.empty() && *step <= t.steps.back()) fail(w[0].col, "trace rows must be ordered by step, without repeats");
+    t.steps.push_back(*step);
+    for (std::size_t c = 1; c <= n; ++c) {
+      const auto v = parse_double(w[c].text);
+      if (!v) fail(w[c].col, fmt::format("expected a number, got '{}'", w[c].text));
+      t.values.push_back(*v);
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 Recording parse_recording(std::string_view text, std::string file) {
   Recording r;
   Lines lines{text};
@@ -118,18 +193,21 @@ Recording parse_recording(std::string_view text, std::string file) {
   if (!lines.next(line)) throw TextError(file, lines.line, 0, "empty file: expected 'hudsim-recording 1'");
   split_words(line, w);
   if (w[0].text != "hudsim-recording") fail(w[0].col, fmt::format("expected 'hudsim-recording 1', got '{}'", w[0].text));
-  if (w.size() != 2 || w[1].text != "1")
-    fail(w.size() > 1 ? w[1].col : static_cast<int>(line.size()) + 1, "unsupported recording version (expected 1)");
+  if (w.size() != 2 || (w[1].text != "1" && w[1].text != "2"))
+    fail(w.size() > 1 ? w[1].col : static_cast<int>(line.size()) + 1, "unsupported recording version (expected 1 or 2)");
+  r.version = w[1].text == "1" ? 1 : 2;
+  const auto rest_of_line = [&] { return std::string(trim(line.substr(static_cast<std::size_t>(w[0].col - 1) + w[0].text.size()))); };
 
-  // The header keys, each exactly once, in this order.
-  const char* keys[] = {"plugin", "h", "steps", "source", "hash"};
+  // The header keys, each exactly once, in this order (version 2 adds program and build).
+  std::vector<const char*> keys = {"plugin", "h", "steps", "source", "hash"};
+  if (r.version >= 2) keys.insert(keys.end(), {"program", "build"});
   for (const char* key : keys) {
     if (!lines.next(line)) throw TextError(file, lines.line, 0, fmt::format("unexpected end of file: expected '{}'", key));
     split_words(line, w);
     if (w[0].text != key) fail(w[0].col, fmt::format("expected '{}', got '{}'", key, w[0].text));
     const std::string_view k = key;
-    if (k == "source") {
-      r.source = std::string(trim(line.substr(static_cast<std::size_t>(w[0].col - 1) + w[0].text.size())));
+    if (k == "source" || k == "program" || k == "build") {
+      (k == "source" ? r.source : k == "program" ? r.program : r.build) = rest_of_line();
       continue;
     }
     if (w.size() != 2) fail(w.size() > 2 ? w[2].col : static_cast<int>(line.size()) + 1,
@@ -144,24 +222,30 @@ Recording parse_recording(std::string_view text, std::string file) {
     } else if (k == "steps") {
       auto n = parse_int(v.text);
       if (!n || *n < 0 || *n > (std::int64_t{1} << 40)) fail(v.col, fmt::format("steps must be a step count, got '{}'", v.text));
+      if (static_cast<double>(*n) * r.h > kMaxRecordingSeconds)
+        fail(v.col, fmt::format("steps {} at h = {} s are {:.3g} h of simulated time; a recording holds at most {:.0f} h",
+                                *n, format_exact(r.h), static_cast<double>(*n) * r.h / 3600.0, kMaxRecordingSeconds / 3600.0));
       r.steps = *n;
     } else {
-      std::string_view hex = v.text;
-      if (hex.size() > 2 && hex[0] == '0' && (hex[1] == 'x' || hex[1] == 'X')) hex.remove_prefix(2);
-      std::uint64_t value = 0;
-      bool ok = !hex.empty() && hex.size() <= 16;
-      for (char c : hex) {
-        int d = (c >= '0' && c <= '9') ? c - '0' : (c >= 'a' && c <= 'f') ? c - 'a' + 10 : (c >= 'A' && c <= 'F') ? c - 'A' + 10 : -1;
-        if (d < 0) ok = false;
-        value = value * 16 + static_cast<std::uint64_t>(d < 0 ? 0 : d);
-      }
-      if (!ok) fail(v.col, fmt::format("hash must be a 64-bit hex number, got '{}'", v.text));
-      r.state_hash = value;
+      const auto hash = parse_hex64(v.text);
+      if (!hash) fail(v.col, fmt::format("hash must be a 64-bit hex number, got '{}'", v.text));
+      r.state_hash = *hash;
     }
   }
   if (!lines.next(line)) throw TextError(file, lines.line, 0, "unexpected end of file: expected 'controls'");
   split_words(line, w);
-  if (w.size() != 1 || w[0].text != "controls") fail(w[0].col, fmt::format("expected 'controls', got '{}'", trim(line)));
+  // Version 2: the content files, then 'controls'.
+  while (r.version >= 2 && w[0].text == "content") {
+    if (w.size() < 3) fail(w[0].col, "expected 'content HASH PATH'");
+    const auto hash = parse_hex64(w[1].text);
+    if (!hash) fail(w[1].col, fmt::format("hash must be a 64-bit hex number, got '{}'", w[1].text));
+    const std::size_t at = static_cast<std::size_t>(w[2].col - 1);
+    r.content.push_back({std::string(trim(line.substr(at))), *hash});
+    if (!lines.next(line)) throw TextError(file, lines.line, 0, "unexpected end of file: expected 'controls'");
+    split_words(line, w);
+  }
+  if (w.size() != 1 || w[0].text != "controls")
+    fail(w[0].col, fmt::format("expected '{}controls', got '{}'", r.version >= 2 ? "content or " : "", trim(line)));
 
   std::vector<std::string_view> names;
   for (const auto& f : control_fields()) names.push_back(f.name);
@@ -198,7 +282,12 @@ Recording parse_recording(std::string_view text, std::string file) {
     r.changes.push_back({*step, static_cast<std::uint32_t>(*field), *value});
   }
   if (!ended) throw TextError(file, lines.line, 0, "unexpected end of file: expected 'end' (truncated recording?)");
-  if (lines.next(line)) fail(1, "text after 'end'");
+  if (!lines.next(line)) return r;
+  split_words(line, w);
+  if (r.version < 2 || w[0].text != "trace") fail(1, r.version < 2 ? "text after 'end'" : "expected 'trace' or the end of the file after 'end'");
+  if (!parse_trace(lines, line, w, r, fail))
+    throw TextError(file, lines.line, 0, "unexpected end of file: expected the trace's 'end' (truncated recording?)");
+  if (lines.next(line)) fail(1, "text after the trace's 'end'");
   return r;
 }
 

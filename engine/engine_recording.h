@@ -4,18 +4,27 @@
 // before (step 0 compares with default Controls). Values are written in their shortest exact text
 // form, so a replay feeds the plugin bit-identical controls and must end in the same state hash.
 //
-// Recording file (text):
-//   hudsim-recording 1
+// Recording file (text), version 2:
+//   hudsim-recording 2
 //   plugin engine-test-cart           the plugin that ran
 //   h 0.0013                          physics step, s
-//   steps 15385                       steps run
+//   steps 15385                       steps run (at most 48 h of simulated time)
 //   source the built-in driver (...)  what produced the controls (free text)
 //   hash 0x0123456789abcdef           final state hash after `steps` steps
+//   program 0.1 (git 1a2b3c4)         the program version that recorded (free text)
+//   build x86-64-v3 g++ 12.2.0        the arithmetic of its build: instruction set, compiler (free text)
+//   content 0x89ab... default.scenario   each content file the run read: FNV-1a 64 of its bytes and
+//   content 0x0123... ../machines/tractor.machine   its path relative to the scenario's folder
 //   controls                          then one change per line: step, control name, value
 //   0 gear_select 0
 //   769 throttle 0.0006
 //   end
-// '#' starts a comment. Errors are `file:line:col: error: message` (TextError).
+//   trace 77 engine.speed bucket.height   optional: every 77 steps, these signals (SI values)
+//   77 104.7 0.25                     step count after which the row was taken (t = step h), values
+//   end
+// Version 1 (no program, build, content or trace lines) is still read. '#' starts a comment.
+// Errors are `file:line:col: error: message` (TextError); nothing is reserved from a count the file
+// claims, so a hostile file costs at most its own size.
 #pragma once
 
 #include <cstdint>
@@ -34,13 +43,38 @@ struct ControlChange {
   friend bool operator==(const ControlChange&, const ControlChange&) = default;
 };
 
+// A content file a recorded run read.
+struct RecordedFile {
+  std::string path;        // relative to the scenario's folder
+  std::uint64_t hash = 0;  // FNV-1a 64 of the file's bytes
+  friend bool operator==(const RecordedFile&, const RecordedFile&) = default;
+};
+
+// A low-rate trace of signals, so a replay can say how far each drifted.
+struct SignalTrace {
+  std::int64_t every = 0;            // steps between rows (0: no trace)
+  std::vector<std::string> names;    // signal names
+  std::vector<std::int64_t> steps;   // per row: steps run when it was taken (t = steps h)
+  std::vector<double> values;        // rows x names, SI
+  std::size_t rows() const { return steps.size(); }
+  bool empty() const { return names.empty() || steps.empty(); }
+};
+
+inline constexpr int kRecordingVersion = 2;
+inline constexpr double kMaxRecordingSeconds = 48.0 * 3600.0;  // simulated time a recording may claim
+
 struct Recording {
+  int version = kRecordingVersion;  // as read (written: always the current one)
   std::string plugin;
   double h = 0.0;
   std::int64_t steps = 0;
   std::string source;
   std::uint64_t state_hash = 0;
+  std::string program;               // version 2: program version (empty when unknown)
+  std::string build;                 // version 2: instruction set and compiler
+  std::vector<RecordedFile> content; // version 2: content files read
   std::vector<ControlChange> changes;  // ordered by step, then field
+  SignalTrace trace;                 // version 2, optional
 };
 
 class ControlsRecorder {

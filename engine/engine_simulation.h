@@ -79,10 +79,12 @@ class Simulation {
   PhysicsPlugin& plugin() { return *plugin_; }
   InputSource& input() { return *input_; }
   SignalBus& bus() { return bus_; }
+  const SignalBus& bus() const { return bus_; }
   Registry& registry() { return registry_; }
   Scheduler& scheduler() { return scheduler_; }
   const Controls& controls() const { return controls_; }
   const ControlsRecorder& recorder() const { return recorder_; }
+  const StepTimer& timer() const { return timer_; }  // every step's compute time (the report's Fig. 11)
 
  private:
   void fail(std::string message);

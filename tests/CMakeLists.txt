@@ -20,6 +20,7 @@ hudsim_test_area(dsl hudsim_dsl)
 hudsim_test_area(physics hudsim_physics hudsim_physics_plugin)
 hudsim_test_area(hud hudsim_hud)
 hudsim_test_area(report hudsim_report opencv_imgcodecs)
+hudsim_test_area(replay hudsim_replay)
 
 # Benchmarks: one program per tests/bench/*_bench.cpp, built into build/bin/.
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)

@@ -1,9 +1,10 @@
 # Programs: every program is built into build/bin/.
 add_subdirectory(report)
+add_subdirectory(replay)
 # hudsim = hudsim.cpp + one file per subcommand (cmd_*.cpp).
 file(GLOB HUDSIM_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(hudsim hudsim.cpp ${HUDSIM_COMMANDS})
-target_link_libraries(hudsim PRIVATE hudsim_engine hudsim_physics_plugin hudsim_hud hudsim_dsl hudsim_report CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(hudsim PRIVATE hudsim_engine hudsim_physics_plugin hudsim_hud hudsim_dsl hudsim_report hudsim_replay CLI11::CLI11 spdlog::spdlog)
 target_compile_definitions(hudsim PRIVATE HUDSIM_CONTENT_DIR="${HUDSIM_SOURCE_DIR}/content")
 target_include_directories(hudsim PRIVATE ${HUDSIM_SOURCE_DIR})
 
@@ -122,3 +123,47 @@ foreach(bad "simulate /nonexistent.machine --duration 1"
   add_test(NAME hudsim.bad_input.${name} COMMAND sh -c "$<TARGET_FILE:hudsim> ${bad}; test $? -eq 2")
   set_tests_properties(hudsim.bad_input.${name} PROPERTIES LABELS tools)
 endforeach()
+
+# Replay that says what differs (tools/replay/replay_check.h). Each test copies the content to its
+# own folder, records a short run there, changes something and replays.
+set(replay_dir ${CMAKE_BINARY_DIR}/replay_cli_tests)
+set(hs $<TARGET_FILE:hudsim>)
+set(copy "rm -rf $name && mkdir -p $name && cp -r ${HUDSIM_SOURCE_DIR}/content $name/content")
+set(record "${hs} run $name/content/scenarios/default.scenario --duration 3 --record $name/run.rec > /dev/null")
+# A comment added to the machine file: the file is named with both hashes, and the run is still bit-identical.
+add_test(NAME hudsim.replay.names_the_edited_file COMMAND sh -c
+  "name=edited_comment; ${copy} && ${record} && echo '// a comment' >> $name/content/machines/tractor.machine && ${hs} replay $name/run.rec; echo exit=$?"
+  WORKING_DIRECTORY ${replay_dir})
+set_tests_properties(hudsim.replay.names_the_edited_file PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION
+  "content file edited_comment/content/machines/tractor.machine changed since the recording \\(hash 0x[0-9a-f]+ vs 0x[0-9a-f]+ recorded\\).*131 identical, 0 differ.*replay OK.*exit=0")
+# A heavier cabin: named, then the drift of each signal (largest deviation, when, first deviation), exit 1.
+add_test(NAME hudsim.replay.reports_drift COMMAND sh -c
+  "name=edited_mass; ${copy} && ${record} && sed -i 's/body cabin       { mass = 600 kg/body cabin       { mass = 601 kg/' $name/content/machines/tractor.machine && ${hs} replay $name/run.rec --report $name/report; echo exit=$?; grep -c max_deviation $name/report/summary.json"
+  WORKING_DIRECTORY ${replay_dir})
+set_tests_properties(hudsim.replay.reports_drift PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION
+  "tractor.machine changed since the recording.*drift against the recorded trace \\([0-9]+ rows at 5 Hz, 131 signals\\): [0-9]+ identical, [1-9][0-9]* differ.*largest deviation +at +first deviated at\n  joint\\.[a-z_]+\\.position +[0-9.e+-]+ rad.*replay MISMATCH.*report written to.*exit=1\n[1-9]")
+# The recorded flavour faked (x86-64-v3 <-> baseline): said plainly; the run itself is still identical.
+add_test(NAME hudsim.replay.names_the_build_flavour COMMAND sh -c
+  "name=flavour; ${copy} && ${record} && sed -i -e 's/^build x86-64-v3/build TMP/; s/^build baseline/build x86-64-v3/; s/^build TMP/build baseline/' $name/run.rec && grep '^build' $name/run.rec && ${hs} replay $name/run.rec; echo exit=$?"
+  WORKING_DIRECTORY ${replay_dir})
+set_tests_properties(hudsim.replay.names_the_build_flavour PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION
+  "build ([a-z0-9-]+) ([^\n]+)\nhudsim replay: recorded on [a-z0-9-]+ [^\n]+, replaying on [a-z0-9-]+ [^\n]+: results may differ in the last bits.*replay OK.*exit=0")
+# A version 1 recording (no program, build, content or trace) still replays, and says what it lacks.
+add_test(NAME hudsim.replay.reads_version_1 COMMAND sh -c
+  "name=v1; ${copy} && ${record} && sed -e '1s/2$/1/' -e '/^program /d' -e '/^build /d' -e '/^content /d' -e '/^trace /,$d' $name/run.rec > $name/v1.rec && ${hs} replay $name/v1.rec; echo exit=$?"
+  WORKING_DIRECTORY ${replay_dir})
+set_tests_properties(hudsim.replay.reads_version_1 PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION
+  "the recording is version 1: it names no content hashes.*replay OK.*exit=0")
+# A recording claiming 2^40 steps: a located error, exit 2, nothing reserved.
+add_test(NAME hudsim.replay.huge_step_count COMMAND sh -c
+  "name=huge; ${copy} && ${record} && sed -i 's/^steps .*/steps 1099511627776/' $name/run.rec && ${hs} replay $name/run.rec; echo exit=$?"
+  WORKING_DIRECTORY ${replay_dir})
+set_tests_properties(hudsim.replay.huge_step_count PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION
+  "run.rec:4:7: error: steps 1099511627776 at h = [0-9.e-]+ s are [0-9.e+]+ h of simulated time; a recording holds at most 48 h\nexit=2")
+# The report of a replay: every file, and summary.json readable by Python's json module.
+add_test(NAME hudsim.replay.writes_the_report COMMAND sh -c
+  "name=report; ${copy} && ${record} && ${hs} replay $name/run.rec --report $name/report > /dev/null && ls $name/report && python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); print(\"outcome\", d[\"outcome\"], \"p99\", d[\"step_time_us\"][\"p99\"] > 0)' $name/report/summary.json"
+  WORKING_DIRECTORY ${replay_dir})
+set_tests_properties(hudsim.replay.writes_the_report PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION
+  "bucket_height_tilt.png\nbucket_mass.png\npath.png\nreport.html\nsignals.csv\nstep_time.png\nsummary.json\noutcome replay_identical p99 True")
+file(MAKE_DIRECTORY ${replay_dir})

@@ -17,6 +17,7 @@
 #include "dsl/dsl.h"
 #include "engine/engine.h"
 #include "physics/plugin/physics_plugin.h"
+#include "tools/replay/replay_check.h"
 
 #ifndef HUDSIM_CONTENT_DIR
 #define HUDSIM_CONTENT_DIR "content"
@@ -62,12 +63,14 @@ struct JobContent {
   dsl::MachineDesc machine;
   dsl::WorldDesc world;
   std::string scenario_name;
+  std::string scenario_path;                // as given
+  std::vector<engine::RecordedFile> files;  // every content file the load read, hashed (replay_check.h)
 };
 inline JobContent load_job_content(const std::string& scenario) {
   dsl::Session session;
   dsl::ContentTree tree;
   if (!dsl::load_scenario(session, scenario, tree)) throw std::invalid_argument(session.diags.render_text());
-  return {tree.machine, tree.world, tree.scenario.name};
+  return {tree.machine, tree.world, tree.scenario.name, scenario, content_files(session, tree.machine, scenario)};
 }
 
 inline std::unique_ptr<engine::Simulation> make_machine_simulation(const JobContent& content,
@@ -104,6 +107,8 @@ inline int run_engine_job(const EngineJob& job) {
   config.h = content.machine.mechanism.step;
   auto simp = make_machine_simulation(content, std::move(source), config);
   engine::Simulation& sim = *simp;
+  // The recording's signal trace, so a replay can say how far each signal drifted.
+  TraceRecorder* trace = job.record.empty() ? nullptr : &add_trace(sim, std::llround(job.duration / config.h));
   engine::SignalLog* log = nullptr;
   if (!job.signals.empty()) {
     auto owned = std::make_unique<engine::SignalLog>(sim.bus(), std::vector<std::string>{});
@@ -158,6 +163,7 @@ inline int run_engine_job(const EngineJob& job) {
   if (!job.record.empty()) {
     engine::Recording rec = sim.recording();
     rec.source = job.scenario;
+    stamp_recording(rec, content.files, trace);  // content hashes, program, build, trace
     engine::write_recording(rec, job.record);
     fmt::print("controls recorded to {} ({} changes); check it with: hudsim replay {}\n", job.record,
                sim.recorder().changes().size(), job.record);
@@ -174,39 +180,6 @@ inline int run_engine_job(const EngineJob& job) {
   return 0;
 }
 
-// Replays a recording headless and compares the final state hash. 0 match, 1 mismatch, 2 bad input.
-inline int replay_recording(const std::string& path) {
-  engine::Recording rec = engine::load_recording(path);  // throws TextError
-  const std::string plugin_name(physics::MachinePlugin{}.name());
-  if (rec.plugin != plugin_name) {
-    fmt::print(stderr, "{}: error: recorded with the plugin '{}'; this build replays '{}'\n", path, rec.plugin,
-               plugin_name);
-    return 2;
-  }
-  // The recording names the scenario whose machine and world it drove.
-  const JobContent content = load_job_content(rec.source);  // throws std::invalid_argument
-  engine::SimulationConfig config;
-  config.h = rec.h;
-  const std::size_t changes = rec.changes.size();
-  auto simp = make_machine_simulation(
-      content, std::make_unique<engine::ReplaySource>(std::move(rec.changes), fmt::format("'{}'", path)), config);
-  engine::Simulation& sim = *simp;
-  const engine::RunResult r = sim.run_steps(rec.steps);
-  fmt::print("hudsim replay: replayed {} ({} control changes, recorded from {}) on the machine '{}' ({}) "
-             "for {} steps of h = {:.4g} ms, headless.\n",
-             path, changes, rec.source, content.machine.name, sim.plugin().name(), r.steps, rec.h * 1e3);
-  fmt::print("{}", r.timing.format());
-  if (!r.ok) {
-    fmt::print(stderr, "hudsim replay: the run failed at {}\n", r.message);
-    return 1;
-  }
-  if (r.state_hash != rec.state_hash) {
-    fmt::print("replay MISMATCH: final state hash 0x{:016x}, the recording says 0x{:016x}\n", r.state_hash,
-               rec.state_hash);
-    return 1;
-  }
-  fmt::print("replay OK: final state hash 0x{:016x} matches the recording (bit-identical)\n", r.state_hash);
-  return 0;
-}
+// `hudsim replay` is tools/replay/replay_check.h: replay_recording(path, options).
 
 }  // namespace hudsim::tools

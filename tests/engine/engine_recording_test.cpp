@@ -119,7 +119,7 @@ TEST(Recording, ErrorsGiveFileLineColumnAndMessage) {
   const std::string h = kHeader;
   EXPECT_EQ(error_of(""), "r.rec:1: error: empty file: expected 'hudsim-recording 1'");
   EXPECT_EQ(error_of("hudsim-input 1\n"), "r.rec:1:1: error: expected 'hudsim-recording 1', got 'hudsim-input'");
-  EXPECT_EQ(error_of("hudsim-recording 2\n"), "r.rec:1:18: error: unsupported recording version (expected 1)");
+  EXPECT_EQ(error_of("hudsim-recording 3\n"), "r.rec:1:18: error: unsupported recording version (expected 1 or 2)");
   EXPECT_EQ(error_of("hudsim-recording 1\nplugin x\nh -1\n"), "r.rec:3:3: error: h must be a positive number of s, got '-1'");
   EXPECT_EQ(error_of("hudsim-recording 1\nplugin x\nsteps 3\n"), "r.rec:3:1: error: expected 'h', got 'steps'");
   EXPECT_EQ(error_of("hudsim-recording 1\nplugin x\nh 0.001\nsteps 1.5\n"),
@@ -158,6 +158,104 @@ TEST(Recording, TruncatedFilesNeverCrash) {
     }
   }
   EXPECT_EQ(errors, static_cast<int>(text.size()) - 1);  // only the prefix missing the final '\n' parses
+}
+
+// Version 2: what the run depended on and a signal trace, read back exactly.
+Recording v2_recording() {
+  Recording r;
+  r.plugin = "p";
+  r.h = 0.001;
+  r.steps = 300;
+  r.source = "content/scenarios/default.scenario";
+  r.state_hash = 0x1234;
+  r.program = "0.1 (git abc1234-dirty)";
+  r.build = "x86-64-v3 g++ 12.2.0";
+  r.content = {{"default.scenario", 0x0123456789abcdefull}, {"../machines/my tractor.machine", 42}};
+  r.changes = {{0, 1, 0.5}, {250, 7, 1.0}};
+  r.trace.every = 100;
+  r.trace.names = {"engine.speed", "bucket.height"};
+  r.trace.steps = {100, 200, 300};
+  r.trace.values = {1.0 / 3.0, -0.0, 2e-300, 1e300, std::nan(""), 7};
+  return r;
+}
+
+TEST(RecordingV2, ContentBuildAndTraceRoundTrip) {
+  const Recording r = v2_recording();
+  const std::string text = format_recording(r);
+  EXPECT_EQ(text.rfind("hudsim-recording 2\n", 0), 0u);
+  const Recording back = parse_recording(text, "v2.rec");
+  EXPECT_EQ(back.version, 2);
+  EXPECT_EQ(back.program, r.program);
+  EXPECT_EQ(back.build, r.build);
+  EXPECT_EQ(back.content, r.content);
+  EXPECT_EQ(back.trace.every, 100);
+  EXPECT_EQ(back.trace.names, r.trace.names);
+  EXPECT_EQ(back.trace.steps, r.trace.steps);
+  ASSERT_EQ(back.trace.values.size(), r.trace.values.size());
+  EXPECT_EQ(std::memcmp(back.trace.values.data(), r.trace.values.data(), r.trace.values.size() * sizeof(double)), 0);
+  EXPECT_EQ(format_recording(back), text);
+}
+
+TEST(RecordingV2, VersionOneIsStillRead) {
+  const Recording r = parse_recording(std::string(kHeader) + "3 throttle 0.5\nend\n", "v1.rec");
+  EXPECT_EQ(r.version, 1);
+  EXPECT_TRUE(r.content.empty());
+  EXPECT_TRUE(r.trace.empty());
+  EXPECT_EQ(r.changes.size(), 1u);
+  // A version 1 file has no trace section.
+  EXPECT_EQ(error_of(std::string(kHeader) + "end\ntrace 1 a\nend\n"), "r.rec:9:1: error: text after 'end'");
+}
+
+TEST(RecordingV2, ErrorsAreLocated) {
+  const std::string head = "hudsim-recording 2\nplugin p\nh 0.001\nsteps 10\nsource s\nhash 0x1\nprogram 0.1\nbuild b\n";
+  EXPECT_EQ(error_of(head + "content 0xzz a.machine\n"), "r.rec:9:9: error: hash must be a 64-bit hex number, got '0xzz'");
+  EXPECT_EQ(error_of(head + "content 0x1\n"), "r.rec:9:1: error: expected 'content HASH PATH'");
+  EXPECT_EQ(error_of(head + "bogus\n"), "r.rec:9:1: error: expected 'content or controls', got 'bogus'");
+  EXPECT_EQ(error_of("hudsim-recording 2\nplugin p\nh 0.001\nsteps 10\nsource s\nhash 0x1\ncontrols\n"),
+            "r.rec:7:1: error: expected 'program', got 'controls'");
+  const std::string c = head + "controls\nend\n";
+  EXPECT_EQ(error_of(c + "trace 0 a\n"), "r.rec:11:7: error: the trace's period must be a step count from 1 to 10, got '0'");
+  EXPECT_EQ(error_of(c + "trace 5 a a\n"), "r.rec:11:11: error: signal 'a' appears twice in the trace");
+  EXPECT_EQ(error_of(c + "trace 5 a b\n5 1\n"), "r.rec:12:1: error: expected a step and 2 values or 'end', got 2 fields");
+  EXPECT_EQ(error_of(c + "trace 5 a\n11 1\n"), "r.rec:12:1: error: expected a step count from 0 to 10, got '11'");
+  EXPECT_EQ(error_of(c + "trace 5 a\n5 1\n5 2\n"), "r.rec:13:1: error: trace rows must be ordered by step, without repeats");
+  EXPECT_EQ(error_of(c + "trace 5 a\n5 x\n"), "r.rec:12:3: error: expected a number, got 'x'");
+  EXPECT_EQ(error_of(c + "trace 5 a\n5 1\n"), "r.rec:13: error: unexpected end of file: expected the trace's 'end' (truncated recording?)");
+  EXPECT_EQ(error_of(c + "trace 5 a\nend\nx\n"), "r.rec:13:1: error: text after the trace's 'end'");
+  EXPECT_EQ(error_of(c + "stuff\n"), "r.rec:11:1: error: expected 'trace' or the end of the file after 'end'");
+}
+
+// A file claiming 2^40 steps is refused before anything is reserved for them.
+TEST(RecordingV2, HugeStepCountsAreRefused) {
+  EXPECT_EQ(error_of("hudsim-recording 2\nplugin p\nh 0.0013\nsteps 1099511627776\n"),
+            "r.rec:4:7: error: steps 1099511627776 at h = 0.0013 s are 3.97e+05 h of simulated time; a recording holds at most 48 h");
+  EXPECT_EQ(error_of("hudsim-recording 2\nplugin p\nh 0.0013\nsteps 1099511627777\n"),
+            "r.rec:4:7: error: steps must be a step count, got '1099511627777'");
+}
+
+TEST(RecordingV2, TruncatedFilesNeverCrash) {
+  const std::string text = format_recording(v2_recording());
+  int parsed = 0;
+  for (std::size_t n = 0; n < text.size(); ++n) {
+    try {
+      parse_recording(text.substr(0, n), "t");
+      ++parsed;
+    } catch (const TextError&) {
+    }
+  }
+  // The prefixes that end right after the controls' "end" (with or without its newline) and the
+  // whole file without its last newline are complete recordings.
+  EXPECT_EQ(parsed, 3);
+  // Random bytes: an error, never a crash.
+  std::mt19937 rng(3);
+  for (int k = 0; k < 2000; ++k) {
+    std::string t = text;
+    for (int m = 0; m < 3; ++m) t[rng() % t.size()] = static_cast<char>(rng() % 128);
+    try {
+      parse_recording(t, "fuzz");
+    } catch (const TextError&) {
+    }
+  }
 }
 
 }  // namespace
