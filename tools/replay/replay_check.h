@@ -99,7 +99,8 @@ std::string format_drift(const DriftResult& d, double rate_hz);
 // ---------------------------------------------------------------- the generic part of a report
 // Provenance, times, hash, step times and the logged signals (in display units of the machine's
 // sensors), the places of the world; the scenario's outcome, score and timeline are left for the
-// caller. `signals` may be null.
+// caller. `signals` may be null; `signal_names` are the names the log was made with (empty: the log
+// holds every signal of the bus, as engine::SignalLog(bus, {}) does).
 report::RunReport report_from_run(const engine::Simulation& sim, const JobContent& content, const engine::RunResult& r,
                                   const engine::SignalLog* signals, const std::vector<std::string>& signal_names);
 
