@@ -166,4 +166,10 @@ add_test(NAME hudsim.replay.writes_the_report COMMAND sh -c
   WORKING_DIRECTORY ${replay_dir})
 set_tests_properties(hudsim.replay.writes_the_report PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION
   "bucket_height_tilt.png\nbucket_mass.png\npath.png\nreport.html\nsignals.csv\nstep_time.png\nsummary.json\noutcome replay_identical p99 True")
+# A folder with a recording and its content, replayed from elsewhere: the scenario is found next to the recording.
+add_test(NAME hudsim.replay.finds_the_scenario_next_to_the_recording COMMAND sh -c
+  "name=moved; ${copy} && cd $name && ${hs} run content/scenarios/default.scenario --duration 2 --record run.rec > /dev/null && cd .. && ${hs} replay $name/run.rec; echo exit=$?"
+  WORKING_DIRECTORY ${replay_dir})
+set_tests_properties(hudsim.replay.finds_the_scenario_next_to_the_recording PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION
+  "the recorded scenario content/scenarios/default.scenario is not here; using moved/content/scenarios/default.scenario \\(next to the recording\\).*are as recorded.*replay OK.*exit=0")
 file(MAKE_DIRECTORY ${replay_dir})

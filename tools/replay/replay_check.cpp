@@ -346,8 +346,19 @@ int replay_recording(const std::string& path, const ReplayOptions& options) {
     fmt::print(stderr, "{}: error: recorded with the plugin '{}'; this build replays '{}'\n", path, rec.plugin, plugin_name);
     return 2;
   }
+  // The recorded scenario path is as the run was given it (relative to where it ran); when it is
+  // not found from here, look next to the recording.
+  std::string scenario = rec.source;
+  {
+    std::error_code ec;
+    const fs::path beside = fs::path(path).parent_path() / rec.source;
+    if (fs::path(rec.source).is_relative() && !fs::exists(rec.source, ec) && fs::exists(beside, ec)) {
+      scenario = beside.lexically_normal().string();
+      fmt::print("hudsim replay: the recorded scenario {} is not here; using {} (next to the recording)\n", rec.source, scenario);
+    }
+  }
   // What the recording depends on, before anything runs (a changed file may not even load).
-  std::vector<std::string> notes = provenance_differences(rec, rec.source, this_build());
+  std::vector<std::string> notes = provenance_differences(rec, scenario, this_build());
   const auto print_notes = [&](const std::vector<std::string>& n) {
     for (const auto& s : n) fmt::print("hudsim replay: {}\n", s);
   };
@@ -356,8 +367,8 @@ int replay_recording(const std::string& path, const ReplayOptions& options) {
     fmt::print("hudsim replay: the {} content files, the program ({}) and the build ({}) are as recorded\n", rec.content.size(),
                rec.program, rec.build);
 
-  const JobContent content = load_job_content(rec.source);  // throws std::invalid_argument
-  const std::vector<std::string> more = unrecorded_files(rec, content.files, rec.source);
+  const JobContent content = load_job_content(scenario);  // throws std::invalid_argument
+  const std::vector<std::string> more = unrecorded_files(rec, content.files, scenario);
   print_notes(more);
   notes.insert(notes.end(), more.begin(), more.end());
 
