@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "engine/engine_test_plugin.h"
 #include "tools/hudsim_engine_job.h"
 
 namespace hudsim::tools {
@@ -165,6 +166,35 @@ TEST(Drift, MissingSignalsRowsAndNonFiniteValuesAreNamed) {
   EXPECT_NE(d.notes[1].find("not recorded: new"), std::string::npos) << d.notes[1];
   EXPECT_NE(d.notes[2].find("5 recorded trace rows have no replayed row"), std::string::npos) << d.notes[2];
   EXPECT_NE(format_drift(d, 10).find("non-finite"), std::string::npos);
+}
+
+// The trace of a run: every signal every k steps, taken after the step; two runs give the same
+// trace, and the trace survives the recording file bit for bit.
+TEST(Trace, RecordsEverySignalAtItsRateAndRoundTrips) {
+  const auto run = [] {
+    auto sim = std::make_unique<engine::Simulation>(std::make_unique<engine::EngineTestCart>(),
+                                                    std::make_unique<engine::ScriptedDriver>());
+    sim->load({}, {});
+    TraceRecorder& t = add_trace(*sim, 3000, 5.0);  // 5 Hz at h = 1.3 ms: every 154 steps
+    sim->run_steps(3000);
+    engine::Recording rec = sim->recording();
+    stamp_recording(rec, {{"a.scenario", 1}}, &t);
+    return rec;
+  };
+  const engine::Recording a = run(), b = run();
+  EXPECT_EQ(a.trace.every, 154);
+  ASSERT_EQ(a.trace.rows(), 20u);  // after steps 1, 155, ..., 2927
+  EXPECT_EQ(a.trace.steps[0], 1);
+  EXPECT_EQ(a.trace.steps[1], 155);
+  EXPECT_EQ(a.trace.values.size(), a.trace.rows() * a.trace.names.size());
+  EXPECT_TRUE(trace_drift(a.trace, b.trace, 0.0013, nullptr).identical());
+  EXPECT_EQ(a.build, this_build().build());
+  const engine::Recording back = engine::parse_recording(engine::format_recording(a), "mem");
+  EXPECT_EQ(back.trace.names, a.trace.names);
+  EXPECT_EQ(back.trace.steps, a.trace.steps);
+  const DriftResult d = trace_drift(a.trace, back.trace, 0.0013, nullptr);
+  EXPECT_TRUE(d.identical());
+  EXPECT_EQ(d.rows_compared, 20u);
 }
 
 }  // namespace
