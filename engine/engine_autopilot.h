@@ -33,8 +33,8 @@ struct AutopilotConfig {
   double carry_height = 0.5;   // m
   double dump_height = 2.3;    // m
   double target_load = 450.0;  // kg: the bucket is full enough
-  double speed = 1.2;          // m/s: driving speed
-  double dig_speed = 0.5;      // m/s
+  double speed = 0.9;          // m/s: driving speed (first gear at about 1,700 rpm: no over-revving)
+  double dig_speed = 0.45;     // m/s
   double dig_depth = 1.6;      // m: how far the bucket pushes into the pile at most
   double back_out = 4.0;       // m: how far it reverses out of the pile
 };

@@ -12,7 +12,6 @@ const bool registered = hudsim::tools::register_command([](CLI::App& app) -> hud
   auto* sub = app.add_subcommand("run", "Run a scenario (default: the sand-moving task) headless with the autopilot "
                                         "or a controls file; print its outcome, score and timing");
   auto job = std::make_shared<hudsim::tools::ScenarioJob>();
-  auto seed = std::make_shared<std::int64_t>(-1);
   sub->add_option("SCENARIO", job->scenario, "Scenario file (default: content/scenarios/default.scenario)")
       ->check(CLI::ExistingFile);
   sub->add_option("--driver", job->driver,
@@ -24,14 +23,13 @@ const bool registered = hudsim::tools::register_command([](CLI::App& app) -> hud
   sub->add_option("--until,--duration", job->until, "End the run at this simulated time in s at the latest "
                                                     "(default: the scenario's time limit)")
       ->check(hudsim::tools::number_in(1e-3, 86400.0));
-  sub->add_option("--seed", *seed, "Seed of the sensors' noise (default: the machine's)")
+  sub->add_option("--seed", job->seed, "Seed of the sensors' noise (default: the machine's)")
       ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 62));
   sub->add_flag("--realtime", job->realtime, "Pace every step to real time (default: as fast as possible)");
   sub->add_option("--record", job->record, "Write the controls of every step to this recording file");
   sub->add_flag("--quiet", job->quiet, "Print only the outcome line");
-  return [sub, job, seed]() -> std::optional<int> {
+  return [sub, job]() -> std::optional<int> {
     if (!sub->parsed()) return std::nullopt;
-    if (*seed >= 0) job->seed = static_cast<std::uint64_t>(*seed);
     try {
       return hudsim::tools::run_scenario_job(*job);
     } catch (const hudsim::engine::TextError& e) {

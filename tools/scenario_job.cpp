@@ -11,25 +11,13 @@
 
 #include "hud/hud.h"
 #include "physics/plugin/physics_plugin.h"
-#include "tools/hudsim_engine_job.h"
 #include "tools/scenario_hud.h"
 
 namespace hudsim::tools {
 
-ScenarioContent load_scenario_content(const std::string& path, std::optional<std::uint64_t> seed) {
-  ScenarioContent c;
-  dsl::Session session;
-  if (!dsl::load_scenario(session, path, c.tree)) throw std::invalid_argument(session.diags.render_text());
-  for (int i = 0; i < session.loaded_count(); ++i) c.files.push_back(session.loaded(i).canonical);
-  // The scenario sets the machine's starting fuel.
-  c.tree.machine.vehicle.fuel.initial_level = c.tree.scenario.fuel_start;
-  if (seed) c.tree.machine.sensors.seed = *seed;
-  return c;
-}
-
-engine::AutopilotConfig autopilot_config(const ScenarioContent& content) {
+engine::AutopilotConfig autopilot_config(const JobContent& content) {
   engine::AutopilotConfig cfg;
-  const dsl::WorldDesc& w = content.tree.world;
+  const dsl::WorldDesc& w = content.world;
   if (!w.sand.empty()) {
     const auto& p = w.sand.front();
     cfg.pile_x = p.x;
@@ -45,10 +33,10 @@ engine::AutopilotConfig autopilot_config(const ScenarioContent& content) {
   // The reach: from the position sensor's body to the bucket's edge, measured on the machine at rest
   // (what a driver knows of his machine). The machine is built once for it.
   physics::MachinePlugin probe;
-  probe.load(content.tree.machine, content.tree.world);
+  probe.load(content.machine, content.world);
   std::vector<engine::Pose> poses;
   probe.poses(poses);
-  const auto& bodies = content.tree.machine.mechanism.bodies;
+  const auto& bodies = content.machine.mechanism.bodies;
   auto find = [&](const char* name) -> const engine::Pose* {
     for (std::size_t i = 0; i < bodies.size() && i < poses.size(); ++i)
       if (bodies[i].name == name) return &poses[i];
@@ -142,25 +130,17 @@ class ProgressSystem final : public engine::System {
 
 }  // namespace
 
-ScenarioSim make_scenario_sim(const ScenarioContent& content, std::unique_ptr<engine::InputSource> input,
-                              const ScenarioJob& job, std::int64_t max_steps) {
-  const dsl::ContentTree& tree = content.tree;
-  engine::SimulationConfig config;
-  config.mode = job.realtime ? engine::ClockMode::kRealTime : engine::ClockMode::kHeadless;
-  config.h = tree.machine.mechanism.step;
-  ScenarioSim s;
-  s.autopilot = dynamic_cast<const engine::Autopilot*>(input.get());
-  s.sim = std::make_unique<engine::Simulation>(std::make_unique<physics::MachinePlugin>(), std::move(input), config);
-  engine::Simulation& sim = *s.sim;
-  sim.load(tree.machine, tree.world);  // throws std::runtime_error naming the file
+std::unique_ptr<ScenarioSystems> add_scenario_systems(engine::Simulation& sim, const JobContent& content,
+                                                      const ScenarioJob& job, std::int64_t max_steps) {
+  auto s = std::make_unique<ScenarioSystems>();
   // Sensors the machine declares without a measurement and nothing publishes read 0 (and say so).
-  for (const auto& d : tree.machine.sensors.sensors)
+  for (const auto& d : content.machine.sensors.sensors)
     if (d.measure.kind == dsl::MeasureKind::kNone && !sim.bus().find(d.name)) {
-      sim.bus().add({d.name, d.unit_factor != 0.0 ? "1" : "1", d.doc});
-      s.unpublished.push_back(d.name);
+      sim.bus().add({d.name, "1", d.doc});
+      s->unpublished.push_back(d.name);
     }
-  s.runtime = std::make_unique<engine::ScenarioRuntime>(tree.scenario, tree.world, tree.hud, sim.bus());
-  engine::ScenarioRuntime* rt = s.runtime.get();
+  s->runtime = std::make_unique<engine::ScenarioRuntime>(content.scenario, content.world, content.hud, sim.bus());
+  engine::ScenarioRuntime* rt = s->runtime.get();
   const engine::Controls* controls = &sim.controls();
   sim.add_system({"scenario-ack", engine::Stage::kScenario, engine::Rate::every(1)},
                  [rt, controls](const engine::StepContext&) { rt->note_controls(*controls); });
@@ -170,18 +150,97 @@ ScenarioSim make_scenario_sim(const ScenarioContent& content, std::unique_ptr<en
     void update(const engine::StepContext& ctx) override { rt->update(ctx); }
   };
   sim.add_system({"scenario", engine::Stage::kScenario, engine::Rate::hz(job.scenario_rate)}, std::make_unique<Forward>(rt));
-  if (!tree.hud.empty())
+  if (!content.hud.empty())
     sim.add_system({"hud", engine::Stage::kHud, engine::Rate::hz(job.hud_rate)},
-                   std::make_unique<HudSystem>(tree.hud, sim.bus(), *rt, job.frames, &s.hud_ms, &s.hud_frames));
-  auto log = std::make_unique<engine::SignalLog>(sim.bus(), std::vector<std::string>{});
-  const auto rate = engine::Rate::hz(job.hud_rate);
-  log->reserve(static_cast<std::size_t>(max_steps / rate.period(config.h) + 2));
-  s.log = log.get();
-  sim.add_system({"signal-log", engine::Stage::kRecord, rate}, std::move(log));
+                   std::make_unique<HudSystem>(content.hud, sim.bus(), *rt, job.frames, &s->hud_ms, &s->hud_frames));
+  if (job.log_signals) {
+    auto log = std::make_unique<engine::SignalLog>(sim.bus(), std::vector<std::string>{});
+    const auto rate = engine::Rate::hz(job.hud_rate);
+    log->reserve(static_cast<std::size_t>(max_steps / rate.period(sim.h()) + 2));
+    s->log = log.get();
+    sim.add_system({"signal-log", engine::Stage::kRecord, rate}, std::move(log));
+  }
   if (job.progress && isatty(STDERR_FILENO))
     sim.add_system({"progress", engine::Stage::kRecord, engine::Rate::every(64)},
-                   std::make_unique<ProgressSystem>(*rt, static_cast<double>(max_steps) * config.h));
+                   std::make_unique<ProgressSystem>(*rt, static_cast<double>(max_steps) * sim.h()));
   return s;
+}
+
+namespace {
+double bus_value(const engine::SignalBus& bus, const char* name) {
+  const auto id = bus.find(name);
+  return id ? bus.get(*id) : report::kUnset;
+}
+std::string per_text(const dsl::ScoreTermDesc& d) {
+  using P = dsl::ScoreTermDesc::Per;
+  const std::string cap = d.max > 0 ? fmt::format(", at most {:.4g}", d.max) : "";
+  switch (d.per) {
+    case P::occurrence: return fmt::format("{:.4g} points each time: {}{}", d.points, d.when.text, cap);
+    case P::second: return fmt::format("{:.4g} points a second while: {}{}", d.points, d.when.text, cap);
+    case P::end: return fmt::format("{:.4g} points if at the end: {}{}", d.points, d.when.text, cap);
+  }
+  return {};
+}
+}  // namespace
+
+void fill_scenario_report(const ScenarioSystems& s, const JobContent& content, const engine::Simulation& sim,
+                          report::RunReport& rep) {
+  const engine::ScenarioRuntime& rt = *s.runtime;
+  const dsl::ScenarioDesc& sc = content.scenario;
+  rep.scenario_name = sc.name;
+  rep.outcome = std::string(engine::outcome_name(rt.outcome()));
+  if (rt.breakdown() >= 0) {
+    const auto& b = sc.breakdowns[static_cast<std::size_t>(rt.breakdown())];
+    rep.breakdown = b.name;
+    rep.breakdown_message = b.detail.empty() ? b.message : b.message + ": " + b.detail;
+  }
+  rep.score = rt.score();
+  rep.pass_mark = sc.scoring.present ? sc.scoring.pass : report::kUnset;
+  rep.passed = rt.passed();
+  if (sc.scoring.present) {
+    rep.score_lines.push_back({"initial", "initial", "the score at the start", 0, 0.0, sc.scoring.initial});
+    const auto terms = rt.score_terms();
+    for (std::size_t i = 0; i < sc.scoring.terms.size(); ++i) {
+      const auto& d = sc.scoring.terms[i];
+      const auto& t = terms[i];
+      using K = dsl::ScoreTermDesc::Kind;
+      if (d.kind == K::metric) {
+        const char* of = d.of == dsl::ScoreTermDesc::Of::increase   ? "increase of "
+                         : d.of == dsl::ScoreTermDesc::Of::decrease ? "decrease of "
+                                                                    : "";
+        rep.score_lines.push_back({d.name, "metric", fmt::format("{:.4g} points per {} of the {}{}", d.points,
+                                                                 d.every_text, of, d.signal),
+                                   0, 0.0, t.points});
+      } else {
+        rep.score_lines.push_back({d.name, d.kind == K::penalty ? "penalty" : "bonus", per_text(d),
+                                   d.per == dsl::ScoreTermDesc::Per::occurrence ? t.count : 0, t.seconds, t.points});
+      }
+    }
+  }
+  for (const auto& span : rt.timeline()) {
+    const auto& task = sc.tasks[static_cast<std::size_t>(span.task)];
+    rep.timeline.push_back({task.name, task.title, span.start, span.end >= 0 ? span.end : rt.end_time(), span.completed,
+                            span.cycle});
+  }
+  rep.tasks_completed = rt.tasks_completed();
+  rep.cycles = rt.cycles();
+  const engine::SignalBus& bus = sim.bus();
+  rep.sand_delivered_kg = bus_value(bus, "sand.moved");
+  rep.sand_spilled_kg = bus_value(bus, "sand.spilled");
+  rep.sand_in_bucket_kg = bus_value(bus, "sand.in_bucket");
+  rep.sand_in_field_kg = bus_value(bus, "sand.in_field");
+  rep.sand_initial_kg = bus_value(bus, "sand.initial");
+  // Fuel used and the largest roll, from the report's signals (at the HUD rate).
+  const std::size_t n = rep.signal_names.size();
+  const std::size_t rows = n ? rep.values.size() / n : 0;
+  for (std::size_t c = 0; c < n && rows > 0; ++c) {
+    if (rep.signal_names[c] == "fuel.level") rep.fuel_used_pct = 100.0 * (rep.values[c] - rep.values[(rows - 1) * n + c]);
+    if (rep.signal_names[c] == "cabin.roll") {
+      double m = 0.0;
+      for (std::size_t r = 0; r < rows; ++r) m = std::max(m, std::fabs(rep.values[r * n + c]));
+      rep.max_roll_deg = m * 180.0 / 3.14159265358979323846;
+    }
+  }
 }
 
 int run_scenario_job(const ScenarioJob& job_in) {
@@ -190,24 +249,29 @@ int run_scenario_job(const ScenarioJob& job_in) {
   if (!job.report.empty()) std::filesystem::create_directories(job.report);
   if (job.record.empty() && !job.report.empty()) job.record = (std::filesystem::path(job.report) / "controls.rec").string();
   check_writable(job.record);
-  const ScenarioContent content = load_scenario_content(job.scenario, job.seed);  // throws std::invalid_argument
-  const dsl::ScenarioDesc& sc = content.tree.scenario;
+  const JobContent content = load_job_content(job.scenario, job.seed);  // throws std::invalid_argument
+  const dsl::ScenarioDesc& sc = content.scenario;
 
   std::unique_ptr<engine::InputSource> input;
   if (job.driver == "autopilot") input = std::make_unique<engine::Autopilot>(autopilot_config(content));
   else input = std::make_unique<engine::InputFileSource>(engine::load_input_table(job.driver));  // throws TextError
 
-  const double h = content.tree.machine.mechanism.step;
+  engine::SimulationConfig config;
+  config.mode = job.realtime ? engine::ClockMode::kRealTime : engine::ClockMode::kHeadless;
+  config.h = content.machine.mechanism.step;
   const double duration = job.until > 0.0 ? job.until : sc.time_limit > 0.0 ? sc.time_limit + 1.0 : 1800.0;
-  const auto steps = static_cast<std::int64_t>(std::llround(duration / h));
-  ScenarioSim s = make_scenario_sim(content, std::move(input), job, steps);
-  engine::Simulation& sim = *s.sim;
-  engine::ScenarioRuntime& rt = *s.runtime;
+  const auto steps = static_cast<std::int64_t>(std::llround(duration / config.h));
+  auto simp = make_machine_simulation(content, std::move(input), config);  // throws std::runtime_error
+  engine::Simulation& sim = *simp;
+  auto systems = add_scenario_systems(sim, content, job, steps);
+  TraceRecorder* trace = job.record.empty() ? nullptr : &add_trace(sim, steps);
+  engine::ScenarioRuntime& rt = *systems->runtime;
   const engine::RunResult r = sim.run_steps(steps);
   engine::Recording recording = sim.recording();  // its hash is the state at the last step
   recording.source = job.scenario;
-  if (!r.ok) rt.finish(r.sim_time, engine::Outcome::kGoalMissed);
-  else if (!rt.ended()) rt.finish(r.sim_time, engine::Outcome::kGoalMissed);
+  recording.seed = job.seed;
+  stamp_recording(recording, content.files, trace);  // content hashes, program, build, trace
+  if (!rt.ended()) rt.finish(r.sim_time, engine::Outcome::kGoalMissed);
 
   const double wall = r.timing.wall_s;
   const double rtf = wall > 0 ? r.sim_time / wall : 0.0;
@@ -217,23 +281,36 @@ int run_scenario_job(const ScenarioJob& job_in) {
   if (!r.ok) outcome = "numerical failure";
 
   if (!job.record.empty()) engine::write_recording(recording, job.record);
-  if (!job.report.empty()) s.log->write_csv((std::filesystem::path(job.report) / "signals.csv").string());
-  for (const auto& n : s.unpublished)
+  if (!job.report.empty()) {
+    report::RunReport rep = report_from_run(sim, content, r, systems->log, {});
+    rep.driver = sim.input().describe();
+    rep.seed = job.seed >= 0 ? static_cast<std::uint64_t>(job.seed) : content.machine.sensors.seed;
+    fill_scenario_report(*systems, content, sim, rep);
+    if (!r.ok) {
+      rep.outcome = "numerical_failure";
+      rep.breakdown_message = r.message;
+    }
+    report::write_report(rep, job.report);  // throws std::runtime_error
+  }
+  for (const auto& n : systems->unpublished)
     fmt::print(stderr, "hudsim: note: the machine declares the sensor '{}' but nothing publishes it: it reads 0\n", n);
   if (!job.quiet) {
     fmt::print("hudsim: scenario '{}' ({}) on the machine '{}', driven by {}\n", sc.name, job.scenario,
-               content.tree.machine.name, sim.input().describe());
+               content.machine.name, sim.input().describe());
     for (const auto& span : rt.timeline())
-      fmt::print("  {:8.2f} - {:8.2f} s  {:<10} {}{}\n", span.start, span.end,
+      fmt::print("  {:8.2f} - {:8.2f} s  {:<10} {}{}\n", span.start, span.end >= 0 ? span.end : rt.end_time(),
                  sc.tasks[static_cast<std::size_t>(span.task)].name, sc.tasks[static_cast<std::size_t>(span.task)].title,
                  span.completed ? "" : "  (not completed)");
     fmt::print("{}", r.timing.format());
-    fmt::print("HUD: {} frames at {:.4g} Hz, {:.3f} ms a frame\n", s.hud_frames, sim.scheduler().effective_rate("hud"),
-               s.hud_frames ? s.hud_ms / static_cast<double>(s.hud_frames) : 0.0);
+    fmt::print("HUD: {} frames at {:.4g} Hz, {:.3f} ms a frame\n", systems->hud_frames,
+               sim.scheduler().effective_rate("hud"),
+               systems->hud_frames ? systems->hud_ms / static_cast<double>(systems->hud_frames) : 0.0);
     fmt::print("state hash: 0x{:016x}\n", r.state_hash);
   }
-  fmt::print("hudsim: {} after {:.1f} s simulated ({:.1f}x real time), score {:.1f}{}, {} tasks completed, {} cycles\n",
-             outcome, r.sim_time, rtf, rt.score(), rt.passed() ? " (passed)" : "", rt.tasks_completed(), rt.cycles());
+  const std::string where = job.report.empty() ? std::string() : fmt::format(", report in {}", job.report);
+  fmt::print("hudsim: {} after {:.1f} s simulated ({:.1f}x real time), score {:.1f}{}, {} tasks completed, {} cycles{}\n",
+             outcome, r.sim_time, rtf, rt.score(), rt.passed() ? " (passed)" : "", rt.tasks_completed(), rt.cycles(),
+             where);
   if (!r.ok) {
     fmt::print(stderr, "hudsim: the run failed at {}\n", r.message);
     return 3;
@@ -241,42 +318,25 @@ int run_scenario_job(const ScenarioJob& job_in) {
   return rt.outcome() == engine::Outcome::kSuccess ? 0 : 1;
 }
 
-int replay_scenario_recording(const std::string& path) {
-  engine::Recording rec = engine::load_recording(path);  // throws TextError
-  const std::string plugin_name(physics::MachinePlugin{}.name());
-  if (rec.plugin != plugin_name) {
-    fmt::print(stderr, "{}: error: recorded with the plugin '{}'; this build replays '{}'\n", path, rec.plugin,
-               plugin_name);
-    return 2;
-  }
-  const ScenarioContent content = load_scenario_content(rec.source, std::nullopt);  // throws std::invalid_argument
-  ScenarioJob job;
-  job.progress = false;
-  const std::size_t changes = rec.changes.size();
-  ScenarioSim s = make_scenario_sim(
-      content, std::make_unique<engine::ReplaySource>(std::move(rec.changes), fmt::format("'{}'", path)), job, rec.steps);
-  engine::Simulation& sim = *s.sim;
-  if (sim.h() != rec.h) {
-    fmt::print(stderr, "{}: error: recorded at h = {} s; the scenario's machine now steps at h = {} s\n", path, rec.h,
-               sim.h());
-    return 2;
-  }
-  const engine::RunResult r = sim.run_steps(rec.steps);
-  fmt::print("hudsim replay: replayed {} ({} control changes, recorded from {}) on the machine '{}' ({}) "
-             "for {} steps of h = {:.4g} ms, headless.\n",
-             path, changes, rec.source, content.tree.machine.name, sim.plugin().name(), r.steps, rec.h * 1e3);
-  fmt::print("{}", r.timing.format());
-  if (!r.ok) {
-    fmt::print(stderr, "hudsim replay: the run failed at {}\n", r.message);
-    return 1;
-  }
-  if (r.state_hash != rec.state_hash) {
-    fmt::print("replay MISMATCH: final state hash 0x{:016x}, the recording says 0x{:016x}\n", r.state_hash,
-               rec.state_hash);
-    return 1;
-  }
-  fmt::print("replay OK: final state hash 0x{:016x} matches the recording (bit-identical)\n", r.state_hash);
-  return 0;
+int replay_scenario_recording(const std::string& path, ReplayOptions options) {
+  // The replay adds what the run had: the scenario runtime, its HUD (the signal log is the report's).
+  auto holder = std::make_shared<std::unique_ptr<ScenarioSystems>>();
+  options.setup = [holder](engine::Simulation& sim, const JobContent& content) {
+    ScenarioJob job;
+    job.progress = false;
+    job.log_signals = false;
+    *holder = add_scenario_systems(sim, content, job, 0);
+  };
+  options.fill_report = [holder](const engine::Simulation& sim, const JobContent& content, const engine::RunResult& r,
+                                 report::RunReport& rep) {
+    ScenarioSystems& s = **holder;
+    if (!s.runtime->ended()) s.runtime->finish(r.sim_time, engine::Outcome::kGoalMissed);
+    const std::string replay_outcome = rep.outcome;
+    fill_scenario_report(s, content, sim, rep);
+    rep.replay_notes.insert(rep.replay_notes.begin(), fmt::format("the replayed run: {}", rep.outcome));
+    rep.outcome = replay_outcome;
+  };
+  return replay_recording(path, options);
 }
 
 }  // namespace hudsim::tools
