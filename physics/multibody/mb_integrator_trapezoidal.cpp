@@ -24,7 +24,16 @@
 // (max norms; the last term is the round-off floor of the corrections). Relative to the step's
 // own displacement, the error the iterations leave adds up to newton_tolerance times the distance
 // travelled, at any step; an absolute bound adds up with the number of steps (it stalled the
-// error at ~1e-10 rad per step). It costs iterations: see README (speed).
+// error at ~1e-10 rad per step).
+// Speed: the iterations start from a (and ALI3-P's lambda) extrapolated quadratically from the
+// last three steps, whose error ~h^3 a^(3) is often below the stop test already after the first
+// correction (four-bar at 1.3 ms: 2.8 penalty, 2.6 ALI3-P iterations per step, from 3.5 and 3.0
+// with a_n, resp. a linear extrapolation); open trees (no closure rows) evaluate each iteration by
+// the O(n) articulated-body recursion, not Mz and its LDL^T (13-body chain: half the time). A
+// stop test from the contraction rate (Hairer & Wanner's theta / (1 - theta) |da|) was tried and
+// dropped: the rate of the first two increments is not the rate of the error (ALI3-P's
+// multipliers converge behind a), and at the same tolerance the four-bar's crank ended 1e-4 rad
+// from the converged run after 10 s, against 1e-7 with this test.
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
@@ -46,7 +55,7 @@ bool refresh_derivatives(const Model& m, State& s, Workspace& ws) {
   if (m.loop.method == LoopMethod::kAli3p)
     std::copy(ws.tmp_c.begin(), ws.tmp_c.begin() + m.dynamic_row_count(), s.lambda.begin());
   std::copy(ws.xdot.begin(), ws.xdot.end(), ws.xd_prev.begin());
-  ws.a_older_valid = false;
+  ws.a_history = 0;
   s.derivatives_valid = true;
   return true;
 }
@@ -92,26 +101,37 @@ bool integrate_trapezoidal(const Model& m, State& s, Workspace& ws, double h) {
   std::copy(s.x.begin(), s.x.end(), ws.x_prev.begin());
   std::copy(ws.xd_prev.begin(), ws.xd_prev.end(), ws.xdot.begin());
   double* a = s.a.data();
-  // Guess: a_n, or for the penalty and Lagrange iterations a_n extrapolated linearly from the
-  // previous step (the first increment ~h a' smaller: one iteration fewer on smooth motion).
-  // ALI3-P keeps a_n: its multiplier iteration starts from the previous step's lambda.
-  if (ws.a_older_valid && !(m.loop.method == LoopMethod::kAli3p && nc > 0))
-    for (int i = 0; i < nv; ++i) {
-      const double an = a[i];
-      a[i] = 2.0 * an - ws.a_older[i];
-      ws.a_older[i] = an;
+  const bool ali3p = m.loop.method == LoopMethod::kAli3p && nc > 0;
+  // Guess: a_n extrapolated from the previous steps (taken with the same h), quadratically once two
+  // are known: the first increment is then ~h^3 a^(3) instead of ~h a' (a_n) or ~h^2 a'' (linear),
+  // which saves one or two iterations on smooth motion. ALI3-P extrapolates its multipliers alike.
+  if (ws.a_history > 0 && ws.a_history_h != h) ws.a_history = 0;
+  for (int i = 0; i < nv; ++i) {
+    const double an = a[i];
+    if (ws.a_history >= 2) a[i] = 3.0 * (an - ws.a_older[i]) + ws.a_oldest[i];
+    else if (ws.a_history == 1) a[i] = 2.0 * an - ws.a_older[i];
+    ws.a_oldest[i] = ws.a_older[i];
+    ws.a_older[i] = an;
+  }
+  if (ali3p) {
+    for (int c = 0; c < nc; ++c) {
+      const double ln = s.lambda[c];
+      if (ws.a_history >= 2) s.lambda[c] = 3.0 * (ln - ws.lambda_older[c]) + ws.lambda_oldest[c];
+      else if (ws.a_history == 1) s.lambda[c] = 2.0 * ln - ws.lambda_older[c];
+      ws.lambda_oldest[c] = ws.lambda_older[c];
+      ws.lambda_older[c] = ln;
     }
-  else
-    std::copy(a, a + nv, ws.a_older.begin());
+  }
   const double t1 = s.t + h;
   const double h2_4 = 0.25 * h * h;
-  const bool ali3p = m.loop.method == LoopMethod::kAli3p && nc > 0;
   const double alpha = m.loop.alpha;
   double alpha_it = alpha;      // penalty of this iteration (raised when the iteration stalls)
   double alpha_solved = alpha;  // penalty of the previous iteration's solve (its lambda update)
   double prev_step = 0.0;       // ALI3-P: the previous increment (raising alpha)
   double prev_increment = 0.0;  // the previous increment (the noise test)
   const bool penalty = !ali3p && nc > 0 && m.loop.method == LoopMethod::kPenalty;
+  const double penalty_noise =
+      penalty ? 1e3 * DBL_EPSILON * alpha / (m.loop.mass_scale > 0.0 ? m.loop.mass_scale : 1.0) : 0.0;
   const double tol = m.newton_tolerance;  // relative (Model::newton_tolerance)
   // Round-off floor of the corrections: the positions and closure values the iterations see carry
   // errors of a few ulps, which the constraint terms amplify to ~10 ulps of a radian (metre) in
@@ -121,14 +141,15 @@ bool integrate_trapezoidal(const Model& m, State& s, Workspace& ws, double h) {
   int it = 0;
   for (; it < m.max_newton_iterations; ++it) {
     predict(m, s, ws, a, h, s);
-    if (!evaluate_terms(m, t1, s.q.data(), s.v.data(), s.x.data(), ws)) return false;
     double step_size;
     if (!ali3p) {
+      // forward_dynamics: open trees take the O(n) articulated-body recursion, no Mz or LDL^T
       std::copy(a, a + nv, ws.a_iter.begin());
-      if (!closed_loop_dynamics(m, ws.a_iter.data(), ws)) return false;
+      if (!forward_dynamics(m, t1, s.q.data(), s.v.data(), s.x.data(), ws.a_iter.data(), ws)) return false;
       step_size = h2_4 * max_abs_diff(nv, a, ws.a_iter.data());
       std::copy(ws.a_iter.begin(), ws.a_iter.end(), a);
     } else {
+      if (!evaluate_terms(m, t1, s.q.data(), s.v.data(), s.x.data(), ws)) return false;
       // lambda_{i+1} = lambda_i + alpha Phi_{i+1} (Phi after the previous Newton correction)
       if (it > 0)
         for (int c = 0; c < nc; ++c) s.lambda[c] += alpha_solved * ws.phi[c];
@@ -168,8 +189,13 @@ bool integrate_trapezoidal(const Model& m, State& s, Workspace& ws, double h) {
     // (3e8 eps by default), and ALI3-P's raised penalty near singular positions (1e4 alpha) ~1e-13
     // rad per step. Once the increments stop contracting below 1e-6 (penalty) or 1e-8 (ALI3-P)
     // of the step's displacement they are that noise, and further iterations change nothing.
+    // Near a turning point (v ~ 0) the displacement is tiny while penalty's round-off stays
+    // ~eps alpha / m_loop of the accelerations the constraint forces balance: measured 1e-12 in
+    // h^2/4 a on the spatial crank-rocker (mb_integrators_test.cpp), so its increments are also
+    // taken as noise below 1e3 eps alpha / m_loop of h^2/4 |a| (6.7e-5 at the default alpha).
     const double noise_level = penalty ? 1e-6 : ali3p ? 1e-8 : 0.0;
-    const bool noise = it >= 2 && step_size >= 0.5 * prev_increment && step_size <= noise_level * scale;
+    const bool noise = it >= 2 && step_size >= 0.5 * prev_increment &&
+                       (step_size <= noise_level * scale || step_size <= penalty_noise * h2_4 * max_abs(nv, a));
     prev_increment = step_size;
     if (step_size <= tol * scale + roundoff || noise) {
       converged = true;
@@ -219,7 +245,8 @@ bool integrate_trapezoidal(const Model& m, State& s, Workspace& ws, double h) {
   normalize_positions(m, s.q.data());
   std::copy(ws.xdot.begin(), ws.xdot.end(), ws.xd_prev.begin());
   s.derivatives_valid = true;
-  ws.a_older_valid = true;  // a_older holds a_n of this step
+  ws.a_history = std::min(ws.a_history + 1, 2);  // a_older holds a_n of this step
+  ws.a_history_h = h;
   return true;
 }
 

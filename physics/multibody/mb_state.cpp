@@ -60,6 +60,9 @@ Workspace make_workspace(const Model& m) {
   ws.x_prev.assign(nx, 0.0);
   ws.a_iter.assign(nv, 0.0);
   ws.a_older.assign(nv, 0.0);
+  ws.a_oldest.assign(nv, 0.0);
+  ws.lambda_older.assign(nc, 0.0);
+  ws.lambda_oldest.assign(nc, 0.0);
   ws.q_save.assign(nq, 0.0);
   ws.v_save.assign(nv, 0.0);
   ws.a_save.assign(nv, 0.0);

@@ -87,8 +87,12 @@ struct Workspace {
   std::vector<double> q_stage, v_stage, x_stage;  // (nq), (nv), (nx)
   std::array<std::vector<double>, 4> kq, kv, kx;  // stage derivatives
   std::vector<double> q_prev, v_prev, a_prev, x_prev, a_iter, xd_prev;
-  std::vector<double> a_older;  // (nv) a of the step before a_prev (the trapezoidal rule's predictor)
-  bool a_older_valid = false;   // false after refresh_derivatives: no history yet
+  // The trapezoidal rule's history: a of the two steps before a_prev (its predictor), how many of
+  // them hold values (0 after refresh_derivatives) and the step they were taken with.
+  std::vector<double> a_older, a_oldest;  // (nv)
+  std::vector<double> lambda_older, lambda_oldest;  // (nc) ALI3-P's multipliers alike
+  int a_history = 0;
+  double a_history_h = 0.0;
   std::vector<double> q_save, v_save, a_save, x_save, lambda_save;  // last good state (step())
   // Last evaluation's failure (inside dynamics).
   Status status;

@@ -2,7 +2,8 @@
 // chains of N = 2..64 bodies (floating base + revolute rods) and a 13-body tree with 3 loops, per
 // integrator and loop-closure method. Each benchmark iteration simulates 10 s from the assembled
 // initial state; counters: us_per_step, energy_drift (max |E - E0| over the 10 s, J) and
-// closure_max (max |Phi| over the 10 s, m), the last two from an untimed checking run.
+// closure_max (max |Phi| over the 10 s, m) and newton_it (the trapezoidal rule's iterations per
+// step), the last three from an untimed checking run.
 // us_per_step is thread CPU time (the machine is shared; wall time includes waiting).
 #include <benchmark/benchmark.h>
 
@@ -22,12 +23,14 @@ void run(benchmark::State& bs, const Model& model) {
   const long steps = std::lround(kDuration / model.h);
   // untimed checking run
   double E0 = sim.energy(), dE = 0.0, err = 0.0;
+  long iterations = 0;
   bool failed = false;
   for (long i = 0; i < steps; ++i) {
     if (!sim.step().ok()) {
       failed = true;
       break;
     }
+    iterations += sim.workspace().newton_iterations;
     if (i % 10 == 9 || i == steps - 1) {
       dE = std::max(dE, std::abs(sim.energy() - E0));
       err = std::max(err, sim.closure_error());
@@ -53,6 +56,7 @@ void run(benchmark::State& bs, const Model& model) {
   bs.counters["energy_drift"] = dE;
   bs.counters["closure_max"] = err;
   bs.counters["nv"] = model.nv;
+  bs.counters["newton_it"] = static_cast<double>(iterations) / static_cast<double>(steps);
 }
 
 void BM_FourBar_Rk4_Penalty(benchmark::State& s) { run(s, examples::four_bar(Integrator::kRk4, LoopMethod::kPenalty)); }
