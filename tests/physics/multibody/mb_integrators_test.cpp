@@ -18,11 +18,13 @@
 
 #include "physics/physics.h"
 #include "tests/physics/multibody/mb_planar_four_bar_reference.h"
+#include "tests/physics/multibody/mb_spatial_crank_rocker_reference.h"
 #include "tests/physics/multibody/mb_test_models.h"
 
 namespace {
 using namespace hudsim::physics;
 using hudsim::physics::testing::PlanarFourBar;
+using hudsim::physics::testing::SpatialCrankRocker;
 
 struct Mechanism {
   const char* name;
@@ -141,6 +143,7 @@ std::vector<double> deviations(const Mechanism& m, Pair p, double h0, int n) {
 // differences between successive step sizes, C h^p (1 - 2^-p), gain the same 2^p per halving
 // whatever d is (as long as they are above round-off). Returns the halvings checked.
 int expect_order(const Mechanism& m, Pair p, const std::vector<double>& d, double ratio, double floor) {
+  std::printf("%-7s %-14s floor %.2e, ratios:", m.name, label(p.integrator, p.loop), floor);
   std::vector<double> e;
   if (p.loop == LoopMethod::kPenalty)
     for (std::size_t k = 0; k + 1 < d.size(); ++k) e.push_back(std::abs(d[k] - d[k + 1]));
@@ -150,10 +153,28 @@ int expect_order(const Mechanism& m, Pair p, const std::vector<double>& d, doubl
   for (std::size_t k = 0; k + 1 < e.size(); ++k) {
     if (e[k + 1] <= floor) break;
     ++checked;
+    std::printf(" %.1f", e[k] / e[k + 1]);
     EXPECT_GE(e[k] / e[k + 1], ratio) << m.name << " " << label(p.integrator, p.loop) << ": halving " << k;
   }
+  std::printf("\n");
   EXPECT_GE(checked, 3) << m.name << " " << label(p.integrator, p.loop);
   return checked;
+}
+
+// Penalty's round-off: its large factor makes the end angle sensitive to the last bits of the
+// state (alpha Phi_z^T Phi_z against Mz: ~eps alpha / m_loop of the accelerations per solve, and
+// the loop's own dynamics carry it to the end). Measured as the largest change of the end angle
+// over the sweep when the initial crank rate is perturbed by 1e-13 rad/s; a difference of two
+// runs must be 4x above it to count for the order. On the metre-scale four-bar at the default
+// alpha (3e8 m_loop) it is ~5e-7 rad, 100x the penalty's model error there (~4e-9 rad: 4.3e-7 at
+// alpha / 100, where the round-off is 3e-9 and the model error a constant of the step size).
+double penalty_roundoff(const Mechanism& m, Pair p, const std::vector<double>& d, double h0) {
+  Mechanism perturbed = m;
+  perturbed.w2_0 += 1e-13;
+  double spread = 0.0;
+  for (std::size_t k = 0; k < d.size(); ++k)
+    spread = std::max(spread, std::abs(crank_deviation(perturbed, p.integrator, p.loop, h0 / (1 << k)) - d[k]));
+  return spread;
 }
 
 class Convergence : public ::testing::Test {
@@ -197,16 +218,28 @@ Sweep sweep(const Mechanism& m, Pair p) {
   const bool gram = std::string(m.name) == "gram";
   const bool rk4 = p.integrator == Integrator::kRk4, penalty = p.loop == LoopMethod::kPenalty;
   if (gram) return rk4 ? Sweep{2.5e-3, penalty ? 5 : 6} : Sweep{penalty ? 2.5e-5 : 2e-5, penalty ? 5 : 6};
-  return rk4 ? Sweep{5e-2, penalty ? 5 : 6} : Sweep{2e-3, penalty ? 5 : 7};
+  // RK4 + penalty from 0.1 s (10 steps, already asymptotic: the Lagrange pair gains 17.6 from 0.1
+  // to 0.05 s), so that three differences stay well above the penalty's round-off
+  return rk4 ? Sweep{penalty ? 0.1 : 5e-2, penalty ? 5 : 6} : Sweep{2e-3, penalty ? 5 : 7};
 }
 double floor_of(Pair p) { return p.loop == LoopMethod::kPenalty ? 5e-8 : 2e-11; }
+// The floor for a sweep: round-off (Lagrange, ALI3-P), or for penalty the larger of 5e-8 rad and
+// 4x its measured round-off.
+double sweep_floor(const Mechanism& m, Pair p, const std::vector<double>& d, double h0) {
+  if (p.loop != LoopMethod::kPenalty) return floor_of(p);
+  const double noise = penalty_roundoff(m, p, d, h0);
+  std::printf("%-7s %-14s round-off (initial rate + 1e-13 rad/s): %.2e rad\n", m.name, label(p.integrator, p.loop), noise);
+  return std::max(floor_of(p), 4.0 * noise);
+}
 
 TEST_F(Convergence, GramScaleEveryPairAtItsOrder) {
   for (Pair p : kPairs) {
     const Sweep w = sweep(*gram_, p);
     const std::vector<double> d = deviations(*gram_, p, w.h0, w.sizes);
-    expect_order(*gram_, p, d, p.integrator == Integrator::kRk4 ? 12.0 : 3.5, floor_of(p));
-    if (p.loop != LoopMethod::kPenalty) EXPECT_LT(std::abs(d.back()), 1e-8) << label(p.integrator, p.loop);
+    expect_order(*gram_, p, d, p.integrator == Integrator::kRk4 ? 12.0 : 3.5, sweep_floor(*gram_, p, d, w.h0));
+    if (p.loop != LoopMethod::kPenalty) {
+      EXPECT_LT(std::abs(d.back()), 1e-8) << label(p.integrator, p.loop);
+    }
   }
 }
 
@@ -214,8 +247,10 @@ TEST_F(Convergence, MetreScaleEveryPairAtItsOrder) {
   for (Pair p : kPairs) {
     const Sweep w = sweep(*metre_, p);
     const std::vector<double> d = deviations(*metre_, p, w.h0, w.sizes);
-    expect_order(*metre_, p, d, p.integrator == Integrator::kRk4 ? 12.0 : 3.5, floor_of(p));
-    if (p.loop != LoopMethod::kPenalty) EXPECT_LT(std::abs(d.back()), 1e-8) << label(p.integrator, p.loop);
+    expect_order(*metre_, p, d, p.integrator == Integrator::kRk4 ? 12.0 : 3.5, sweep_floor(*metre_, p, d, w.h0));
+    if (p.loop != LoopMethod::kPenalty) {
+      EXPECT_LT(std::abs(d.back()), 1e-8) << label(p.integrator, p.loop);
+    }
   }
 }
 
@@ -253,6 +288,162 @@ TEST_F(Convergence, GramScaleAtOneMicrosecond) {
     const double e = crank_error(*gram_, t.pair.integrator, t.pair.loop, h);
     std::printf("gram   %-14s h 1e-06: %.3e (target %.0e)\n", label(t.pair.integrator, t.pair.loop), e, t.limit);
     EXPECT_LE(e, t.limit) << label(t.pair.integrator, t.pair.loop);
+  }
+}
+
+// The spatial crank-rocker: an RSSR linkage with links 0.5 / 1.7 / 1.2 m and 1.6 m of
+// ground (the crank turning about z at the origin, the rocker about an axis tilted 0.5 rad from z
+// about the ground line x, the coupler with a ball at each end, cut at the rocker's ball; square
+// rods of 5 cm, 2 / 5 / 4 kg; gravity -9.81 along y), against its own independent reference
+// (mb_spatial_crank_rocker_reference.h: one coordinate, the rocker angle in closed form, RK4 +
+// Richardson). All three point rows of the cut are in the dynamics, and the coupler's spin about
+// its own axis is a free coordinate of the solver's model (nv = 5, 2 DOF) that no load drives.
+// Before this changes the trapezoidal rule with ALI3-P stalled on it at 3.5e-6..8e-6 rad
+// for h <= 2.5e-4 s (and failed at 1.6e-5 s), and the trapezoidal rule with penalty failed at
+// h = 1.3e-3 s and 1e-3 s with the mass-scaled penalty factor (its iterations stall at round-off
+// near a turning point of the crank, see mb_integrator_trapezoidal.cpp).
+SpatialCrankRocker spatial_crank_rocker() {
+  SpatialCrankRocker r;
+  r.f2 = {0.0, std::cos(0.5), std::sin(0.5)};
+  return r;
+}
+constexpr double kSpatialT0 = 0.5, kSpatialW0 = 2.0;
+
+Vec3 vec(const SpatialCrankRocker::V& p) { return Vec3(p.x, p.y, p.z); }
+
+Model spatial_model(const SpatialCrankRocker& r, Integrator integrator, LoopMethod loop, double h,
+                    double w0 = kSpatialW0) {
+  using hudsim::physics::testing::cut_at;
+  using hudsim::physics::testing::joint_at;
+  using hudsim::physics::testing::rod;
+  const SpatialCrankRocker::Kinematics k = r.kinematics(kSpatialT0);
+  ModelBuilder b("spatial_crank_rocker");
+  const int crank = rod(b, "crank", vec(r.A), vec(k.B), r.mass[0], r.section);
+  const int coupler = rod(b, "coupler", vec(k.B), vec(k.C), r.mass[1], r.section);
+  const int rocker = rod(b, "rocker", vec(r.D), vec(k.C), r.mass[2], r.section);
+  const Vec3 k1 = vec(r.e1).cross(vec(r.e2)), k2 = vec(r.f1).cross(vec(r.f2));
+  joint_at(b, "crank_pivot", JointType::kRevolute, 0, crank, vec(r.A), k1, {}, {w0});
+  // the ball's rates: the coupler's angular velocity relative to the crank in F (= world axes
+  // here), without spin about the coupler's own axis
+  const Vec3 w_rel = (vec(k.w2) - k1) * w0;
+  joint_at(b, "ball_b", JointType::kSpherical, crank, coupler, vec(k.B), Vec3::UnitZ(), {},
+           {w_rel.x(), w_rel.y(), w_rel.z()});
+  joint_at(b, "rocker_pivot", JointType::kRevolute, 0, rocker, vec(r.D), k2, {}, {k.pp * w0});
+  cut_at(b, "ball_c", JointType::kSpherical, coupler, rocker, vec(k.C), Vec3::UnitZ());
+  if (r.torque != 0.0) b.add_joint_force("drive", "crank_pivot", 0, r.torque);
+  b.set_gravity(vec(r.g));
+  b.set_integrator(integrator);
+  b.set_loop(loop);
+  b.set_step(h);
+  return b.build();
+}
+
+class SpatialCrankRockerTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    // driven by 5 N m on the crank over 1 s; reference refined until two estimates agree to 1e-12
+    SpatialCrankRocker r = spatial_crank_rocker();
+    r.torque = 5.0;
+    double prev = NAN;
+    for (long n = 1 << 12; n < (1L << 24); n *= 2) {
+      const double t = r.solve(kSpatialT0, kSpatialW0, 1.0, n)[0];
+      if (std::abs(t - prev) < 1e-12) {
+        reference_ = t;
+        break;
+      }
+      prev = t;
+    }
+  }
+  static double reference_;
+};
+double SpatialCrankRockerTest::reference_ = NAN;
+
+TEST_F(SpatialCrankRockerTest, TheReferenceConservesEnergyAndMatchesTheModelsEnergy) {
+  const SpatialCrankRocker r = spatial_crank_rocker();
+  const auto y = r.solve(kSpatialT0, kSpatialW0, 10.0, 1 << 16);
+  const double E0 = r.energy(kSpatialT0, kSpatialW0);
+  EXPECT_LT(std::abs(r.energy(y[0], y[1]) - E0), 1e-9 * E0);
+  // the same initial state seen by the solver's own energy function (positions and rates)
+  examples::Simulation sim(spatial_model(r, Integrator::kTrapezoidal, LoopMethod::kAli3p, 1.3e-3));
+  EXPECT_NEAR(sim.energy(), E0, 1e-9 * E0);
+}
+
+TEST_F(SpatialCrankRockerTest, EveryPairAtItsOrder) {
+  ASSERT_TRUE(std::isfinite(reference_));
+  SpatialCrankRocker r = spatial_crank_rocker();
+  r.torque = 5.0;
+  struct Case {
+    Pair pair;
+    double h0;
+    int sizes;
+  } cases[] = {{{Integrator::kRk4, LoopMethod::kLagrange}, 5e-2, 6},
+               {{Integrator::kRk4, LoopMethod::kPenalty}, 0.1, 5},
+               {{Integrator::kTrapezoidal, LoopMethod::kAli3p}, 2e-3, 8},
+               {{Integrator::kTrapezoidal, LoopMethod::kLagrange}, 2e-3, 8},
+               {{Integrator::kTrapezoidal, LoopMethod::kPenalty}, 2e-3, 6}};
+  auto deviation = [&](const Case& c, double h, double w0) -> double {
+    examples::Simulation sim(spatial_model(r, c.pair.integrator, c.pair.loop, h, w0));
+    const long n = std::lround(1.0 / h);
+    for (long i = 0; i < n; ++i) {
+      const Status st = sim.step();
+      if (!st.ok()) {
+        ADD_FAILURE() << label(c.pair.integrator, c.pair.loop) << " h " << h << ": " << describe(sim.model(), st);
+        return INFINITY;
+      }
+    }
+    const int q = sim.model().joints[sim.model().find_joint("crank_pivot")].q_start;
+    return kSpatialT0 + sim.state().q[q] - reference_;
+  };
+  for (const Case& c : cases) {
+    std::vector<double> d;
+    double noise = 0.0;  // penalty: round-off, as penalty_roundoff above
+    for (int k = 0; k < c.sizes; ++k) {
+      const double h = c.h0 / (1 << k);
+      d.push_back(deviation(c, h, kSpatialW0));
+      if (c.pair.loop == LoopMethod::kPenalty)
+        noise = std::max(noise, std::abs(deviation(c, h, kSpatialW0 + 1e-13) - d.back()));
+    }
+    std::printf("spatial %-14s h0 %.3g:", label(c.pair.integrator, c.pair.loop), c.h0);
+    for (double x : d) std::printf(" %+.3e", x);
+    std::printf("\n");
+    Mechanism named{"spatial", {}, 0, 0, 0, 0, 0, 0};
+    if (c.pair.loop == LoopMethod::kPenalty)
+      std::printf("spatial %-14s round-off (initial rate + 1e-13 rad/s): %.2e rad\n", label(c.pair.integrator, c.pair.loop), noise);
+    expect_order(named, c.pair, d, c.pair.integrator == Integrator::kRk4 ? 12.0 : 3.5,
+                 std::max(floor_of(c.pair), 4.0 * noise));
+    if (c.pair.loop != LoopMethod::kPenalty) {
+      EXPECT_LT(std::abs(d.back()), 1e-8) << label(c.pair.integrator, c.pair.loop);
+    }
+  }
+}
+
+// Without the torque (conservative), 10 s at the real-time step h = 1.3 ms: the trapezoidal
+// rule's energy error with each closure, and at h / 2 (second order: >= 3.5x smaller, so it is
+// the rule's bounded error and not a drift). Measured (E0 = 55.0 J): ALI3-P 1.28e-3 J, Lagrange
+// and penalty 4.5e-3 J at 1.3 ms.
+TEST_F(SpatialCrankRockerTest, TrapezoidalEnergyErrorAtTheRealTimeStep) {
+  const SpatialCrankRocker r = spatial_crank_rocker();
+  auto energy_error = [&](LoopMethod loop, double h) -> double {
+    examples::Simulation sim(spatial_model(r, Integrator::kTrapezoidal, loop, h));
+    const double E0 = sim.energy();
+    double dE = 0.0;
+    const long n = std::lround(10.0 / h);
+    for (long i = 0; i < n; ++i) {
+      const Status st = sim.step();
+      if (!st.ok()) {
+        ADD_FAILURE() << describe(sim.model(), st);
+        return INFINITY;
+      }
+      dE = std::max(dE, std::abs(sim.energy() - E0));
+    }
+    return dE;
+  };
+  for (LoopMethod loop : {LoopMethod::kAli3p, LoopMethod::kLagrange, LoopMethod::kPenalty}) {
+    const double e1 = energy_error(loop, 1.3e-3), e2 = energy_error(loop, 0.65e-3);
+    std::printf("spatial trap+%-9s 10 s: energy error %.3e J at h 1.3e-3, %.3e J at 6.5e-4\n",
+                loop == LoopMethod::kAli3p ? "ali3p" : loop == LoopMethod::kLagrange ? "lagrange" : "penalty", e1, e2);
+    EXPECT_LT(e1, 1e-2);
+    EXPECT_GE(e1 / e2, 3.5);
   }
 }
 
