@@ -94,11 +94,11 @@ Peer make_peer(const std::string& key, const std::string& settings_text, mb::Int
 // (mb_integrator_trapezoidal.cpp); RK4 closes loops by the penalty form whatever the loop setting.
 PeerList make_hudsim_peers() {
   PeerList peers;
-  peers.push_back(make_peer("hs-rk4-pen", "semi-recursive, RK4, penalty closure (alpha 1e7, xi 1, omega 10)",
+  peers.push_back(make_peer("hs-rk4-pen", "semi-recursive, RK4, penalty closure (alpha 3e8 m_loop, xi 1, omega 10)",
                             mb::Integrator::kRk4, mb::LoopMethod::kPenalty, true));
   // The accuracy setting: a ten times faster stabilisation (omega 100 rad/s) lowers the energy
   // error's floor from ~2e-6 J to ~2e-8 J at smaller steps (same cost per step).
-  peers.push_back(make_peer("hs-rk4-pen100", "semi-recursive, RK4, penalty closure (alpha 1e7, xi 1, omega 100)",
+  peers.push_back(make_peer("hs-rk4-pen100", "semi-recursive, RK4, penalty closure (alpha 3e8 m_loop, xi 1, omega 100)",
                             mb::Integrator::kRk4, mb::LoopMethod::kPenalty, false, 100.0));
   // Lagrange multipliers with the same Baumgarte terms: no penalty factor, so no floor under
   // the energy error (fourth order down to ~1e-10 J).
