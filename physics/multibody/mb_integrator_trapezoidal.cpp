@@ -211,9 +211,9 @@ bool integrate_trapezoidal(const Model& m, State& s, Workspace& ws, double h) {
   }
   predict(m, s, ws, a, h, s);
   if (ali3p) {
-    // Mass-orthogonal projections at the converged positions.
+    // Mass-orthogonal projections at the converged positions. The velocity projection needs
+    // Phi_z only (positions): the velocity pass waits for the projected velocities.
     fwd_position_base_to_tip(m, s.q.data(), ws);
-    fwd_velocity_base_to_tip(m, s.v.data(), ws);
     closure_terms(m, ws, ClosureRows::kDynamic);
     std::copy(ws.Mz.begin(), ws.Mz.end(), ws.A.begin());
     add_constraint_stiffness(m, h2_4 * alpha, ws.Phi_z.data(), ws.A.data());
