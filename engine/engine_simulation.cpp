@@ -114,12 +114,15 @@ void Simulation::step_loop() {
   ctx.registry = &registry_;
   ctx.bus = &bus_;
   ctx.controls = &controls_;
+  ctx.stop = &stop_;
+  stop_ = false;
+  frame_work_ = {};
   // One clock reading per step: a step's end is the next step's start (headless), or the wait for
   // the boundary returns the time it read (paced).
   clock_.start();
   wall_start_ = clock_.boundary(0);
   auto began = wall_start_;
-  for (std::int64_t n = 0; n < prepared_ && !failed_; ++n) {
+  for (std::int64_t n = 0; n < prepared_ && !failed_ && !stop_; ++n) {
     if (paced) {
       const auto late = clock_.wait_for_boundary(n);
       timer_.record_lateness(late);
@@ -127,9 +130,14 @@ void Simulation::step_loop() {
     }
     ctx.step = step_;
     ctx.t = static_cast<double>(step_) * config_.h;
-    scheduler_.run_step(ctx);
+    // The step time is the loop integration (input, physics, sensors, scenario: the paper's Fig. 11);
+    // the HUD and recording systems are timed apart (in `play` they run on the drawing thread).
+    scheduler_.run_step_until(ctx, Stage::kScenario);
+    const auto integrated = MonoClock::now();
+    timer_.record(integrated - began);
+    scheduler_.run_step_after(ctx, Stage::kScenario);
     const auto ended = MonoClock::now();
-    timer_.record(ended - began);
+    frame_work_ += ended - integrated;
     began = ended;
     if (!failed_) ++step_;
   }
@@ -144,7 +152,9 @@ RunResult Simulation::finish() {
   r.total_steps = step_;
   r.sim_time = static_cast<double>(step_) * config_.h;
   r.timing = timer_.summarize(config_.mode, config_.h, wall_s_, static_cast<double>(r.steps) * config_.h);
+  r.timing.frame_work_s = std::chrono::duration<double>(frame_work_).count();
   r.state_hash = state_hash();
+  r.stopped = stop_;
   if (recorder_.overflowed() && r.ok) {
     r.ok = false;
     r.message = "the controls recorder ran out of its reserved room (internal error)";

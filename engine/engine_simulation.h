@@ -46,6 +46,7 @@ struct RunResult {
   double sim_time = 0.0;    // s: total_steps * h
   TimingSummary timing;
   std::uint64_t state_hash = 0;
+  bool stopped = false;     // a system ended the run early (StepContext::stop)
 };
 
 class Simulation {
@@ -108,7 +109,9 @@ class Simulation {
   std::int64_t run_start_ = 0;
   MonoClock::time_point wall_start_{};
   double wall_s_ = 0.0;
+  MonoClock::duration frame_work_{};
   bool failed_ = false;
+  bool stop_ = false;
   std::string failure_;
 };
 

@@ -3,7 +3,7 @@ add_subdirectory(report)
 add_subdirectory(replay)
 # hudsim = hudsim.cpp + one file per subcommand (cmd_*.cpp).
 file(GLOB HUDSIM_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(hudsim hudsim.cpp ${HUDSIM_COMMANDS})
+add_executable(hudsim hudsim.cpp scenario_job.cpp ${HUDSIM_COMMANDS})
 target_link_libraries(hudsim PRIVATE hudsim_engine hudsim_physics_plugin hudsim_hud hudsim_dsl hudsim_report hudsim_replay CLI11::CLI11 spdlog::spdlog)
 target_compile_definitions(hudsim PRIVATE HUDSIM_CONTENT_DIR="${HUDSIM_SOURCE_DIR}/content")
 target_include_directories(hudsim PRIVATE ${HUDSIM_SOURCE_DIR})
@@ -16,7 +16,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hudlint.cpp)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hudsnap.cpp)
   add_executable(hudsnap hudsnap.cpp)
-  target_link_libraries(hudsnap PRIVATE hudsim_dsl hudsim_hud opencv_highgui CLI11::CLI11)
+  target_link_libraries(hudsnap PRIVATE hudsim_engine hudsim_dsl hudsim_hud opencv_highgui CLI11::CLI11)
   target_compile_definitions(hudsnap PRIVATE HUDSIM_CONTENT_DIR="${HUDSIM_SOURCE_DIR}/content")
   target_include_directories(hudsnap PRIVATE ${HUDSIM_SOURCE_DIR})
   # Command-line checks: frames are written; an unknown signal is a file:line:col error (exit 2).
@@ -29,6 +29,16 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hudsnap.cpp)
   add_test(NAME hudsnap.unknown_signal
            COMMAND hudsnap ${HUDSIM_SOURCE_DIR}/content/hud/default.hud --signals ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_bad.csv
                    --out ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_frames)
+  # The instructor's preview of a task: the task's gauges, highlights and messages.
+  add_test(NAME hudsnap.task_preview
+           COMMAND hudsnap ${HUDSIM_SOURCE_DIR}/content/scenarios/default.scenario --task approach
+                   --signals ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_ok.csv --out ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_task --size 640x360)
+  set_tests_properties(hudsnap.task_preview PROPERTIES PASS_REGULAR_EXPRESSION "2 frames written")
+  add_test(NAME hudsnap.unknown_task
+           COMMAND hudsnap ${HUDSIM_SOURCE_DIR}/content/scenarios/default.scenario --task aproach
+                   --signals ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_ok.csv --out ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_task)
+  set_tests_properties(hudsnap.unknown_task PROPERTIES
+                       PASS_REGULAR_EXPRESSION "--task: the scenario has no task 'aproach' \\(its tasks: approach, lower")
   set_tests_properties(hudsnap.unknown_signal PROPERTIES
                        PASS_REGULAR_EXPRESSION "hudsnap_bad.csv:1:7: error: unknown signal 'engine.sped'; did you mean 'engine.speed'")
 endif()
@@ -36,13 +46,13 @@ endif()
 # Command-line checks of hudsim (the main job, record + replay, bad arguments exit 2).
 add_test(NAME hudsim.main_job COMMAND hudsim)
 set_tests_properties(hudsim.main_job PROPERTIES LABELS tools
-  PASS_REGULAR_EXPRESSION "ran the machine 'Tractor with front loader'.*what it did.*state hash: 0x[0-9a-f]+")
+  PASS_REGULAR_EXPRESSION "hudsim: (success|time_limit|goal_missed|breakdown \\([a-z_]+\\)) after [0-9.]+ s simulated.*score")
 add_test(NAME hudsim.record_replay COMMAND sh -c
-  "$<TARGET_FILE:hudsim> run --duration 5 --record hudsim_test.rec && $<TARGET_FILE:hudsim> replay hudsim_test.rec"
+  "$<TARGET_FILE:hudsim> run --until 5 --record hudsim_test.rec --quiet; $<TARGET_FILE:hudsim> replay hudsim_test.rec"
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(hudsim.record_replay PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION "replay OK")
-foreach(bad "run --duration -1" "run --bogus" "run --input /nonexistent.csv" "replay" "no-such-command"
-            "run --input ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt" "replay ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt")
+foreach(bad "run --duration -1" "run --bogus" "run --driver /nonexistent.csv" "replay" "no-such-command"
+            "run --driver ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt" "replay ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt")
   string(REPLACE "${CMAKE_CURRENT_SOURCE_DIR}/" "" name "${bad}")
   string(MAKE_C_IDENTIFIER "${name}" name)
   add_test(NAME hudsim.bad_args.${name} COMMAND sh -c "$<TARGET_FILE:hudsim> ${bad}; test $? -eq 2")
@@ -109,9 +119,9 @@ add_test(NAME hudsim.simulate.tractor COMMAND sh -c
   "$<TARGET_FILE:hudsim> simulate ${HUDSIM_SOURCE_DIR}/content/machines/tractor.machine --duration 2 --every 1000 | tail -n 1"
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(hudsim.simulate.tractor PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION "^2,")
-add_test(NAME hudsim.run.compact COMMAND hudsim run ${HUDSIM_SOURCE_DIR}/content/scenarios/compact.scenario --duration 8)
+add_test(NAME hudsim.run.compact COMMAND hudsim run ${HUDSIM_SOURCE_DIR}/content/scenarios/compact.scenario --until 8)
 set_tests_properties(hudsim.run.compact PROPERTIES LABELS tools
-  PASS_REGULAR_EXPRESSION "ran the machine 'Compact tractor with front loader'.*state hash: 0x[0-9a-f]+")
+  PASS_REGULAR_EXPRESSION "on the machine 'Compact tractor with front loader'.*state hash: 0x[0-9a-f]+")
 foreach(bad "simulate /nonexistent.machine --duration 1"
             "simulate ${HUDSIM_SOURCE_DIR}/content/machines/tractor.machine --world ${HUDSIM_SOURCE_DIR}/content/worlds/sand_yard.world --duration 1" "simulate ${mech}/four_bar.machine --duration -1"
             "simulate ${mech}/four_bar.machine --duration 1 --integrator euler"
@@ -129,19 +139,20 @@ endforeach()
 set(replay_dir ${CMAKE_BINARY_DIR}/replay_cli_tests)
 set(hs $<TARGET_FILE:hudsim>)
 set(copy "rm -rf $name && mkdir -p $name && cp -r ${HUDSIM_SOURCE_DIR}/content $name/content")
-set(record "${hs} run $name/content/scenarios/default.scenario --duration 3 --record $name/run.rec > /dev/null")
+# (a 3 s run misses the scenario's goal: exit 1; the recording is what counts)
+set(record "${hs} run $name/content/scenarios/default.scenario --duration 3 --record $name/run.rec > /dev/null; test -s $name/run.rec")
 # A comment added to the machine file: the file is named with both hashes, and the run is still bit-identical.
 add_test(NAME hudsim.replay.names_the_edited_file COMMAND sh -c
   "name=edited_comment; ${copy} && ${record} && echo '// a comment' >> $name/content/machines/tractor.machine && ${hs} replay $name/run.rec; echo exit=$?"
   WORKING_DIRECTORY ${replay_dir})
 set_tests_properties(hudsim.replay.names_the_edited_file PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION
-  "content file edited_comment/content/machines/tractor.machine changed since the recording \\(hash 0x[0-9a-f]+ vs 0x[0-9a-f]+ recorded\\).*131 identical, 0 differ.*replay OK.*exit=0")
+  "content file edited_comment/content/machines/tractor.machine changed since the recording \\(hash 0x[0-9a-f]+ vs 0x[0-9a-f]+ recorded\\).*[0-9]+ identical, 0 differ.*replay OK.*exit=0")
 # A heavier cabin: named, then the drift of each signal (largest deviation, when, first deviation), exit 1.
 add_test(NAME hudsim.replay.reports_drift COMMAND sh -c
   "name=edited_mass; ${copy} && ${record} && sed -i 's/body cabin       { mass = 600 kg/body cabin       { mass = 601 kg/' $name/content/machines/tractor.machine && ${hs} replay $name/run.rec --report $name/report; echo exit=$?; grep -c max_deviation $name/report/summary.json"
   WORKING_DIRECTORY ${replay_dir})
 set_tests_properties(hudsim.replay.reports_drift PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION
-  "tractor.machine changed since the recording.*drift against the recorded trace \\([0-9]+ rows at 5 Hz, 131 signals\\): [0-9]+ identical, [1-9][0-9]* differ.*largest deviation +at +first deviated at\n  joint\\.[a-z_]+\\.position +[0-9.e+-]+ rad.*replay MISMATCH.*report written to.*exit=1\n[1-9]")
+  "tractor.machine changed since the recording.*drift against the recorded trace \\([0-9]+ rows at 5 Hz, [0-9]+ signals\\): [0-9]+ identical, [1-9][0-9]* differ.*largest deviation +at +first deviated at\n  joint\\.[a-z_]+\\.position +[0-9.e+-]+ rad.*replay MISMATCH.*report written to.*exit=1\n[1-9]")
 # The recorded flavour faked (x86-64-v3 <-> baseline): said plainly; the run itself is still identical.
 add_test(NAME hudsim.replay.names_the_build_flavour COMMAND sh -c
   "name=flavour; ${copy} && ${record} && sed -i -e 's/^build x86-64-v3/build TMP/; s/^build baseline/build x86-64-v3/; s/^build TMP/build baseline/' $name/run.rec && grep '^build' $name/run.rec && ${hs} replay $name/run.rec; echo exit=$?"
@@ -168,7 +179,7 @@ set_tests_properties(hudsim.replay.writes_the_report PROPERTIES LABELS tools PAS
   "bucket_height_tilt.png\nbucket_mass.png\npath.png\nreport.html\nsignals.csv\nstep_time.png\nsummary.json\noutcome replay_identical p99 True")
 # A folder with a recording and its content, replayed from elsewhere: the scenario is found next to the recording.
 add_test(NAME hudsim.replay.finds_the_scenario_next_to_the_recording COMMAND sh -c
-  "name=moved; ${copy} && cd $name && ${hs} run content/scenarios/default.scenario --duration 2 --record run.rec > /dev/null && cd .. && ${hs} replay $name/run.rec; echo exit=$?"
+  "name=moved; ${copy} && cd $name && ${hs} run content/scenarios/default.scenario --duration 2 --record run.rec > /dev/null; test -s run.rec && cd .. && ${hs} replay $name/run.rec; echo exit=$?"
   WORKING_DIRECTORY ${replay_dir})
 set_tests_properties(hudsim.replay.finds_the_scenario_next_to_the_recording PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION
   "the recorded scenario content/scenarios/default.scenario is not here; using moved/content/scenarios/default.scenario \\(next to the recording\\).*are as recorded.*replay OK.*exit=0")

@@ -5,6 +5,7 @@
 
 #include "tools/hudsim_commands.h"
 #include "tools/hudsim_engine_job.h"
+#include "tools/scenario_job.h"
 
 namespace {
 
@@ -19,7 +20,7 @@ const bool registered = hudsim::tools::register_command([](CLI::App& app) -> hud
   return [sub, path, options]() -> std::optional<int> {
     if (!sub->parsed()) return std::nullopt;
     try {
-      return hudsim::tools::replay_recording(*path, *options);
+      return hudsim::tools::replay_scenario_recording(*path, *options);
     } catch (const hudsim::engine::TextError& e) {
       fmt::print(stderr, "{}\n", e.what());
       return 2;

@@ -293,14 +293,27 @@ std::string format_drift(const DriftResult& d, double rate_hz) {
 // ---------------------------------------------------------------- the generic part of a report
 report::RunReport report_from_run(const engine::Simulation& sim, const JobContent& content, const engine::RunResult& r,
                                   const engine::SignalLog* signals, const std::vector<std::string>& signal_names) {
+  return report_from_parts(sim, content.scenario_name, content.scenario_path, content.machine, content.world, content.files,
+                           r, signals, signal_names);
+}
+
+report::RunReport report_from_parts(const engine::Simulation& sim, const std::string& scenario_name,
+                                    const std::string& scenario_path, const dsl::MachineDesc& machine,
+                                    const dsl::WorldDesc& world, const std::vector<engine::RecordedFile>& files,
+                                    const engine::RunResult& r, const engine::SignalLog* signals,
+                                    const std::vector<std::string>& signal_names) {
+  struct {
+    const dsl::MachineDesc& machine;
+    const dsl::WorldDesc& world;
+  } content{machine, world};
   report::RunReport rep;
-  rep.scenario_name = content.scenario_name;
-  rep.scenario_file = content.scenario_path;
-  rep.machine_name = content.machine.name;
-  rep.machine_file = content.machine.source_file;
+  rep.scenario_name = scenario_name;
+  rep.scenario_file = scenario_path;
+  rep.machine_name = machine.name;
+  rep.machine_file = machine.source_file;
   rep.version = this_build().program;
   rep.build = this_build().build();
-  for (const auto& f : content.files) rep.sources.push_back({f.path, f.hash});
+  for (const auto& f : files) rep.sources.push_back({f.path, f.hash});
   rep.h = sim.h();
   rep.sim_time_s = r.sim_time;
   rep.wall_time_s = r.timing.wall_s;
@@ -338,7 +351,61 @@ report::RunReport report_from_run(const engine::Simulation& sim, const JobConten
   return rep;
 }
 
-// ---------------------------------------------------------------- the replay
+// ---------------------------------------------------------------- the steps of a replay
+ReplayPlan plan_replay(const engine::Recording& rec, const std::string& path) {
+  ReplayPlan plan;
+  // The recorded scenario path is as the run was given it (relative to where it ran); when it is
+  // not found from here, look next to the recording.
+  plan.scenario = rec.source;
+  std::error_code ec;
+  const fs::path beside = fs::path(path).parent_path() / rec.source;
+  if (fs::path(rec.source).is_relative() && !fs::exists(rec.source, ec) && fs::exists(beside, ec)) {
+    plan.scenario = beside.lexically_normal().string();
+    fmt::print("hudsim replay: the recorded scenario {} is not here; using {} (next to the recording)\n", rec.source, plan.scenario);
+  }
+  // What the recording depends on, before anything runs (a changed file may not even load).
+  plan.notes = provenance_differences(rec, plan.scenario, this_build());
+  for (const auto& n : plan.notes) fmt::print("hudsim replay: {}\n", n);
+  if (plan.notes.empty())
+    fmt::print("hudsim replay: the {} content files, the program ({}) and the build ({}) are as recorded\n", rec.content.size(),
+               rec.program, rec.build);
+  return plan;
+}
+
+TraceRecorder& add_replay_trace(engine::Simulation& sim, const engine::Recording& rec) {
+  const std::int64_t every = rec.trace.every > 0 ? rec.trace.every : engine::Rate::hz(kTraceRateHz).period(rec.h);
+  auto owned = std::make_unique<TraceRecorder>(sim.bus(), every, rec.steps);
+  TraceRecorder& t = *owned;
+  sim.add_system({"trace", engine::Stage::kRecord, engine::Rate::every(every)}, std::move(owned));
+  return t;
+}
+
+DriftResult replay_drift(const engine::Recording& rec, const TraceRecorder& trace, const dsl::MachineDesc& machine,
+                         const engine::SignalBus& bus) {
+  DriftResult drift;
+  if (rec.trace.empty()) return drift;
+  const UnitOf unit_of = [&](const std::string& name) {
+    const dsl::SensorDesc* d = machine.sensors.find(name);
+    if (d && !d->unit.empty() && d->unit_factor != 0.0) return DisplayUnit{d->unit, d->unit_factor};
+    const auto id = bus.find(name);
+    return DisplayUnit{id ? bus.info(*id).unit : "1", 1.0};
+  };
+  drift = trace_drift(rec.trace, trace.trace(), rec.h, unit_of);
+  fmt::print("{}", format_drift(drift, 1.0 / (static_cast<double>(trace.trace().every) * rec.h)));
+  return drift;
+}
+
+void add_replay_findings(report::RunReport& rep, bool identical, const std::vector<std::string>& notes,
+                         const DriftResult& drift, std::uint64_t hash, std::uint64_t recorded_hash) {
+  rep.outcome = identical ? "replay_identical" : "replay_differs";
+  rep.replay_notes = notes;
+  rep.replay_notes.insert(rep.replay_notes.end(), drift.notes.begin(), drift.notes.end());
+  rep.replay_notes.push_back(fmt::format("final state hash 0x{:016x}, recorded 0x{:016x}", hash, recorded_hash));
+  for (const auto& s : drift.signals)
+    if (std::isfinite(s.first_at_s)) rep.drift.push_back(s);
+}
+
+// ---------------------------------------------------------------- the replay of a machine run
 int replay_recording(const std::string& path, const ReplayOptions& options) {
   engine::Recording rec = engine::load_recording(path);  // throws TextError
   const std::string plugin_name(physics::MachinePlugin{}.name());
@@ -346,31 +413,12 @@ int replay_recording(const std::string& path, const ReplayOptions& options) {
     fmt::print(stderr, "{}: error: recorded with the plugin '{}'; this build replays '{}'\n", path, rec.plugin, plugin_name);
     return 2;
   }
-  // The recorded scenario path is as the run was given it (relative to where it ran); when it is
-  // not found from here, look next to the recording.
-  std::string scenario = rec.source;
-  {
-    std::error_code ec;
-    const fs::path beside = fs::path(path).parent_path() / rec.source;
-    if (fs::path(rec.source).is_relative() && !fs::exists(rec.source, ec) && fs::exists(beside, ec)) {
-      scenario = beside.lexically_normal().string();
-      fmt::print("hudsim replay: the recorded scenario {} is not here; using {} (next to the recording)\n", rec.source, scenario);
-    }
+  ReplayPlan plan = plan_replay(rec, path);
+  const JobContent content = load_job_content(plan.scenario);  // throws std::invalid_argument
+  for (const auto& n : unrecorded_files(rec, content.files, plan.scenario)) {
+    fmt::print("hudsim replay: {}\n", n);
+    plan.notes.push_back(n);
   }
-  // What the recording depends on, before anything runs (a changed file may not even load).
-  std::vector<std::string> notes = provenance_differences(rec, scenario, this_build());
-  const auto print_notes = [&](const std::vector<std::string>& n) {
-    for (const auto& s : n) fmt::print("hudsim replay: {}\n", s);
-  };
-  print_notes(notes);
-  if (notes.empty())
-    fmt::print("hudsim replay: the {} content files, the program ({}) and the build ({}) are as recorded\n", rec.content.size(),
-               rec.program, rec.build);
-
-  const JobContent content = load_job_content(scenario);  // throws std::invalid_argument
-  const std::vector<std::string> more = unrecorded_files(rec, content.files, scenario);
-  print_notes(more);
-  notes.insert(notes.end(), more.begin(), more.end());
 
   engine::SimulationConfig config;
   config.h = rec.h;
@@ -378,14 +426,7 @@ int replay_recording(const std::string& path, const ReplayOptions& options) {
   auto simp = make_machine_simulation(content, std::make_unique<engine::ReplaySource>(rec.changes, fmt::format("'{}'", path)), config);
   engine::Simulation& sim = *simp;
   if (options.setup) options.setup(sim, content);
-  // The same trace as the run's: its period in steps.
-  const std::int64_t every = rec.trace.every > 0 ? rec.trace.every : engine::Rate::hz(kTraceRateHz).period(rec.h);
-  TraceRecorder* trace = nullptr;
-  {
-    auto owned = std::make_unique<TraceRecorder>(sim.bus(), every, rec.steps);
-    trace = owned.get();
-    sim.add_system({"trace", engine::Stage::kRecord, engine::Rate::every(every)}, std::move(owned));
-  }
+  TraceRecorder& trace = add_replay_trace(sim, rec);
   engine::SignalLog* log = nullptr;
   if (!options.report_dir.empty()) {
     auto owned = std::make_unique<engine::SignalLog>(sim.bus(), std::vector<std::string>{});
@@ -399,38 +440,19 @@ int replay_recording(const std::string& path, const ReplayOptions& options) {
              "for {} steps of h = {:.4g} ms, headless.\n",
              path, changes, rec.source, content.machine.name, sim.plugin().name(), r.steps, rec.h * 1e3);
   fmt::print("{}", r.timing.format());
-
-  DriftResult drift;
-  const double rate_hz = 1.0 / (static_cast<double>(every) * rec.h);
-  if (!rec.trace.empty()) {
-    const UnitOf unit_of = [&](const std::string& name) {
-      const dsl::SensorDesc* d = content.machine.sensors.find(name);
-      if (d && !d->unit.empty() && d->unit_factor != 0.0) return DisplayUnit{d->unit, d->unit_factor};
-      const auto id = sim.bus().find(name);
-      return DisplayUnit{id ? sim.bus().info(*id).unit : "1", 1.0};
-    };
-    drift = trace_drift(rec.trace, trace->trace(), rec.h, unit_of);
-    fmt::print("{}", format_drift(drift, rate_hz));
-  }
-  const bool hash_ok = r.ok && r.state_hash == rec.state_hash;
-  const bool same = hash_ok && drift.identical();
+  const DriftResult drift = replay_drift(rec, trace, content.machine, sim.bus());
+  const bool same = r.ok && r.state_hash == rec.state_hash && drift.identical();
   if (!r.ok) fmt::print(stderr, "hudsim replay: the run failed at {}\n", r.message);
   if (same) {
     fmt::print("replay OK: final state hash 0x{:016x} matches the recording (bit-identical)\n", r.state_hash);
   } else if (r.ok) {
     fmt::print("replay MISMATCH: final state hash 0x{:016x}, the recording says 0x{:016x}{}\n", r.state_hash, rec.state_hash,
-               notes.empty() ? "" : " (see the differences named above)");
+               plan.notes.empty() ? "" : " (see the differences named above)");
   }
-
   if (!options.report_dir.empty()) {
     report::RunReport rep = report_from_run(sim, content, r, log, {});
     rep.driver = fmt::format("replay of {}", path);
-    rep.outcome = same ? "replay_identical" : "replay_differs";
-    rep.replay_notes = notes;
-    rep.replay_notes.insert(rep.replay_notes.end(), drift.notes.begin(), drift.notes.end());
-    rep.replay_notes.push_back(fmt::format("final state hash 0x{:016x}, recorded 0x{:016x}", r.state_hash, rec.state_hash));
-    for (const auto& s : drift.signals)
-      if (std::isfinite(s.first_at_s)) rep.drift.push_back(s);
+    add_replay_findings(rep, same, plan.notes, drift, r.state_hash, rec.state_hash);
     if (options.fill_report) options.fill_report(sim, r, rep);
     const auto files = report::write_report(rep, options.report_dir);  // throws std::runtime_error
     fmt::print("report written to {} ({} files)\n", options.report_dir, files.size());

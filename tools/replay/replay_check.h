@@ -104,7 +104,30 @@ std::string format_drift(const DriftResult& d, double rate_hz);
 report::RunReport report_from_run(const engine::Simulation& sim, const JobContent& content, const engine::RunResult& r,
                                   const engine::SignalLog* signals, const std::vector<std::string>& signal_names);
 
-// ---------------------------------------------------------------- the replay
+// ---------------------------------------------------------------- the steps of a replay
+// Before: the scenario to load (the recorded path, or the same path next to the recording when it
+// is not found from here) and what differs from the recording; both printed.
+struct ReplayPlan {
+  std::string scenario;
+  std::vector<std::string> notes;
+};
+ReplayPlan plan_replay(const engine::Recording& rec, const std::string& recording_path);
+// Adds the trace recorder a replay compares with the recorded trace (the recording's period).
+TraceRecorder& add_replay_trace(engine::Simulation& sim, const engine::Recording& rec);
+// After: the drift of every traced signal (display units of the machine's sensors), printed.
+DriftResult replay_drift(const engine::Recording& rec, const TraceRecorder& trace, const dsl::MachineDesc& machine,
+                         const engine::SignalBus& bus);
+// The report's replay part: outcome replay_identical / replay_differs, notes, drift lines.
+void add_replay_findings(report::RunReport& rep, bool identical, const std::vector<std::string>& notes,
+                         const DriftResult& drift, std::uint64_t hash, std::uint64_t recorded_hash);
+// The generic part of a report from the pieces (report_from_run above, without a JobContent).
+report::RunReport report_from_parts(const engine::Simulation& sim, const std::string& scenario_name,
+                                    const std::string& scenario_path, const dsl::MachineDesc& machine,
+                                    const dsl::WorldDesc& world, const std::vector<engine::RecordedFile>& files,
+                                    const engine::RunResult& r, const engine::SignalLog* signals,
+                                    const std::vector<std::string>& signal_names);
+
+// ---------------------------------------------------------------- the replay of a machine run
 struct ReplayOptions {
   std::string report_dir;  // --report DIR: write the run report there (empty: none)
   double report_rate_hz = 10.0;  // rate of the report's signals
