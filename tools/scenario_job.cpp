@@ -301,6 +301,7 @@ int replay_scenario_recording(const std::string& path, const ReplayOptions& opti
     report::RunReport rep = report_from_parts(sim, content.tree.scenario.name, plan.scenario, content.tree.machine,
                                               content.tree.world, content.hashed, r, s.log, {});
     rep.driver = fmt::format("replay of {}", path);
+    if (!s.runtime->ended()) s.runtime->finish(r.sim_time, engine::Outcome::kGoalMissed);  // as the run does
     fill_scenario_report(*s.runtime, content.tree.scenario, rep);
     add_replay_findings(rep, same, plan.notes, drift, r.state_hash, rec.state_hash);
     if (options.fill_report) options.fill_report(sim, r, rep);
