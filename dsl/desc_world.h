@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "dsl/desc_mechanism.h"  // SourceRef
+
 namespace hudsim::dsl {
 
 // A patch of ground with its own surface (friction, rolling resistance), an axis-aligned rectangle
@@ -45,14 +47,39 @@ struct GroundDesc {
   double friction = 0.8;                // tire-ground friction coefficient
 };
 
-// A pile of sand: a deformable height field over a rectangle.
+// An initial heap of sand on the field (its height above the rigid ground, m):
+//   cone:      height * max(0, 1 - rho), rho = sqrt((dx / hx)^2 + (dy / hy)^2)  (an elliptic cone)
+//   ridge:     height * max(0, min(1 - |dy| / hy, (hx - |dx|) / hy))  (a ridge along x, ends sloped
+//              like its flanks)
+//   heightmap: height * grey / white of a PNG stretched over the rectangle (image row 0 at +y)
+// (dx, dy) from the centre, (hx, hy) the half sizes; overlapping piles add up.
 struct SandPileDesc {
+  enum class Shape { cone, ridge, heightmap } shape = Shape::cone;
   std::string name;
   double x = 0.0, y = 0.0;              // m, centre
   double size_x = 4.0, size_y = 4.0;    // m
-  double height = 0.8;                  // m, initial height of the pile's crest
+  double height = 0.8;                  // m, crest height above the rigid ground
+  std::string heightmap_file;           // resolved path (shape = heightmap)
+  SourceRef where;
+};
+
+// The deformable sand field (physics/sand): a height-field grid over a rectangle of the world,
+// the piles on it, the bulk material and the particles digging makes.
+struct SandFieldDesc {
+  bool present = false;
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // m, the grid's rectangle
+  double cell = 0.05;                   // m, cell size
   double density = 1600.0;              // kg/m^3, bulk density
-  double cell = 0.05;                   // m, height-field cell size
+  double repose = 0.593;                // rad, angle of repose (34 deg)
+  double internal_friction = 0.7;       // particle-particle and particle-field friction coefficient
+  double wall_friction = 0.5;           // particle-bucket friction coefficient
+  double particle_radius = 0.06;        // m
+  double particle_mass = 0.0;           // kg; 0: density * (2 radius)^3 (a cube of bulk sand per sphere)
+  int particle_cap = 4000;              // most particles alive at once
+  double quantum = 0.001;               // kg, the unit of the exact mass accounting (1 g)
+  std::string delivery;                 // zone name where delivered sand is counted (default: the first zone)
+  std::vector<SandPileDesc> piles;
+  SourceRef where;
 };
 
 // A marked area on the ground (the dump site).
@@ -68,7 +95,7 @@ struct WorldDesc {
   double gravity = 9.81;  // m/s^2, along -z
   GroundDesc ground;
   TerrainDesc terrain;    // rigid ground for the tires (vehicle helper); flat by default
-  std::vector<SandPileDesc> sand;
+  SandFieldDesc sand;     // sand.present: the world has a sand field
   std::vector<ZoneDesc> zones;
 };
 

@@ -2,6 +2,7 @@
 // physics/ and hud/ read these plain structs and never parse text. Each domain owns its header.
 #pragma once
 
+#include "dsl/desc_bucket.h"
 #include "dsl/desc_contact.h"
 #include "dsl/desc_controls.h"
 #include "dsl/desc_hud.h"
@@ -24,6 +25,7 @@ struct MachineDesc {
   ContactDesc contact;
   ControlsDesc controls;   // joint servos and the control map (schema_controls.cpp)
   SensorCatalogue sensors;  // the signals the machine publishes (schema_sensors.cpp)
+  BucketDesc bucket;        // the tool that digs the world's sand (schema_bucket.cpp)
 };
 
 }  // namespace hudsim::dsl

@@ -26,11 +26,6 @@ int run_simulate(const Options& o) {
   if (!desc) return 2;
   auto world = load_world_desc(o.world);
   if (!world) return 2;
-  if (!world->sand.empty()) {  // a section this command cannot honour is an error, never dropped
-    std::fprintf(stderr, "%s: error: the world's sand section cannot be simulated yet (the sand field is a later "
-                         "issue); use a world without sand, or none (flat rigid ground)\n", o.world.c_str());
-    return 2;
-  }
   dsl::MechanismDesc& d = desc->mechanism;
   if (o.step > 0) d.step = o.step;
   if (o.integrator == "rk4") d.integrator = dsl::IntegratorType::kRk4;

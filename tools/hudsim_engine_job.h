@@ -128,8 +128,6 @@ inline int run_engine_job(const EngineJob& job) {
              content.machine.name, content.machine.source_file, content.world.name, content.scenario_name,
              format_seconds(r.sim_time), r.steps, config.h * 1e3,
              job.realtime ? "paced in real time" : "headless (as fast as possible)", sim.input().describe());
-  if (!content.world.sand.empty())
-    fmt::print("note: the world's sand pile is not simulated yet (the sand field is a later issue); the ground is rigid.\n");
   // Values in the sensors' display units (rpm, km/h, deg, ...), element signals in SI.
   std::vector<double> factor;
   std::string header = fmt::format("{:>7}", "t (s)");

@@ -70,6 +70,73 @@ struct Assembly {
     }
   }
 
+  // The world's sand field, dug by the machine's bucket (if it has one).
+  void sand_field() {
+    if (!world.sand.present) return;
+    const dsl::BucketDesc* tool = desc.bucket.present ? &desc.bucket : nullptr;
+    BodyIndex b;
+    if (tool) {
+      b = body(tool->body);
+      if (!b.valid() || b == kGround)
+        throw MachineError(at(file(), tool->where) + "bucket: unknown body '" + tool->body + "'");
+    }
+    try {
+      sand::SandModel sm = sand::make_sand_model(world.sand, world, tool, b, tool ? com(b) : Vec3::Zero(), m.model.h, m.terrain);
+      sand::FieldState fs = sand::make_field_state(sm, world.sand, world.source_file);
+      m.sand = std::make_shared<sand::SandElement>(std::move(sm), std::move(fs));
+    } catch (const std::invalid_argument& e) {
+      const std::string msg = e.what();
+      throw MachineError(msg.find(".world:") != std::string::npos ? msg : at(world.source_file, world.sand.where) + msg);
+    }
+    elements.push_back(m.sand);
+  }
+
+  // The bucket's payload estimate: the lift cylinders' pressures and the boom and carrier joints.
+  void sand_scale() {
+    const dsl::BucketDesc& d = desc.bucket;
+    if (!m.sand || !d.present || d.lift_cylinders.empty()) return;
+    sand::ScaleModel s;
+    s.present = true;
+    s.gravity = world.gravity;
+    auto joint = [&](const std::string& n) -> const Joint& {
+      const int j = m.model.find_joint(n);
+      if (j < 0) throw MachineError(at(file(), d.where) + "bucket: unknown tree joint '" + n + "'");
+      const Joint& jt = m.model.joints[static_cast<std::size_t>(j)];
+      if (jt.type != JointType::kRevolute) throw MachineError(at(file(), d.where) + "bucket: joint '" + n + "' is not revolute");
+      return jt;
+    };
+    const Joint& boom = joint(d.boom_joint);
+    const Joint& carrier = joint(d.carrier_joint);
+    s.boom_parent = BodyIndex{boom.parent}, s.boom_child = BodyIndex{boom.child};
+    s.pivot_B = boom.p_CcmM_C;
+    s.axis_parent_B = boom.R_PF.col(2);
+    s.boom_q = boom.q_start, s.boom_v = boom.v_start;
+    s.carrier_body = BodyIndex{carrier.child};
+    s.carrier_B = carrier.p_CcmM_C;
+    for (const auto& name : d.lift_cylinders) {
+      const dsl::HydraulicCylinderDesc* c = nullptr;
+      for (const auto& x : desc.hydraulics.cylinders)
+        if (x.name == name) c = &x;
+      if (!c) throw MachineError(at(file(), d.where) + "bucket: unknown cylinder '" + name + "' in `lift`");
+      sand::ScaleModel::Cylinder sc;
+      sc.base_body = body(c->body_a), sc.eye_body = body(c->body_b);
+      for (int k = 0; k < 3; ++k) {
+        sc.base_B[k] = c->point_a[static_cast<std::size_t>(k)] - com(sc.base_body)[k];
+        sc.eye_B[k] = c->point_b[static_cast<std::size_t>(k)] - com(sc.eye_body)[k];
+      }
+      constexpr double kPi = 3.14159265358979323846;
+      sc.area_a = kPi / 4 * c->bore * c->bore;
+      sc.area_b = sc.area_a - kPi / 4 * c->rod * c->rod;
+      sc.signal_pa = m.find_signal("hydraulics." + name + ".pressure_a");
+      sc.signal_pb = m.find_signal("hydraulics." + name + ".pressure_b");
+      if (sc.signal_pa < 0 || sc.signal_pb < 0)
+        throw MachineError(at(file(), d.where) + "bucket: no pressure signals for cylinder '" + name + "'");
+      s.cylinders.push_back(sc);
+    }
+    m.sand->set_scale(std::move(s));
+    update_signals(m);
+  }
+
   // Valves routed by the control map read an input channel instead of a fixed driver input.
   void hydraulics(std::vector<std::string>& owners) {
     if (desc.hydraulics.empty()) return;
@@ -230,8 +297,8 @@ int Machine::find_signal(std::string_view n) const {
   return -1;
 }
 
-// The machine file's sections in its order: mechanism, the world's ground, hydraulics, vehicle,
-// actuators, contact, controls, sensors.
+// The machine file's sections in its order: mechanism, the world's ground and sand field,
+// hydraulics, vehicle, actuators, contact, controls, the bucket's scale, sensors.
 std::unique_ptr<Machine> assemble_machine(const dsl::MachineDesc& desc, const dsl::WorldDesc& world) {
   auto m = std::make_unique<Machine>();
   m->name = desc.name;
@@ -240,12 +307,14 @@ std::unique_ptr<Machine> assemble_machine(const dsl::MachineDesc& desc, const ds
   std::vector<std::string> channel_owners;
   a.mechanism();
   a.ground();
+  a.sand_field();
   a.hydraulics(channel_owners);
   a.vehicle();
   a.servos(channel_owners);
   a.contact();
   a.control_map();
   a.finish();
+  a.sand_scale();
   a.sensors();
   return m;
 }
@@ -276,6 +345,7 @@ SensorInputs sensor_inputs(const Machine& m) {
 std::string describe_failure(const Machine& m, const Status& s) {
   std::string msg = describe(m.model, s);
   if (m.vehicle && !m.vehicle->last_error().empty()) msg += "; vehicle: " + m.vehicle->last_error();
+  if (m.sand && !m.sand->step_failure().empty()) msg += "; " + std::string(m.sand->step_failure());
   if (m.contact) {
     const std::string c = m.contact->failure();
     if (!c.empty()) msg += "; contact: " + c;
@@ -293,7 +363,10 @@ void update_signals(Machine& m) {
     const std::span<const double> x(m.state.x.data() + model.element_state_start[e], n);
     const std::size_t b = m.signal_start[e], k = m.signal_start[e + 1] - b;
     if (k) model.elements[e]->write_signals(ctx, x, std::span<double>(m.signal_values.data() + b, k));
+    if (model.elements[e] == m.sand) m.sand_signal_start = b;
   }
+  // The payload estimate reads the other elements' signals (the cylinders' pressures).
+  if (m.sand) m.sand->update_scale(ctx, m.signal_values, m.signal_values[m.sand_signal_start + 9]);
 }
 
 }  // namespace hudsim::physics

@@ -5,8 +5,9 @@
 // in content.
 //
 // Element order (the order of evaluation within every stage): vehicle (writes the engine speed to
-// the coupling), hydraulics (its pump reads the engine speed and loads the engine), servos,
-// contact. Signals of element E are published as "<E>.<signal>" unless they start with "<E>."
+// the coupling), sand (the world's sand field, dug by the machine's `bucket`), hydraulics (its
+// pump reads the engine speed and loads the engine), servos, contact. The sand's payload estimate
+// reads the cylinders' pressure signals after every step (update_signals). Signals of element E are published as "<E>.<signal>" unless they start with "<E>."
 // already (vehicle.engine.speed, vehicle.speed, hydraulics.lift_a.pressure, contact.max_depth,
 // servo.steer.target).
 #pragma once
@@ -23,6 +24,7 @@
 #include "physics/machine/joint_servo.h"
 #include "physics/multibody/mb_model.h"
 #include "physics/multibody/mb_state.h"
+#include "physics/sand/sand.h"
 #include "physics/sensors/sensor_set.h"
 #include "physics/vehicle/vehicle_element.h"
 #include "physics/vehicle/vehicle_terrain.h"
@@ -49,6 +51,8 @@ struct Machine {
   std::shared_ptr<hydraulics::HydraulicCircuit> hydraulics;
   std::shared_ptr<contact::ContactElement> contact;
   std::vector<std::shared_ptr<JointServo>> servos;
+  std::shared_ptr<sand::SandElement> sand;                // the world's sand field (null without one)
+  std::size_t sand_signal_start = 0;                      // its first signal in `signals`
   std::vector<contact::VisualShape> visuals;              // meshes drawn with the bodies (assimp)
 
   // Element signals ("<element>.<signal>", SI), in element order; values after update_signals().

@@ -50,6 +50,10 @@ TEST(Content, DefaultScenarioTree) {
   EXPECT_EQ(speed->dim, dims::angular_velocity);
   EXPECT_NEAR(speed->hi, 2600 * 2 * 3.14159265358979 / 60, 1e-9);
   EXPECT_NE(tree.hud.find("tach"), nullptr);
-  EXPECT_EQ(tree.world.sand.size(), 1u);
-  EXPECT_DOUBLE_EQ(tree.world.sand[0].density, 1600.0);
+  ASSERT_TRUE(tree.world.sand.present);
+  EXPECT_DOUBLE_EQ(tree.world.sand.density, 1600.0);
+  ASSERT_EQ(tree.world.sand.piles.size(), 1u);
+  EXPECT_EQ(tree.world.sand.piles[0].name, "pile");
+  EXPECT_EQ(tree.world.sand.delivery, "dump");
+  EXPECT_TRUE(tree.machine.bucket.present);
 }

@@ -1,0 +1,109 @@
+// The height field alone (physics/sand/sand_field.h): piles from content, exact quanta, the
+// relaxation to the angle of repose.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "physics/sand/sand.h"
+
+namespace hudsim::test {
+namespace {
+
+using namespace physics::sand;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+dsl::WorldDesc world_with(dsl::SandPileDesc pile, double repose = 34 * kDeg) {
+  dsl::WorldDesc w;
+  w.sand.present = true;
+  w.sand.x_min = -4, w.sand.x_max = 4, w.sand.y_min = -4, w.sand.y_max = 4;
+  w.sand.repose = repose;
+  pile.name = "p";
+  w.sand.piles.push_back(pile);
+  return w;
+}
+
+struct Field {
+  SandModel m;
+  FieldState f;
+};
+Field make(const dsl::WorldDesc& w) {
+  std::shared_ptr<const physics::vehicle::Terrain> flat(physics::vehicle::make_terrain(w.terrain));
+  Field r{make_sand_model(w.sand, w, nullptr, physics::BodyIndex{}, physics::Vec3::Zero(), 1.3e-3, flat), {}};
+  r.f = make_field_state(r.m, w.sand, "test.world");
+  return r;
+}
+
+// The steepest slope between 4-neighbours, deg.
+double steepest(const Field& x) {
+  double s = 0.0;
+  for (int j = 0; j + 1 < x.m.ny; ++j)
+    for (int i = 0; i + 1 < x.m.nx; ++i) {
+      const double h = cell_height(x.m, x.f, x.m.cell_index(i, j));
+      s = std::max({s, std::abs(h - cell_height(x.m, x.f, x.m.cell_index(i + 1, j))),
+                    std::abs(h - cell_height(x.m, x.f, x.m.cell_index(i, j + 1)))});
+    }
+  return std::atan(s / x.m.cell) / kDeg;
+}
+
+TEST(SandField, AConeHasTheVolumeOfItsShapeInWholeQuanta) {
+  dsl::SandPileDesc p;
+  p.size_x = 6, p.size_y = 5, p.height = 1.2;
+  Field x = make(world_with(p));
+  const double volume = std::numbers::pi / 3 * 3.0 * 2.5 * 1.2;  // elliptic cone
+  const double mass = x.f.total * x.m.quantum;
+  std::printf("cone 6 x 5 x 1.2 m: %.1f kg (shape %.1f kg), %d x %d cells\n", mass, volume * 1600, x.m.nx, x.m.ny);
+  EXPECT_NEAR(mass, volume * 1600, 0.01 * volume * 1600);
+}
+
+TEST(SandField, AStaticPileBelowReposeKeepsItsShapeAndMass) {
+  dsl::SandPileDesc p;
+  p.size_x = 6, p.size_y = 5, p.height = 1.2;  // flanks at 22-26 deg < 34 deg
+  Field x = make(world_with(p));
+  const auto q0 = x.f.q;
+  const Quanta total = x.f.total;
+  for (int k = 0; k < 2000; ++k) relax_field(x.m, x.f);
+  EXPECT_EQ(x.f.total, total);
+  EXPECT_EQ(x.f.q, q0);           // not a quantum moved
+  EXPECT_TRUE(x.f.active.empty());  // and nothing left to do
+}
+
+TEST(SandField, APileSteeperThanReposeSlumpsToIt) {
+  dsl::SandPileDesc p;
+  p.shape = dsl::SandPileDesc::Shape::ridge;
+  p.size_x = 3, p.size_y = 2, p.height = 1.5;  // flanks at 56 deg
+  Field x = make(world_with(p, 34 * kDeg));
+  const Quanta total = x.f.total;
+  const double before = steepest(x);
+  int passes = 0;
+  while (!x.f.active.empty() && passes < 100000) relax_field(x.m, x.f), ++passes;
+  const double after = steepest(x);
+  Quanta sum = 0;
+  for (const auto q : x.f.q) sum += q;
+  std::printf("ridge: steepest slope %.1f deg -> %.2f deg after %d passes (repose 34 deg)\n", before, after, passes);
+  EXPECT_GT(before, 50.0);
+  EXPECT_LE(after, 34.0 + 1.0);  // relaxation stops below 4 quanta of excess: 1 mm per 5 cm cell, ~1 deg
+  EXPECT_GE(after, 34.0 - 2.0);
+  EXPECT_EQ(sum, total);
+  EXPECT_EQ(x.f.total, total);
+}
+
+TEST(SandField, DepositsAreTaggedByTheDeliveryZoneAndTakenFirst) {
+  dsl::SandPileDesc p;
+  p.size_x = 2, p.size_y = 2, p.height = 0.5;
+  dsl::WorldDesc w = world_with(p);
+  w.zones.push_back({"dump", 2.5, 2.5, 2, 2});
+  w.sand.delivery = "dump";
+  Field x = make(w);
+  const int in = cell_at(x.m, 2.5, 2.5), out = cell_at(x.m, 0.0, 0.0);
+  deposit_in_cell(x.m, x.f, in, 5000);
+  deposit_in_cell(x.m, x.f, out, 3000);
+  EXPECT_EQ(x.f.total_moved, 5000);
+  EXPECT_EQ(x.f.total_spilled, 3000);
+  EXPECT_EQ(take_from_cell(x.m, x.f, out, 1000), 1000);  // the spill on top goes first
+  EXPECT_EQ(x.f.total_spilled, 2000);
+}
+
+}  // namespace
+}  // namespace hudsim::test
