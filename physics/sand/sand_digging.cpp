@@ -11,7 +11,8 @@ constexpr double kNgamma = 1.5;            // cutting-resistance factor of a loo
 constexpr double kBearing = 5.0e6;         // N/m per m^2 of support point area (bearing penalty)
 constexpr double kBearingDamping = 2.0e4;  // N s/m per m^2
 constexpr double kVReg = 0.05;             // m/s, regularization of velocity-opposed forces
-constexpr int kSpawnTries = 6;             // spawns tried per step
+constexpr int kSpawnTries = 4;             // spawns tried per step
+constexpr int kSpawnCandidates = 8;        // places drawn per spawn when the cut point is taken
 
 // The world AABB of the tool's inner box (inflated by `grow`).
 void tool_box_bounds(const ToolModel& t, const BodyKinematics& k, double grow, Vec3& lo, Vec3& hi) {
@@ -116,18 +117,28 @@ void cut_field(const SandModel& m, FieldState& f, const BodyKinematics& k, Parti
     }
     Vec3 c_B = d.last_cut_B;
     for (int ax = 0; ax < 3; ++ax) c_B[ax] = std::clamp(c_B[ax], t.inner_min_B[ax] + r, t.inner_max_B[ax] - r);
-    // Try the cut point, then above it (tool frame z), then across the width.
     bool placed = false;
-    for (int up = 0; up < 4 && !placed; ++up)
-      for (int side = 0; side < 3 && !placed; ++side) {
-        Vec3 p_B = c_B + Vec3(-tries * 0.5 * r, (side == 0 ? 0.0 : side == 1 ? 2.1 * r : -2.1 * r), up * 2.1 * r);
-        for (int ax = 0; ax < 3; ++ax) p_B[ax] = std::clamp(p_B[ax], t.inner_min_B[ax] + r, t.inner_max_B[ax] + (ax == 2 ? r : -r));
+    Vec3 best = k.point_position(c_B);
+    if (space_free(m, s, w, best, 1.9 * r)) {
+      placed = true;
+    } else {
+      const Vec3 lo = t.inner_min_B + Vec3::Constant(r);
+      const Vec3 span = t.inner_max_B - t.inner_min_B - Vec3(2 * r, 2 * r, 2 * r - t.heap_margin);
+      for (int c = 0; c < kSpawnCandidates; ++c) {
+        Vec3 p_B;
+        for (int ax = 0; ax < 3; ++ax) {
+          d.lcg = d.lcg * 6364136223846793005ull + 1442695040888963407ull;
+          p_B[ax] = lo[ax] + span[ax] * static_cast<double>(d.lcg >> 11) * (1.0 / 9007199254740992.0);
+        }
+        if (!inside_tool(t, p_B, 0.0)) continue;
         const Vec3 p = k.point_position(p_B);
-        if (!space_free(m, s, w, p, 1.9 * r)) continue;
-        spawn_particle(s, p, k.point_velocity(p), m.particle_quanta);
-        d.reservoir -= m.particle_quanta;
-        placed = true;
+        if ((!placed || p.z() < best.z()) && space_free(m, s, w, p, 1.9 * r)) best = p, placed = true;
       }
+    }
+    if (placed) {
+      spawn_particle(s, best, k.point_velocity(best), m.particle_quanta);
+      d.reservoir -= m.particle_quanta;
+    }
     if (!placed) break;
   }
   // Leftover less than a particle joins the last particle in the tool once the cutting stops.

@@ -13,8 +13,9 @@
 // Cutting (once per step, after the integration, cut_field): sand of every cell whose column
 // passes through the tool's inner box above the box's lower boundary leaves the cell (whole quanta)
 // into the tool's reservoir (at most a few particles' worth); whole particles are spawned from the
-// reservoir where the sand was cut, inside the box, with the local tool velocity, wherever no other
-// particle is in the way. A full bucket (no free place) or the particle cap stop the cutting: the
+// reservoir inside the tool, with the local tool velocity: at the cut point if free, else at the
+// lowest free one of a few places drawn (a fixed pseudo-random sequence) over the inner volume and
+// its heap: cut sand is pushed back into the bucket and heaps over its mouth. A full bucket (no free place) or the particle cap stop the cutting: the
 // sand stays in the field and the cap counter counts the refusals. Leftover quanta (less than a
 // particle) join the last particle in the tool once the tool stops cutting.
 #pragma once
@@ -32,6 +33,7 @@ struct DigState {
   Vec3 last_cut_B = Vec3::Zero();  // where the last sand was cut (tool frame)
   std::int64_t capped = 0;       // spawns refused by the particle cap
   Quanta cut_this_step = 0;
+  std::uint64_t lcg = 0x9E3779B97F4A7C15ull;  // spawn-place sequence (deterministic)
 };
 
 // Adds the resistance of the field on the tool at the current kinematics.

@@ -38,6 +38,7 @@ struct ParticleState {
   Quanta total = 0;                  // sum of q, exact
   Vec3 tool_v_prev = Vec3::Zero();   // the tool's centre-of-mass velocity a step ago
   std::size_t size() const { return p.size(); }
+  bool empty() const { return p.empty(); }
 };
 
 // Work arrays allocated once for the particle cap.

@@ -72,7 +72,8 @@ void update_scale(const ScaleModel& s, std::span<const BodyKinematics> bodies, s
   const double span = (s.theta_max - s.theta_min) / ScaleModel::kBins;
   const double fb = std::clamp((theta - s.theta_min) / span, 0.0, ScaleModel::kBins - 1e-9);
   const int bin = static_cast<int>(fb);
-  if (empty && std::abs(zdot[static_cast<std::size_t>(s.boom_v)]) < 0.02) {
+  const double rate = zdot[static_cast<std::size_t>(s.boom_v)];
+  if (empty && rate > 0.05 && rate < 0.5) {  // a calibration lift: the empty bucket rising clear of the ground
     const std::size_t k = static_cast<std::size_t>(bin);
     if (!st.calibrated[k]) st.w_empty[k] = W, st.theta_empty[k] = theta, st.calibrated[k] = 1;
     else st.w_empty[k] += 0.01 * (W - st.w_empty[k]), st.theta_empty[k] += 0.01 * (theta - st.theta_empty[k]);

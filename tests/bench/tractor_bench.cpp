@@ -1,5 +1,5 @@
 // One full physics step of an assembled machine (content/machines/tractor.machine by default; the
-// compact tractor too) on flat ground, no sand: the whole step (RK4, four evaluations of the
+// compact tractor too) on flat ground, no sand, and the tractor in the sand yard (idle, digging): the whole step (RK4, four evaluations of the
 // equations of motion with every element, the elements' begin/end-of-step work) and, per stage of
 // one evaluation, kinematics, mass matrix, closure terms, the penalty solve and each force element
 // (hydraulics, tires and driveline, contact broad and narrow phase, the steering servo).
@@ -150,6 +150,41 @@ void print(const char* title, const Stages& s) {
 
 std::string g_machine = HUDSIM_CONTENT_DIR "/machines/tractor.machine";
 
+// The tractor in the sand yard (content/worlds/sand_yard.world): the whole step with the sand
+// field, first with the bucket clear of the sand (no particles), then while it digs into the pile
+// and curls (particles spawning, in contact, sleeping in the bucket).
+void sand_steps(const std::string& machine) {
+  dsl::Session s;
+  dsl::MachineDesc d;
+  dsl::WorldDesc w;
+  if (!dsl::load_machine(s, machine, d) || !dsl::load_world(s, HUDSIM_CONTENT_DIR "/worlds/sand_yard.world", w)) {
+    std::fputs(s.diags.render_text().c_str(), stderr);
+    std::exit(2);
+  }
+  auto m = assemble_machine(d, w);
+  ActuatorInputs in;
+  in.parking_brake = true, in.throttle = 1.0, in.loader_lift = -1.0, in.four_wheel_drive = true;
+  set_driver_controls(*m, in);
+  for (int i = 0; i < 1900; ++i) step_machine(*m);
+  const double idle = median_us([&] { step_machine(*m); }, 500);
+  in.parking_brake = false, in.loader_lift = -0.3, in.gear = 1, in.throttle = 0.7;
+  set_driver_controls(*m, in);
+  const auto& t = m->sand->model().tool;
+  const Vec3 edge_B(t.inner_max_B.x(), 0.0, t.inner_min_B.z());
+  for (int i = 0; i < 20000; ++i) {
+    step_machine(*m);
+    if (m->ws.body[static_cast<std::size_t>(t.body.value)].point_position(edge_B).x() > 9.8) break;
+  }
+  const double digging = median_us([&] { step_machine(*m); }, 300, 5);
+  const std::size_t n_dig = m->sand->particles().size();
+  in.gear = 0, in.brake = 1.0, in.throttle = 1.0, in.loader_lift = 0.0, in.loader_tilt = 1.0;
+  set_driver_controls(*m, in);
+  const double curling = median_us([&] { step_machine(*m); }, 300, 5);
+  std::printf("tractor+sand bucket clear of the sand: us_per_step=%.2f\n", idle);
+  std::printf("tractor+sand driving into the pile: us_per_step=%.2f particles=%zu\n", digging, n_dig);
+  std::printf("tractor+sand curling the load: us_per_step=%.2f particles=%zu\n", curling, m->sand->particles().size());
+}
+
 void BM_TractorStep(benchmark::State& st) {
   static auto m = load(g_machine);
   for (auto _ : st) {
@@ -186,6 +221,7 @@ int main(int argc, char** argv) {
   auto compact = load(HUDSIM_CONTENT_DIR "/machines/compact_tractor.machine");
   const Stages c = measure(*compact);
   print("compact_tractor.machine", c);
+  sand_steps(g_machine);
   std::fflush(stdout);
   benchmark::Initialize(&n, rest.data());
   benchmark::RunSpecifiedBenchmarks();

@@ -44,7 +44,7 @@ inline bool run_until(physics::Machine& m, const physics::ActuatorInputs& in, do
       ADD_FAILURE() << "t = " << m.state.t << ": " << physics::describe_failure(m, st);
       return false;
     }
-    if (!m.sand->totals().balanced()) {
+    if (!m.sand->totals().balanced() || (m.state.steps % 500 == 0 && !m.sand->recount().balanced())) {
       ADD_FAILURE() << "mass balance open at t = " << m.state.t;
       return false;
     }
@@ -100,6 +100,68 @@ inline bool dig(physics::Machine& m, const DigScript& s) {
   in.loader_lift = 0.0;
   if (!run_until(m, in, 1.5)) return false;
   print_sand(m, "lifted");
+  return true;
+}
+
+}  // namespace hudsim::test
+
+namespace hudsim::test {
+
+inline double heading(const physics::Machine& m) {
+  const auto R = chassis_pose(m).R;
+  return std::atan2(R(1, 0), R(0, 0));
+}
+
+// The operator's calibration lift of the empty scale: lower, lift slowly to 45 deg, lower again.
+inline bool calibration_lift(physics::Machine& m) {
+  physics::ActuatorInputs in;
+  in.four_wheel_drive = true;
+  in.parking_brake = true;
+  in.throttle = 1.0;
+  in.loader_lift = -1.0;
+  if (!run_until(m, in, 2.5)) return false;
+  in.loader_lift = 0.6;
+  if (!run_until(m, in, 8.0, [](const physics::Machine& mm) { return joint_q(mm, "boom") > 45 * kSandDeg; })) return false;
+  return true;
+}
+
+// Carries the load from the pile to the dump zone: back off, turn left, drive to the zone, stop.
+inline bool carry_to_dump(physics::Machine& m) {
+  physics::ActuatorInputs in;
+  in.four_wheel_drive = true;
+  in.throttle = 0.6;
+  in.gear = -1;
+  if (!run_until(m, in, 12.0, [](const physics::Machine& mm) { return mm.state.q[0] < 3.5; })) return false;
+  print_sand(m, "backed off");
+  in.gear = 1;
+  in.steering = -1.0;  // full left
+  if (!run_until(m, in, 20.0, [](const physics::Machine& mm) { return heading(mm) > 80 * kSandDeg; })) return false;
+  print_sand(m, "turned");
+  in.steering = 0.0;
+  if (!run_until(m, in, 15.0, [](const physics::Machine& mm) { return bucket_edge(mm).y() > 10.0; })) return false;
+  in.gear = 0;
+  in.throttle = 1.0;
+  in.brake = 1.0;
+  in.loader_lift = 1.0;  // high enough to tip it out over the heap
+  if (!run_until(m, in, 2.0)) return false;
+  in.loader_lift = 0.0;
+  if (!run_until(m, in, 1.0)) return false;
+  print_sand(m, "at the dump");
+  return true;
+}
+
+// Dumps the bucket: tilt fully forward, shake it out, lower; wait for the sand to settle.
+inline bool dump(physics::Machine& m) {
+  physics::ActuatorInputs in;
+  in.four_wheel_drive = true;
+  in.throttle = 1.0;
+  in.brake = 1.0;
+  in.loader_tilt = -1.0;
+  if (!run_until(m, in, 4.0)) return false;
+  print_sand(m, "tilted");
+  in.loader_tilt = 0.0;
+  if (!run_until(m, in, 6.0)) return false;
+  print_sand(m, "dumped");
   return true;
 }
 
