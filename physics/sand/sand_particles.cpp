@@ -12,24 +12,32 @@ constexpr double kWakeAccel = 6.0;      // m/s^2: the tool accelerating harder w
 
 inline std::int64_t grid_coord(double x, double inv) { return static_cast<std::int64_t>(std::floor(x * inv)); }
 inline std::uint32_t hash3(std::int64_t i, std::int64_t j, std::int64_t k, std::uint32_t mask) {
-  const std::uint64_t h = static_cast<std::uint64_t>(i) * 73856093u ^ static_cast<std::uint64_t>(j) * 19349663u ^
-                          static_cast<std::uint64_t>(k) * 83492791u;
-  return static_cast<std::uint32_t>(h ^ (h >> 29)) & mask;
+  std::uint64_t h = static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) * 0x9E3779B97F4A7C15ull;
+  h ^= static_cast<std::uint64_t>(static_cast<std::uint32_t>(j)) * 0xC2B2AE3D27D4EB4Full;
+  h ^= static_cast<std::uint64_t>(static_cast<std::uint32_t>(k)) * 0x165667B19E3779F9ull;
+  return static_cast<std::uint32_t>(h >> 32) & mask;
 }
 
-// The distinct bins of the 27 grid cells around p (a bin may hold several cells: dedup).
-int neighbour_bins(const Vec3& p, double inv, std::uint32_t mask, std::uint32_t* out) {
-  const std::int64_t ci = grid_coord(p.x(), inv), cj = grid_coord(p.y(), inv), ck = grid_coord(p.z(), inv);
-  int n = 0;
+// Calls f(j) for every hashed particle j whose grid cell is one of the 27 around cell c (each
+// once: a bin may hold several cells, so the cell itself is compared).
+template <class F>
+inline void for_neighbours(const ParticleWorkspace& w, const std::array<std::int32_t, 3>& c, F&& f) {
   for (int a = -1; a <= 1; ++a)
     for (int b = -1; b <= 1; ++b)
-      for (int c = -1; c <= 1; ++c) {
-        const std::uint32_t h = hash3(ci + a, cj + b, ck + c, mask);
-        bool dup = false;
-        for (int k = 0; k < n; ++k) dup = dup || out[k] == h;
-        if (!dup) out[n++] = h;
+      for (int d = -1; d <= 1; ++d) {
+        const std::array<std::int32_t, 3> n{c[0] + a, c[1] + b, c[2] + d};
+        const std::uint32_t h = hash3(n[0], n[1], n[2], w.bin_mask);
+        for (std::int32_t k = w.bin_start[h]; k < w.bin_start[h + 1]; ++k) {
+          const std::size_t j = static_cast<std::size_t>(w.bin_item[static_cast<std::size_t>(k)]);
+          const auto& cj = w.cell_of[j];
+          if (cj[0] == n[0] && cj[1] == n[1] && cj[2] == n[2]) f(j);
+        }
       }
-  return n;
+}
+
+inline std::array<std::int32_t, 3> cell_of(const Vec3& p, double inv) {
+  return {static_cast<std::int32_t>(grid_coord(p.x(), inv)), static_cast<std::int32_t>(grid_coord(p.y(), inv)),
+          static_cast<std::int32_t>(grid_coord(p.z(), inv))};
 }
 
 void build_hash(const SandModel& m, const ParticleState& s, ParticleWorkspace& w) {
@@ -37,8 +45,8 @@ void build_hash(const SandModel& m, const ParticleState& s, ParticleWorkspace& w
   const std::size_t n = s.size();
   std::fill(w.bin_start.begin(), w.bin_start.end(), 0);
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec3& p = s.p[i];
-    w.bin_of[i] = hash3(grid_coord(p.x(), inv), grid_coord(p.y(), inv), grid_coord(p.z(), inv), w.bin_mask);
+    w.cell_of[i] = cell_of(s.p[i], inv);
+    w.bin_of[i] = hash3(w.cell_of[i][0], w.cell_of[i][1], w.cell_of[i][2], w.bin_mask);
     ++w.bin_start[w.bin_of[i] + 1];
   }
   for (std::size_t b = 1; b < w.bin_start.size(); ++b) w.bin_start[b] += w.bin_start[b - 1];
@@ -84,6 +92,7 @@ ParticleWorkspace make_particle_workspace(const SandModel& m) {
   w.bin_item.assign(cap, 0);
   w.bin_of.assign(cap, 0);
   w.f.assign(cap, Vec3::Zero());
+  w.cell_of.assign(cap, {0, 0, 0});
   return w;
 }
 
@@ -113,13 +122,11 @@ void remove_particle(ParticleState& s, std::size_t i) {
 bool space_free(const SandModel& m, const ParticleState& s, const ParticleWorkspace& w, const Vec3& p, double clearance) {
   const double c2 = clearance * clearance;
   const std::size_t hashed = std::min(w.hashed, s.size());
-  std::uint32_t bins[27];
-  const int nb = neighbour_bins(p, 0.5 / m.radius, w.bin_mask, bins);
-  for (int b = 0; b < nb; ++b)
-    for (std::int32_t k = w.bin_start[bins[b]]; k < w.bin_start[bins[b] + 1]; ++k) {
-      const std::size_t j = static_cast<std::size_t>(w.bin_item[static_cast<std::size_t>(k)]);
-      if (j < hashed && (s.p[j] - p).squaredNorm() < c2) return false;
-    }
+  bool free = true;
+  for_neighbours(w, cell_of(p, 0.5 / m.radius), [&](std::size_t j) {
+    if (j < hashed && (s.p[j] - p).squaredNorm() < c2) free = false;
+  });
+  if (!free) return false;
   for (std::size_t j = hashed; j < s.size(); ++j)
     if ((s.p[j] - p).squaredNorm() < c2) return false;
   return true;
@@ -152,28 +159,27 @@ bool step_particles(const SandModel& m, const FieldState& fs, const BodyKinemati
   build_hash(m, s, w);
   for (std::size_t i = 0; i < n; ++i) w.f[i] = s.asleep[i] ? Vec3::Zero() : Vec3(s.q[i] * m.quantum * g_W);
   // 2. Particle-particle contact: each awake pair once (i < j), awake-asleep from the awake side.
-  const double inv = 0.5 / r, d0 = 2.0 * r, d02 = d0 * d0;
-  std::uint32_t bins[27];
+  const double d0 = 2.0 * r, d02 = d0 * d0;
   for (std::size_t i = 0; i < n; ++i) {
     if (s.asleep[i]) continue;
     const Vec3 pi = s.p[i];
+    const Vec3 vi = s.v[i];
     const double mi = s.q[i] * m.quantum;
-    const int nb = neighbour_bins(pi, inv, w.bin_mask, bins);
-    for (int b = 0; b < nb; ++b)
-      for (std::int32_t k = w.bin_start[bins[b]]; k < w.bin_start[bins[b] + 1]; ++k) {
-        const std::size_t j = static_cast<std::size_t>(w.bin_item[static_cast<std::size_t>(k)]);
-        if (j == i || (j < i && !s.asleep[j])) continue;
-        const Vec3 dp = pi - s.p[j];
-        const double dist2 = dp.squaredNorm();
-        if (dist2 >= d02 || dist2 < 1e-18) continue;
-        const double dist = std::sqrt(dist2);
-        const double mj = s.q[j] * m.quantum;
-        const Vec3 nrm = dp / dist;
-        const Vec3 f = contact_force(m, d0 - dist, nrm, s.v[i] - s.v[j], m.mu_internal, mi * mj / (mi + mj), h);
-        w.f[i] += f;
-        if (s.asleep[j]) load.add(-f, s.p[j] + r * nrm);
-        else w.f[j] -= f;
-      }
+    Vec3 fi = Vec3::Zero();
+    for_neighbours(w, w.cell_of[i], [&](std::size_t j) {
+      if (j == i || (j < i && !s.asleep[j])) return;
+      const Vec3 dp = pi - s.p[j];
+      const double dist2 = dp.squaredNorm();
+      if (dist2 >= d02 || dist2 < 1e-18) return;
+      const double dist = std::sqrt(dist2);
+      const double mj = s.q[j] * m.quantum;
+      const Vec3 nrm = dp / dist;
+      const Vec3 f = contact_force(m, d0 - dist, nrm, vi - s.v[j], m.mu_internal, mi * mj / (mi + mj), h);
+      fi += f;
+      if (s.asleep[j]) load.add(-f, s.p[j] + r * nrm);
+      else w.f[j] -= f;
+    });
+    w.f[i] += fi;
   }
   // 3. The tool's inner walls (two-sided plates: floor -z, back -x, sides +-y) and 4. the field.
   for (std::size_t i = 0; i < n; ++i) {

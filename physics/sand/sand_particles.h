@@ -17,6 +17,7 @@
 // the field merges back into the cell under it (sand_element.cpp).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -47,6 +48,7 @@ struct ParticleWorkspace {
   std::vector<std::int32_t> bin_start; // (nbin + 1) counting sort of particles into hash bins
   std::vector<std::int32_t> bin_item;  // (cap)
   std::vector<std::uint32_t> bin_of;   // (cap)
+  std::vector<std::array<std::int32_t, 3>> cell_of;  // (cap) grid cell (2 r) of each particle
   std::uint32_t bin_mask = 0;
   std::size_t hashed = 0;              // particles in the table (indices below it)
 };

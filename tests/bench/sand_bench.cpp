@@ -1,7 +1,7 @@
 // The sand work of one step (physics/sand: the particles' contact and integration, settling,
 // cutting, relaxation and the mass balance) with 500, 2,000 and 5,000 active particles: a block
 // of touching particles (a 2.02 r lattice) falling onto the field, timed over the 300 steps after
-// it lands (every particle awake and in contact; none has rested long enough to merge). Also the
+// it lands, next to the field (off its grid, so no particle merges: all stay awake and in contact). Also the
 // sand-off case: a field with no particles and no tool near it. Prints one line per count:
 //   particles=N us_per_step=X ns_per_particle_step=Y
 // (thread CPU time, median of 5 runs).
@@ -54,7 +54,7 @@ double time_block(int n) {
     const int side = 20;
     for (int k = 0; k < n; ++k) {
       const int i = k % side, j = (k / side) % side, l = k / (side * side);
-      e->add_particle(physics::Vec3(-2.0 + i * s + 0.001 * (l % 3), -2.0 + j * s, r + 0.01 + l * s), physics::Vec3::Zero());
+      e->add_particle(physics::Vec3(8.0 + i * s + 0.001 * (l % 3), -2.0 + j * s, r + 0.01 + l * s), physics::Vec3::Zero());
     }
     double t = 0.0;
     for (int k = 0; k < 60; ++k) step(*e, t += 1.3e-3);  // land and settle into contact
