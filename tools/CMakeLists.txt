@@ -107,11 +107,16 @@ add_test(NAME hudsim.simulate.tractor COMMAND sh -c
   "$<TARGET_FILE:hudsim> simulate ${HUDSIM_SOURCE_DIR}/content/machines/tractor.machine --duration 2 --every 1000 | tail -n 1"
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(hudsim.simulate.tractor PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION "^2,")
+# The tractor in the sand yard: the sand field is simulated (it used to be refused).
+add_test(NAME hudsim.simulate.tractor_in_sand_yard COMMAND sh -c
+  "$<TARGET_FILE:hudsim> simulate ${HUDSIM_SOURCE_DIR}/content/machines/tractor.machine --world ${HUDSIM_SOURCE_DIR}/content/worlds/sand_yard.world --duration 1 --every 1000 | tail -n 1"
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(hudsim.simulate.tractor_in_sand_yard PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION "^1,")
 add_test(NAME hudsim.run.compact COMMAND hudsim run ${HUDSIM_SOURCE_DIR}/content/scenarios/compact.scenario --duration 8)
 set_tests_properties(hudsim.run.compact PROPERTIES LABELS tools
   PASS_REGULAR_EXPRESSION "ran the machine 'Compact tractor with front loader'.*state hash: 0x[0-9a-f]+")
 foreach(bad "simulate /nonexistent.machine --duration 1"
-            "simulate ${HUDSIM_SOURCE_DIR}/content/machines/tractor.machine --world ${HUDSIM_SOURCE_DIR}/content/worlds/sand_yard.world --duration 1" "simulate ${mech}/four_bar.machine --duration -1"
+            "simulate ${mech}/four_bar.machine --duration -1"
             "simulate ${mech}/four_bar.machine --duration 1 --integrator euler"
             "simulate ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --duration 1" "model-info /nonexistent.machine")
   string(REPLACE "${mech}/" "" name "${bad}")

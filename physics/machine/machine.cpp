@@ -70,9 +70,15 @@ struct Assembly {
     }
   }
 
-  // The world's sand field, dug by the machine's bucket (if it has one).
+  // The world's sand field, dug by the machine's bucket (if it has one). A machine with a bucket in a
+  // world without sand gets an empty one-cell field, so its sand signals and sensors exist (reading 0).
   void sand_field() {
-    if (!world.sand.present) return;
+    dsl::SandFieldDesc none;
+    none.present = true;
+    none.x_min = none.y_min = 0.0;
+    none.x_max = none.y_max = none.cell;
+    const dsl::SandFieldDesc& field = world.sand.present ? world.sand : none;
+    if (!world.sand.present && !desc.bucket.present) return;
     const dsl::BucketDesc* tool = desc.bucket.present ? &desc.bucket : nullptr;
     BodyIndex b;
     if (tool) {
@@ -81,8 +87,8 @@ struct Assembly {
         throw MachineError(at(file(), tool->where) + "bucket: unknown body '" + tool->body + "'");
     }
     try {
-      sand::SandModel sm = sand::make_sand_model(world.sand, world, tool, b, tool ? com(b) : Vec3::Zero(), m.model.h, m.terrain);
-      sand::FieldState fs = sand::make_field_state(sm, world.sand, world.source_file);
+      sand::SandModel sm = sand::make_sand_model(field, world, tool, b, tool ? com(b) : Vec3::Zero(), m.model.h, m.terrain);
+      sand::FieldState fs = sand::make_field_state(sm, field, world.source_file);
       m.sand = std::make_shared<sand::SandElement>(std::move(sm), std::move(fs));
     } catch (const std::invalid_argument& e) {
       const std::string msg = e.what();

@@ -54,8 +54,7 @@ class SandElement final : public ForceElement {
   SandTotals recount() const { return recount_totals(model_, field_, particles_, dig_, initial_); }
   // A hash of the whole sand state (cells, particles, reservoir), for determinism tests.
   std::uint64_t state_hash() const;
-  // Time of the sand work of the last step (begin + end), for benchmarks; seconds.
-  static constexpr int kSignalCount = 10;
+  static constexpr int kSignalCount = 10;  // describe_signals() publishes these many
 
   // Test access: adds a particle (e.g. dropping sand on the field); false at the cap.
   bool add_particle(const Vec3& p, const Vec3& v) {

@@ -27,7 +27,9 @@ const std::vector<std::pair<std::string, std::string>> kSignals = {
     {"wheel.rear_left.speed", "rad/s"}, {"wheel.rear_right.speed", "rad/s"},
     {"wheel.rear_left.radius", "m"},    {"wheel.rear_right.radius", "m"},
     {"hydraulics.pump_line.pressure", "Pa"}, {"brake.parking", "1"},
-    {"brake.pedal", "1"},
+    {"brake.pedal", "1"},               {"sand.bucket_mass", "kg"},
+    {"sand.bucket_mass_estimate", "kg"}, {"sand.moved", "kg"},
+    {"sand.spilled", "kg"},
 };
 
 struct Tractor {
@@ -85,7 +87,7 @@ TEST(SensorContent, TractorSensorsResolveAndRead) {
   const Mat3 Rb = Eigen::AngleAxisd(30 * kDeg, Vec3::UnitZ()).toRotationMatrix();  // the bucket level
   tr.bodies[13].R_WB = Rb;
   tr.bodies[13].p_WBcm = Vec3(15, -3, 0.0) - Rb * Vec3(0.8, 0, -0.55) + Vec3(0, 0, 1.0);  // the cutting edge 1 m up
-  tr.signals = {1200 * std::numbers::pi / 30, 2, 0.6, 363.15, 3.0, 3.2, 0.78, 0.76, 150e5, 1.0, 0.25};
+  tr.signals = {1200 * std::numbers::pi / 30, 2, 0.6, 363.15, 3.0, 3.2, 0.78, 0.76, 150e5, 1.0, 0.25, 350.0, 340.0, 120.0, 5.0};
   set.reset(tr.inputs(0.0, h));
   for (int n = 1; n <= 20000; ++n) set.sample(tr.inputs(n * h, h));  // 26 s: every filter settled
   auto value = [&](const char* name) {
@@ -105,13 +107,15 @@ TEST(SensorContent, TractorSensorsResolveAndRead) {
   EXPECT_EQ(value("brake.parking"), 1.0);
   EXPECT_NEAR(value("brake.pedal"), 0.25, 0.01);
   EXPECT_NEAR(value("bucket.tilt"), 0.0, 0.5 * kDeg);
-  EXPECT_EQ(value("bucket.mass"), 0.0);
-  EXPECT_TRUE(set.placeholder(static_cast<std::size_t>(set.index("bucket.mass"))));
+  EXPECT_NEAR(value("bucket.mass"), 350.0, 1.0);
+  EXPECT_NEAR(value("bucket.mass_estimate"), 340.0, 15.0);
+  EXPECT_FALSE(set.placeholder(static_cast<std::size_t>(set.index("bucket.mass"))));
   const Vec3 antenna = Vec3(12, -3, 2.0) + R * Vec3(0, 0, 1.5);
   EXPECT_NEAR(value("vehicle.x"), antenna.x(), 0.1);
   EXPECT_NEAR(value("vehicle.y"), antenna.y(), 0.1);
   EXPECT_NEAR(value("vehicle.heading"), 30 * kDeg, 1 * kDeg);
-  EXPECT_FALSE(set.measured(static_cast<std::size_t>(set.index("sand.moved"))));
+  EXPECT_NEAR(value("sand.moved"), 120.0, 1e-9);
+  EXPECT_NEAR(value("sand.spilled"), 5.0, 1e-9);
   for (std::size_t i = 0; i < set.size(); ++i) std::printf("  %s\n", set.describe(i).c_str());
 
   // Cost of one sample() of the whole catalogue, after warm-up (a shared machine: a rough figure).
