@@ -35,6 +35,25 @@ inline void for_neighbours(const ParticleWorkspace& w, const std::array<std::int
       }
 }
 
+// Calls f(j) for every hashed particle j in cell c itself and in the 13 cells after it (in the
+// lexicographic order of the offsets): over all particles, every pair of neighbour cells is
+// visited once (the half shell); the caller takes j > i within cell c.
+template <class F>
+inline void for_half_shell(const ParticleWorkspace& w, const std::array<std::int32_t, 3>& c, F&& f) {
+  for (int a = -1; a <= 1; ++a)
+    for (int b = -1; b <= 1; ++b)
+      for (int d = -1; d <= 1; ++d) {
+        if (a < 0 || (a == 0 && (b < 0 || (b == 0 && d < 0)))) continue;
+        const std::array<std::int32_t, 3> n{c[0] + a, c[1] + b, c[2] + d};
+        const std::uint32_t h = hash3(n[0], n[1], n[2], w.bin_mask);
+        for (std::int32_t k = w.bin_start[h]; k < w.bin_start[h + 1]; ++k) {
+          const std::size_t j = static_cast<std::size_t>(w.bin_item[static_cast<std::size_t>(k)]);
+          const auto& cj = w.cell_of[j];
+          if (cj[0] == n[0] && cj[1] == n[1] && cj[2] == n[2]) f(j, a == 0 && b == 0 && d == 0);
+        }
+      }
+}
+
 inline std::array<std::int32_t, 3> cell_of(const Vec3& p, double inv) {
   return {static_cast<std::int32_t>(grid_coord(p.x(), inv)), static_cast<std::int32_t>(grid_coord(p.y(), inv)),
           static_cast<std::int32_t>(grid_coord(p.z(), inv))};
@@ -158,16 +177,16 @@ bool step_particles(const SandModel& m, const FieldState& fs, const BodyKinemati
   }
   build_hash(m, s, w);
   for (std::size_t i = 0; i < n; ++i) w.f[i] = s.asleep[i] ? Vec3::Zero() : Vec3(s.q[i] * m.quantum * g_W);
-  // 2. Particle-particle contact: each awake pair once (i < j), awake-asleep from the awake side.
+  // 2. Particle-particle contact over the half shell: each pair with an awake particle once.
   const double d0 = 2.0 * r, d02 = d0 * d0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (s.asleep[i]) continue;
+    const bool sleep_i = s.asleep[i];
     const Vec3 pi = s.p[i];
     const Vec3 vi = s.v[i];
     const double mi = s.q[i] * m.quantum;
     Vec3 fi = Vec3::Zero();
-    for_neighbours(w, w.cell_of[i], [&](std::size_t j) {
-      if (j == i || (j < i && !s.asleep[j])) return;
+    for_half_shell(w, w.cell_of[i], [&](std::size_t j, bool same_cell) {
+      if ((same_cell && j <= i) || (sleep_i && s.asleep[j])) return;
       const Vec3 dp = pi - s.p[j];
       const double dist2 = dp.squaredNorm();
       if (dist2 >= d02 || dist2 < 1e-18) return;
@@ -175,7 +194,9 @@ bool step_particles(const SandModel& m, const FieldState& fs, const BodyKinemati
       const double mj = s.q[j] * m.quantum;
       const Vec3 nrm = dp / dist;
       const Vec3 f = contact_force(m, d0 - dist, nrm, vi - s.v[j], m.mu_internal, mi * mj / (mi + mj), h);
-      fi += f;
+      // A sleeping particle is part of the tool: the tool takes its share.
+      if (sleep_i) load.add(f, pi - r * nrm);
+      else fi += f;
       if (s.asleep[j]) load.add(-f, s.p[j] + r * nrm);
       else w.f[j] -= f;
     });
