@@ -240,7 +240,7 @@ class ScenarioLowering {
       for (const auto& b : scenario_signals()) scope.signal_names.push_back(b.name);
     if (session.world) {
       for (const auto& z : session.world->zones) scope.places.push_back({z.name, "zone"});
-      for (const auto& p : session.world->sand) scope.places.push_back({p.name, "pile"});
+      for (const auto& p : session.world->sand.piles) scope.places.push_back({p.name, "pile"});
     }
     return scope;
   }

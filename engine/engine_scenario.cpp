@@ -44,7 +44,7 @@ ScenarioRuntime::ScenarioRuntime(const dsl::ScenarioDesc& scenario, const dsl::W
     places_.push_back(p);
   };
   for (const auto& z : world.zones) place(z.name, z.x, z.y, z.size_x, z.size_y);
-  for (const auto& p : world.sand) place(p.name, p.x, p.y, p.size_x, p.size_y);
+  for (const auto& p : world.sand.piles) place(p.name, p.x, p.y, p.size_x, p.size_y);
   if (auto x = bus_.find("vehicle.x"), y = bus_.find("vehicle.y"); x && y) {
     sig_x_ = *x;
     sig_y_ = *y;

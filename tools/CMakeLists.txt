@@ -46,10 +46,15 @@ endif()
 # Command-line checks of hudsim (the main job, record + replay, bad arguments exit 2).
 add_test(NAME hudsim.main_job COMMAND hudsim WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(hudsim.main_job PROPERTIES LABELS tools FIXTURES_SETUP main_report
-  PASS_REGULAR_EXPRESSION "hudsim: (success|time_limit|goal_missed|breakdown \\([a-z_]+\\)) after [0-9.]+ s simulated.*score.*report in hudsim-report")
+  PASS_REGULAR_EXPRESSION "hudsim: success after [0-9.]+ s simulated.*score [0-9.]+ \\(passed\\).*report in hudsim-report")
 # The main job's report: the summary's keys, its sand balance, the plots and the page.
 add_test(NAME hudsim.main_job_report COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_summary.py ${CMAKE_BINARY_DIR}/hudsim-report)
 set_tests_properties(hudsim.main_job_report PROPERTIES LABELS tools FIXTURES_REQUIRED main_report)
+# The compact tractor completes the same task with the autopilot (content only, no C++).
+add_test(NAME hudsim.run.compact_autopilot COMMAND sh -c
+  "$<TARGET_FILE:hudsim> run ${HUDSIM_SOURCE_DIR}/content/scenarios/compact.scenario --quiet --report compact-report; test $? -eq 0 && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_summary.py compact-report"
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(hudsim.run.compact_autopilot PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION "compact-report: ok: outcome success")
 # The variants end in their breakdowns (exit 1).
 foreach(variant short_fuel:out_of_fuel side_slope:rollover)
   string(REPLACE ":" ";" parts ${variant})

@@ -25,10 +25,11 @@ def main(folder):
             problems.append(f"step_time_us has no '{k}'")
     if all(k in st for k in ("min", "median", "p99", "max")) and not st["min"] <= st["median"] <= st["p99"] <= st["max"]:
         problems.append(f"step times out of order: {st}")
-    sand = [s.get(k) for k in ("sand_delivered_kg", "sand_spilled_kg", "sand_in_bucket_kg", "sand_in_field_kg")]
+    sand = [s.get(k) for k in ("sand_delivered_kg", "sand_spilled_kg", "sand_in_bucket_kg", "sand_in_field_kg",
+                               "sand_in_flight_kg")]
     if all(isinstance(v, (int, float)) for v in sand) and isinstance(s.get("sand_initial_kg"), (int, float)):
-        # In the field's quanta (grams): the balance closes exactly, up to the decimal printing.
-        if abs(sum(sand) - s["sand_initial_kg"]) > 5e-4:
+        # In the field's quanta (grams): the balance closes exactly (summed in whole grams).
+        if sum(round(v * 1000) for v in sand) != round(s["sand_initial_kg"] * 1000):
             problems.append(f"sand balance: {sand} sums to {sum(sand)}, initial {s['sand_initial_kg']}")
     if s.get("sim_time_s", 0) <= 0:
         problems.append("sim_time_s is not positive")

@@ -18,8 +18,8 @@ namespace hudsim::tools {
 engine::AutopilotConfig autopilot_config(const JobContent& content) {
   engine::AutopilotConfig cfg;
   const dsl::WorldDesc& w = content.world;
-  if (!w.sand.empty()) {
-    const auto& p = w.sand.front();
+  if (!w.sand.piles.empty()) {
+    const auto& p = w.sand.piles.front();
     cfg.pile_x = p.x;
     cfg.pile_y = p.y;
     cfg.pile_size_x = p.size_x;
@@ -230,11 +230,12 @@ void fill_scenario_report(const ScenarioSystems& s, const JobContent& content, c
   rep.sand_in_bucket_kg = bus_value(bus, "sand.in_bucket");
   rep.sand_in_field_kg = bus_value(bus, "sand.in_field");
   rep.sand_initial_kg = bus_value(bus, "sand.initial");
+  rep.sand_in_flight_kg = bus_value(bus, "sand.in_particles");
   // Fuel used and the largest roll, from the report's signals (at the HUD rate).
   const std::size_t n = rep.signal_names.size();
   const std::size_t rows = n ? rep.values.size() / n : 0;
   for (std::size_t c = 0; c < n && rows > 0; ++c) {
-    if (rep.signal_names[c] == "fuel.level") rep.fuel_used_pct = 100.0 * (rep.values[c] - rep.values[(rows - 1) * n + c]);
+    if (rep.signal_names[c] == "vehicle.fuel.level") rep.fuel_used_pct = 100.0 * (rep.values[c] - rep.values[(rows - 1) * n + c]);
     if (rep.signal_names[c] == "cabin.roll") {
       double m = 0.0;
       for (std::size_t r = 0; r < rows; ++r) m = std::max(m, std::fabs(rep.values[r * n + c]));

@@ -308,7 +308,7 @@ report::RunReport report_from_run(const engine::Simulation& sim, const JobConten
   rep.state_hash = r.state_hash;
   rep.step_time_ns = sim.timer().samples();
   report::fill_step_statistics(rep);
-  for (const auto& p : content.world.sand) rep.places.push_back({"pile", p.name, p.x, p.y, p.size_x, p.size_y});
+  for (const auto& p : content.world.sand.piles) rep.places.push_back({"pile", p.name, p.x, p.y, p.size_x, p.size_y});
   for (const auto& z : content.world.zones) rep.places.push_back({"zone", z.name, z.x, z.y, z.size_x, z.size_y});
   if (signals) {
     const engine::SignalBus& bus = sim.bus();

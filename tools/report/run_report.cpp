@@ -107,6 +107,7 @@ std::string summary_json(const RunReport& r) {
   j.field("sand_spilled_kg", r.sand_spilled_kg);
   j.field("sand_in_bucket_kg", r.sand_in_bucket_kg);
   j.field("sand_in_field_kg", r.sand_in_field_kg);
+  j.field("sand_in_flight_kg", r.sand_in_flight_kg);
   j.field("sand_initial_kg", r.sand_initial_kg);
   j.field("cycles", r.cycles);
   j.field("tasks_completed", r.tasks_completed);

@@ -82,9 +82,10 @@ struct RunReport {
   std::vector<TaskSpan> timeline;
   int tasks_completed = 0, cycles = 0;
 
-  // Sand balance, kg (delivered + spilled + in bucket + in field = initial).
+  // Sand balance, kg (delivered + spilled + in bucket + in field + in flight = initial, in whole grams).
   double sand_delivered_kg = kUnset, sand_spilled_kg = kUnset, sand_in_bucket_kg = kUnset,
          sand_in_field_kg = kUnset, sand_initial_kg = kUnset;
+  double sand_in_flight_kg = kUnset;  // particles neither in the bucket nor at rest in the field yet
 
   // Run figures.
   double sim_time_s = kUnset, wall_time_s = kUnset, real_time_factor = kUnset;
