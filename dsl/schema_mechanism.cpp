@@ -104,7 +104,8 @@ const Section mechanism_section{
         prop("newton_iterations", integer(), "maximum Newton iterations (trapezoidal)").defaults("20"),
         prop("newton_tolerance", number().at_least(1e-16),
              "stop test of the trapezoidal rule's iterations, relative: the position correction h^2/4 |da| "
-             "at most this times the step's displacement h |v| + h^2/4 |a|")
+             "at most this times the step's displacement h |v| + h^2/4 |a| (or at most 1e-4 of the step's "
+             "truncation error h^2/12 |a_{n+1} - a_n|, whichever is larger)")
             .defaults("1e-10"),
         block("penalty", {}, penalty_section, "loop-closure parameters"),
         block("body", {label("name", name(), "body name")}, body_section, "a rigid body").many(),

@@ -20,15 +20,22 @@
 // ALI3-P, from the Lagrange solve for kLagrange: a penalty solve with ALI3-P's large alpha is
 // badly conditioned and made the whole run first order.
 // Stop test (penalty, Lagrange and ALI3-P alike):
-//   h^2/4 |da| <= newton_tolerance (h |v| + h^2/4 |a|) + 64 eps (1 + |q|)
+//   h^2/4 |da| <= max(newton_tolerance (h |v| + h^2/4 |a|), 1e-4 h^2/12 |a - a_n|) + 64 eps (1 + |q|)
 // (max norms; the last term is the round-off floor of the corrections). Relative to the step's
 // own displacement, the error the iterations leave adds up to newton_tolerance times the distance
 // travelled, at any step; an absolute bound adds up with the number of steps (it stalled the
-// error at ~1e-10 rad per step).
+// error at ~1e-10 rad per step). The second bound is the rule's own local error, h^3/12 |a'| with
+// a' ~ (a - a_n) / h: a correction below 1e-4 of what the rule misses in the step cannot change
+// the order, and at coarse steps (h = 1.3 ms) it often ends the iterations after the first
+// correction of the extrapolated guess. At fine steps the truncation error falls as h^3 and the
+// displacement bound takes over, so the convergence tests keep ratio 4.0 down to 3e-9 rad. The
+// share is what conservation allows: the iteration's residual is not structure-preserving, and
+// the stiff flyball's axial angular momentum drifts 6.9e-6 (relative, 5 s) at a share of 1e-3,
+// 1.9e-6 at 2e-4, below 1e-6 at 1e-4 (mb_validation_test.cpp).
 // Speed: the iterations start from a (and ALI3-P's lambda) extrapolated quadratically from the
 // last three steps, whose error ~h^3 a^(3) is often below the stop test already after the first
-// correction (four-bar at 1.3 ms: 2.8 penalty, 2.6 ALI3-P iterations per step, from 3.5 and 3.0
-// with a_n, resp. a linear extrapolation); open trees (no closure rows) evaluate each iteration by
+// correction (four-bar at 1.3 ms: 2.09 penalty, 2.41 ALI3-P iterations per step; 2.83 and 2.58
+// with the displacement bound alone, 3.5 and 3.0 with a_n as the guess); open trees (no closure rows) evaluate each iteration by
 // the O(n) articulated-body recursion, not Mz and its LDL^T (13-body chain: half the time). A
 // stop test from the contraction rate (Hairer & Wanner's theta / (1 - theta) |da|) was tried and
 // dropped: the rate of the first two increments is not the rate of the error (ALI3-P's
@@ -79,6 +86,8 @@ double max_abs_diff(int n, const double* a, const double* b) {
   for (int i = 0; i < n; ++i) d = std::max(d, std::abs(a[i] - b[i]));
   return d;
 }
+// Share of the step's truncation error the iterations may leave (stop test, see the header).
+constexpr double kTruncationShare = 1e-4;
 double max_abs(int n, const double* a) {
   double d = 0.0;
   for (int i = 0; i < n; ++i) d = std::max(d, std::abs(a[i]));
@@ -197,7 +206,10 @@ bool integrate_trapezoidal(const Model& m, State& s, Workspace& ws, double h) {
     const bool noise = it >= 2 && step_size >= 0.5 * prev_increment &&
                        (step_size <= noise_level * scale || step_size <= penalty_noise * h2_4 * max_abs(nv, a));
     prev_increment = step_size;
-    if (step_size <= tol * scale + roundoff || noise) {
+    // The step's own truncation error, h^3/12 |a'| ~ h^2/12 |a_{n+1} - a_n|: a correction below
+    // kTruncationShare of it changes the solution by a fraction of what the rule itself misses.
+    const double truncation = kTruncationShare * (h * h / 12.0) * max_abs_diff(nv, a, ws.a_prev.data());
+    if (step_size <= std::max(tol * scale, truncation) + roundoff || noise) {
       converged = true;
       ++it;
       break;

@@ -133,7 +133,9 @@ class Model {
   int max_newton_iterations = 20;
   // Relative stop test of the trapezoidal rule's iterations: the position correction h^2/4 |da|
   // (max norm) at most newton_tolerance times the step's own displacement h |v| + h^2/4 |a|, so
-  // that the error the iterations leave grows with the distance travelled, not the step count.
+  // that the error the iterations leave grows with the distance travelled, not the step count
+  // (or at most 1e-4 of the step's truncation error, when that is larger: see
+  // mb_integrator_trapezoidal.cpp).
   double newton_tolerance = 1e-10;
   double divergence_speed = 1e6;  // |v| beyond this (per coordinate) is reported as a divergence
 

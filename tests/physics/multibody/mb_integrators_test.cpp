@@ -220,7 +220,9 @@ Sweep sweep(const Mechanism& m, Pair p) {
   if (gram) return rk4 ? Sweep{2.5e-3, penalty ? 5 : 6} : Sweep{penalty ? 2.5e-5 : 2e-5, penalty ? 5 : 6};
   // RK4 + penalty from 0.1 s (10 steps, already asymptotic: the Lagrange pair gains 17.6 from 0.1
   // to 0.05 s), so that three differences stay well above the penalty's round-off
-  return rk4 ? Sweep{penalty ? 0.1 : 5e-2, penalty ? 5 : 6} : Sweep{2e-3, penalty ? 5 : 7};
+  // The trapezoidal penalty pair from 8 ms: its differences reach the round-off floor (~5e-7 rad)
+  // near h = 5e-4 s, so a sweep from 2 ms had only two halvings above it.
+  return rk4 ? Sweep{penalty ? 0.1 : 5e-2, penalty ? 5 : 6} : Sweep{penalty ? 8e-3 : 2e-3, penalty ? 6 : 7};
 }
 double floor_of(Pair p) { return p.loop == LoopMethod::kPenalty ? 5e-8 : 2e-11; }
 // The floor for a sweep: round-off (Lagrange, ALI3-P), or for penalty the larger of 5e-8 rad and
