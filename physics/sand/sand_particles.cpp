@@ -10,70 +10,51 @@ namespace {
 constexpr double kWakeCos = 0.990268;   // cos 8 deg: the tool turned this far against gravity wakes its load
 constexpr double kWakeAccel = 6.0;      // m/s^2: the tool accelerating harder wakes its load
 
-inline std::int64_t grid_coord(double x, double inv) { return static_cast<std::int64_t>(std::floor(x * inv)); }
-inline std::uint32_t hash3(std::int64_t i, std::int64_t j, std::int64_t k, std::uint32_t mask) {
-  std::uint64_t h = static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) * 0x9E3779B97F4A7C15ull;
-  h ^= static_cast<std::uint64_t>(static_cast<std::uint32_t>(j)) * 0xC2B2AE3D27D4EB4Full;
-  h ^= static_cast<std::uint64_t>(static_cast<std::uint32_t>(k)) * 0x165667B19E3779F9ull;
-  return static_cast<std::uint32_t>(h >> 32) & mask;
-}
-
-// Calls f(j) for every hashed particle j whose grid cell is one of the 27 around cell c (each
-// once: a bin may hold several cells, so the cell itself is compared).
-template <class F>
-inline void for_neighbours(const ParticleWorkspace& w, const std::array<std::int32_t, 3>& c, F&& f) {
-  for (int a = -1; a <= 1; ++a)
-    for (int b = -1; b <= 1; ++b)
-      for (int d = -1; d <= 1; ++d) {
-        const std::array<std::int32_t, 3> n{c[0] + a, c[1] + b, c[2] + d};
-        const std::uint32_t h = hash3(n[0], n[1], n[2], w.bin_mask);
-        for (std::int32_t k = w.bin_start[h]; k < w.bin_start[h + 1]; ++k) {
-          const std::size_t j = static_cast<std::size_t>(w.bin_item[static_cast<std::size_t>(k)]);
-          const auto& cj = w.cell_of[j];
-          if (cj[0] == n[0] && cj[1] == n[1] && cj[2] == n[2]) f(j);
-        }
-      }
-}
-
-// Calls f(j) for every hashed particle j in cell c itself and in the 13 cells after it (in the
-// lexicographic order of the offsets): over all particles, every pair of neighbour cells is
-// visited once (the half shell); the caller takes j > i within cell c.
-template <class F>
-inline void for_half_shell(const ParticleWorkspace& w, const std::array<std::int32_t, 3>& c, F&& f) {
-  for (int a = -1; a <= 1; ++a)
-    for (int b = -1; b <= 1; ++b)
-      for (int d = -1; d <= 1; ++d) {
-        if (a < 0 || (a == 0 && (b < 0 || (b == 0 && d < 0)))) continue;
-        const std::array<std::int32_t, 3> n{c[0] + a, c[1] + b, c[2] + d};
-        const std::uint32_t h = hash3(n[0], n[1], n[2], w.bin_mask);
-        for (std::int32_t k = w.bin_start[h]; k < w.bin_start[h + 1]; ++k) {
-          const std::size_t j = static_cast<std::size_t>(w.bin_item[static_cast<std::size_t>(k)]);
-          const auto& cj = w.cell_of[j];
-          if (cj[0] == n[0] && cj[1] == n[1] && cj[2] == n[2]) f(j, a == 0 && b == 0 && d == 0);
-        }
-      }
-}
-
-inline std::array<std::int32_t, 3> cell_of(const Vec3& p, double inv) {
-  return {static_cast<std::int32_t>(grid_coord(p.x(), inv)), static_cast<std::int32_t>(grid_coord(p.y(), inv)),
-          static_cast<std::int32_t>(grid_coord(p.z(), inv))};
-}
-
-void build_hash(const SandModel& m, const ParticleState& s, ParticleWorkspace& w) {
-  const double inv = 0.5 / m.radius;
+// Builds the contact grid over particles [0, n) (see ParticleWorkspace) and gathers them in cell
+// order. False if a position is not finite (then there is no grid).
+bool build_grid(const SandModel& m, const ParticleState& s, ParticleWorkspace& w) {
   const std::size_t n = s.size();
-  std::fill(w.bin_start.begin(), w.bin_start.end(), 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    w.cell_of[i] = cell_of(s.p[i], inv);
-    w.bin_of[i] = hash3(w.cell_of[i][0], w.cell_of[i][1], w.cell_of[i][2], w.bin_mask);
-    ++w.bin_start[w.bin_of[i] + 1];
-  }
-  for (std::size_t b = 1; b < w.bin_start.size(); ++b) w.bin_start[b] += w.bin_start[b - 1];
-  // Fill in index order (deterministic): a running cursor per bin, kept in bin_start shifted by one.
-  for (std::size_t i = 0; i < n; ++i) w.bin_item[static_cast<std::size_t>(w.bin_start[w.bin_of[i]]++)] = static_cast<std::int32_t>(i);
-  for (std::size_t b = w.bin_start.size() - 1; b > 0; --b) w.bin_start[b] = w.bin_start[b - 1];
-  w.bin_start[0] = 0;
+  w.hashed = 0;
+  Vec3 lo = s.p[0], hi = s.p[0];
+  for (std::size_t i = 1; i < n; ++i) lo = lo.cwiseMin(s.p[i]), hi = hi.cwiseMax(s.p[i]);
+  if (!lo.allFinite() || !hi.allFinite()) return false;
   w.hashed = n;
+  const std::int64_t limit = std::min<std::int64_t>(w.max_cells, std::max<std::int64_t>(4096, 4 * static_cast<std::int64_t>(n)));
+  double size = 2.0 * m.radius;
+  const Vec3 extent = hi - lo;
+  std::int64_t nx, ny, nz;
+  for (;;) {
+    nx = static_cast<std::int64_t>(extent.x() / size) + 3;
+    ny = static_cast<std::int64_t>(extent.y() / size) + 3;
+    nz = static_cast<std::int64_t>(extent.z() / size) + 3;
+    if (nx * ny * nz <= limit) break;
+    size *= 1.25;
+  }
+  w.cell_size = size, w.inv_cell = 1.0 / size;
+  w.origin = lo - Vec3::Constant(size);
+  w.nx = static_cast<std::int32_t>(nx), w.ny = static_cast<std::int32_t>(ny), w.nz = static_cast<std::int32_t>(nz);
+  const std::int32_t ncell = w.nx * w.ny * w.nz;
+  std::fill(w.cell_start.begin(), w.cell_start.begin() + ncell + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 u = (s.p[i] - w.origin) * w.inv_cell;
+    const auto ix = std::clamp(static_cast<std::int32_t>(u.x()), 1, w.nx - 2);
+    const auto iy = std::clamp(static_cast<std::int32_t>(u.y()), 1, w.ny - 2);
+    const auto iz = std::clamp(static_cast<std::int32_t>(u.z()), 1, w.nz - 2);
+    const std::int32_t c = ix + w.nx * (iy + w.ny * iz);
+    w.cell[i] = c;
+    ++w.cell_start[c + 1];
+  }
+  for (std::int32_t c = 0; c < ncell; ++c) w.cell_start[c + 1] += w.cell_start[c];
+  // Stable fill (index order within a cell): a running cursor per cell, kept in cell_start shifted
+  // by one and restored after.
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int32_t k = w.cell_start[w.cell[i]]++;
+    w.order[k] = static_cast<std::int32_t>(i);
+    w.ps[k] = s.p[i], w.vs[k] = s.v[i], w.ms[k] = s.q[i] * m.quantum, w.sleeping[k] = s.asleep[i];
+  }
+  for (std::int32_t c = ncell; c > 0; --c) w.cell_start[c] = w.cell_start[c - 1];
+  w.cell_start[0] = 0;
+  return true;
 }
 
 // Penalty contact along the unit normal n (from the other body to this particle) with overlap
@@ -104,14 +85,15 @@ ParticleState make_particle_state(const SandModel& m) {
 ParticleWorkspace make_particle_workspace(const SandModel& m) {
   ParticleWorkspace w;
   const std::size_t cap = static_cast<std::size_t>(m.particle_cap);
-  std::uint32_t nbin = 64;
-  while (nbin < 2 * cap) nbin *= 2;
-  w.bin_mask = nbin - 1;
-  w.bin_start.assign(nbin + 1, 0);
-  w.bin_item.assign(cap, 0);
-  w.bin_of.assign(cap, 0);
+  w.max_cells = static_cast<std::int32_t>(std::max<std::size_t>(4096, 4 * cap));
+  w.cell_start.assign(static_cast<std::size_t>(w.max_cells) + 1, 0);
+  w.cell.assign(cap, 0);
+  w.order.assign(cap, 0);
+  w.ps.assign(cap, Vec3::Zero());
+  w.vs.assign(cap, Vec3::Zero());
+  w.ms.assign(cap, 0.0);
+  w.sleeping.assign(cap, 0);
   w.f.assign(cap, Vec3::Zero());
-  w.cell_of.assign(cap, {0, 0, 0});
   return w;
 }
 
@@ -138,14 +120,28 @@ void remove_particle(ParticleState& s, std::size_t i) {
   s.in_tool.pop_back(), s.rest.pop_back(), s.p_B.pop_back(), s.g_B.pop_back();
 }
 
-bool space_free(const SandModel& m, const ParticleState& s, const ParticleWorkspace& w, const Vec3& p, double clearance) {
+bool space_free(const SandModel&, const ParticleState& s, const ParticleWorkspace& w, const Vec3& p, double clearance) {
   const double c2 = clearance * clearance;
   const std::size_t hashed = std::min(w.hashed, s.size());
-  bool free = true;
-  for_neighbours(w, cell_of(p, 0.5 / m.radius), [&](std::size_t j) {
-    if (j < hashed && (s.p[j] - p).squaredNorm() < c2) free = false;
-  });
-  if (!free) return false;
+  if (hashed > 0) {
+    // The 27 cells around p's (the particles moved by at most a few mm since the grid was built,
+    // and clearance <= 2 r <= a cell): 9 runs of three cells adjacent in x.
+    const Vec3 u = (p - w.origin) * w.inv_cell;
+    const double fx = std::floor(u.x()), fy = std::floor(u.y()), fz = std::floor(u.z());
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy) {
+        const double iy = fy + dy, iz = fz + dz;
+        if (iy < 0 || iz < 0 || iy >= w.ny || iz >= w.nz) continue;
+        const auto x0 = static_cast<std::int32_t>(std::clamp(fx - 1, 0.0, w.nx - 1.0));
+        const auto x1 = static_cast<std::int32_t>(std::clamp(fx + 1, 0.0, w.nx - 1.0));
+        if (fx + 1 < 0 || fx - 1 > w.nx - 1) continue;
+        const std::int32_t row = w.nx * (static_cast<std::int32_t>(iy) + w.ny * static_cast<std::int32_t>(iz));
+        for (std::int32_t k = w.cell_start[row + x0]; k < w.cell_start[row + x1 + 1]; ++k) {
+          const std::size_t j = static_cast<std::size_t>(w.order[k]);
+          if (j < hashed && (s.p[j] - p).squaredNorm() < c2) return false;
+        }
+      }
+  }
   for (std::size_t j = hashed; j < s.size(); ++j)
     if ((s.p[j] - p).squaredNorm() < c2) return false;
   return true;
@@ -175,33 +171,44 @@ bool step_particles(const SandModel& m, const FieldState& fs, const BodyKinemati
       if (jolt || down_B.dot(s.g_B[i]) < kWakeCos) s.asleep[i] = 0, s.rest[i] = 0;
     }
   }
-  build_hash(m, s, w);
-  for (std::size_t i = 0; i < n; ++i) w.f[i] = s.asleep[i] ? Vec3::Zero() : Vec3(s.q[i] * m.quantum * g_W);
-  // 2. Particle-particle contact over the half shell: each pair with an awake particle once.
+  if (!build_grid(m, s, w)) return false;
+  for (std::size_t k = 0; k < n; ++k) w.f[k] = w.sleeping[k] ? Vec3::Zero() : Vec3(w.ms[k] * g_W);
+  // 2. Particle-particle contact over the half shell (sorted order): each pair with an awake
+  // particle once. The ranges after k: the rest of its cell and the next cell in x, then the
+  // three-cell rows (dy, dz) = (+1, 0), (-1, +1), (0, +1), (+1, +1).
   const double d0 = 2.0 * r, d02 = d0 * d0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool sleep_i = s.asleep[i];
-    const Vec3 pi = s.p[i];
-    const Vec3 vi = s.v[i];
-    const double mi = s.q[i] * m.quantum;
+  const std::int32_t row_y = w.nx, row_z = w.nx * w.ny;
+  const std::int32_t rows[4] = {row_y, row_z - row_y, row_z, row_z + row_y};
+  for (std::size_t k = 0; k < n; ++k) {
+    const bool sleep_i = w.sleeping[k];
+    const Vec3 pi = w.ps[k];
+    const Vec3 vi = w.vs[k];
+    const double mi = w.ms[k];
+    const std::int32_t c = w.cell[static_cast<std::size_t>(w.order[k])];
     Vec3 fi = Vec3::Zero();
-    for_half_shell(w, w.cell_of[i], [&](std::size_t j, bool same_cell) {
-      if ((same_cell && j <= i) || (sleep_i && s.asleep[j])) return;
-      const Vec3 dp = pi - s.p[j];
+    auto pair = [&](std::int32_t j) {
+      if (sleep_i && w.sleeping[j]) return;
+      const Vec3 dp = pi - w.ps[j];
       const double dist2 = dp.squaredNorm();
       if (dist2 >= d02 || dist2 < 1e-18) return;
       const double dist = std::sqrt(dist2);
-      const double mj = s.q[j] * m.quantum;
+      const double mj = w.ms[j];
       const Vec3 nrm = dp / dist;
-      const Vec3 f = contact_force(m, d0 - dist, nrm, vi - s.v[j], m.mu_internal, mi * mj / (mi + mj), h);
+      const Vec3 f = contact_force(m, d0 - dist, nrm, vi - w.vs[j], m.mu_internal, mi * mj / (mi + mj), h);
       // A sleeping particle is part of the tool: the tool takes its share.
       if (sleep_i) load.add(f, pi - r * nrm);
       else fi += f;
-      if (s.asleep[j]) load.add(-f, s.p[j] + r * nrm);
+      if (w.sleeping[j]) load.add(-f, w.ps[j] + r * nrm);
       else w.f[j] -= f;
-    });
-    w.f[i] += fi;
+    };
+    for (std::int32_t j = static_cast<std::int32_t>(k) + 1, e = w.cell_start[c + 2]; j < e; ++j) pair(j);
+    for (const std::int32_t dr : rows)
+      for (std::int32_t j = w.cell_start[c + dr - 1], e = w.cell_start[c + dr + 2]; j < e; ++j) pair(j);
+    w.f[k] += fi;
   }
+  // Back to particle order: the forces of the pairs (ps, no longer needed, holds them meanwhile).
+  for (std::size_t k = 0; k < n; ++k) w.ps[k] = w.f[k];
+  for (std::size_t k = 0; k < n; ++k) w.f[static_cast<std::size_t>(w.order[k])] = w.ps[k];
   // 3. The tool's inner walls (two-sided plates: floor -z, back -x, sides +-y) and 4. the field.
   for (std::size_t i = 0; i < n; ++i) {
     if (s.asleep[i]) continue;

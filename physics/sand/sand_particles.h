@@ -1,5 +1,5 @@
 // Sand particles: spheres of one radius with a whole number of mass quanta each, in contact with
-// each other (a uniform grid hashed into a fixed table), with the tool's inner walls and floor,
+// each other (a dense grid of cells sorted by cell, ParticleWorkspace), with the tool's inner walls and floor,
 // and with the field's surface (or the rigid ground off the grid).
 //
 // Integration: once per step, in the element's begin_step(), semi-implicit (symplectic) Euler
@@ -43,14 +43,27 @@ struct ParticleState {
 };
 
 // Work arrays allocated once for the particle cap.
+// Contact search: a dense grid of cubic cells over the particles' bounding box (one empty cell of
+// padding on every side), cells of 2 r (the contact distance), enlarged when the box would need
+// more than max_cells (particles spread far apart: larger cells stay correct, they only hold more
+// candidates). Particles are counting-sorted by cell (stable: index order within a cell, so the
+// pair order and the sums are deterministic) and their positions, velocities and masses gathered
+// in that order, so a cell's particles are contiguous in memory and three cells adjacent in x are
+// one contiguous range: the half shell of a particle is 5 ranges, with no hashing and no
+// collisions to reject. Building it is O(n + cells), cells <= max(4096, 4 n).
 struct ParticleWorkspace {
-  std::vector<Vec3> f;                 // (cap) force of the step
-  std::vector<std::int32_t> bin_start; // (nbin + 1) counting sort of particles into hash bins
-  std::vector<std::int32_t> bin_item;  // (cap)
-  std::vector<std::uint32_t> bin_of;   // (cap)
-  std::vector<std::array<std::int32_t, 3>> cell_of;  // (cap) grid cell (2 r) of each particle
-  std::uint32_t bin_mask = 0;
-  std::size_t hashed = 0;              // particles in the table (indices below it)
+  std::vector<Vec3> f;                  // (cap) force of the step, in sorted order
+  std::vector<std::int32_t> cell_start; // (max_cells + 1) first sorted index of each cell
+  std::vector<std::int32_t> cell;       // (cap) cell of each particle (by particle index)
+  std::vector<std::int32_t> order;      // (cap) particle index at each sorted position
+  std::vector<Vec3> ps, vs;             // (cap) positions and velocities in sorted order
+  std::vector<double> ms;               // (cap) masses in sorted order
+  std::vector<std::uint8_t> sleeping;   // (cap) asleep flags in sorted order
+  std::int32_t max_cells = 0;           // what cell_start holds
+  Vec3 origin = Vec3::Zero();           // corner of cell (0, 0, 0) (the padding cell)
+  double cell_size = 0.0, inv_cell = 0.0;
+  std::int32_t nx = 0, ny = 0, nz = 0;  // grid size, padding included
+  std::size_t hashed = 0;               // particles in the grid (indices below it)
 };
 
 // The wrench of the particles on the tool over a step, about the world origin.
@@ -67,8 +80,8 @@ ParticleWorkspace make_particle_workspace(const SandModel& m);
 void spawn_particle(ParticleState& s, const Vec3& p, const Vec3& v, std::int32_t q);
 // Removes particle i (the last takes its place).
 void remove_particle(ParticleState& s, std::size_t i);
-// Whether no particle's centre lies within `clearance` of p (the hash table plus the particles
-// added since it was built).
+// Whether no particle's centre lies within `clearance` (at most 2 r) of p (the grid plus the
+// particles added since it was built).
 bool space_free(const SandModel& m, const ParticleState& s, const ParticleWorkspace& w, const Vec3& p, double clearance);
 
 // One step h of every particle: wakes/carries the sleeping ones with the tool, contact forces,
