@@ -76,6 +76,11 @@ struct SandFieldDesc {
   double particle_radius = 0.06;        // m
   double particle_mass = 0.0;           // kg; 0: density * (2 radius)^3 (a cube of bulk sand per sphere)
   int particle_cap = 4000;              // most particles alive at once
+  // Digging resistance (sand_digging.h): the cutting edge's N_gamma of the fundamental
+  // earthmoving equation, and the bearing penalty under the bucket's floor and sides per m^2
+  double cutting_factor = 1.5;          // N_gamma (1): 1.5 for a loose, cohesionless heap
+  double bearing_stiffness = 5.0e6;     // N/m^3 (N/m per m^2 of support area)
+  double bearing_damping = 2.0e4;       // N s/m^3
   double quantum = 0.001;               // kg, the unit of the exact mass accounting (1 g)
   std::string delivery;                 // zone name where delivered sand is counted (default: the first zone)
   std::vector<SandPileDesc> piles;

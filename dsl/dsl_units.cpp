@@ -48,6 +48,8 @@ const NamedDim kNamedDims[] = {
     {dims::density, "density", "kg/m^3"},
     {dims::stiffness, "stiffness", "N/m"},
     {dims::damping, "damping", "N s/m"},
+    {dims::stiffness_per_area, "stiffness per area", "N/m^3"},
+    {dims::damping_per_area, "damping per area", "N s/m^3"},
     {dims::power, "power", "W"},
     {dims::inertia, "moment of inertia", "kg m^2"},
     {dims::temperature, "temperature", "K"},

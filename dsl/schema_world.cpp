@@ -52,6 +52,16 @@ const Section sand_section{
              "mass of a particle (0: density x (2 radius)^3, a cube of bulk sand)").defaults("0 kg"),
         prop("particle_cap", integer().between(1, 100000), "most particles at once; at the cap digging stops")
             .defaults("4000"),
+        prop("cutting_factor", number().between(0.0, 50.0),
+             "N_gamma of the fundamental earthmoving equation: cutting resistance N_gamma rho g d^2 per metre of "
+             "edge at depth d (1.5: a loose, cohesionless heap; higher for packed or wet sand)")
+            .defaults("1.5"),
+        prop("bearing_stiffness", number(dims::stiffness_per_area).between(0.0, 1e9),
+             "bearing penalty under the bucket's floor and sides, per m^2 of support area (N/m^3)")
+            .defaults("5e6 N/m^3"),
+        prop("bearing_damping", number(dims::damping_per_area).between(0.0, 1e8),
+             "damping of the bearing penalty, per m^2 of support area (N s/m^3)")
+            .defaults("2e4 N s/m^3"),
         prop("delivery", name(), "the zone where sand.moved counts delivered sand (default: the first zone)"),
         block("pile", {label("name", name(), "name of the pile")}, pile_section, "an initial heap").many(),
     }};
@@ -85,6 +95,9 @@ void lower_sand(Block s, WorldDesc& w) {
   f.particle_radius = s.number("particle_radius");
   f.particle_mass = s.number("particle_mass");
   f.particle_cap = s.integer("particle_cap");
+  f.cutting_factor = s.number("cutting_factor");
+  f.bearing_stiffness = s.number("bearing_stiffness");
+  f.bearing_damping = s.number("bearing_damping");
   if (f.particle_radius < f.cell)
     s.error(s.where("particle_radius"), fmt::format("sand: the particle radius ({} m) must be at least the cell "
                                                    "size ({} m): a particle merges into one cell", f.particle_radius, f.cell))

@@ -7,9 +7,6 @@ namespace hudsim::physics::sand {
 
 namespace {
 
-constexpr double kNgamma = 1.5;            // cutting-resistance factor of a loose heap
-constexpr double kBearing = 5.0e6;         // N/m per m^2 of support point area (bearing penalty)
-constexpr double kBearingDamping = 2.0e4;  // N s/m per m^2
 constexpr double kVReg = 0.05;             // m/s, regularization of velocity-opposed forces
 constexpr int kSpawnTries = 4;             // spawns tried per step
 constexpr int kSpawnCandidates = 8;        // places drawn per spawn when the cut point is taken
@@ -47,10 +44,10 @@ void dig_forces(const SandModel& m, const FieldState& f, const BodyKinematics& k
     const double d = surface_height(m, f, q.x(), q.y()) - p.z();
     if (d <= 0.0) continue;
     const Vec3 v = k.point_velocity(p);
-    const double F = kNgamma * rho_g * d * d * t.edge_width;
+    const double F = m.cutting_factor * rho_g * d * d * t.edge_width;
     loads.add_force_at(t.body, -F / std::max(v.norm(), kVReg) * v, p);
   }
-  const double kb = kBearing * t.support_area, cb = kBearingDamping * t.support_area;
+  const double kb = m.bearing_stiffness * t.support_area, cb = m.bearing_damping * t.support_area;
   for (const Vec3& s_B : t.support_points_B) {
     const Vec3 p = k.point_position(s_B);
     const double d = surface_height(m, f, p.x(), p.y()) - p.z();

@@ -3,10 +3,10 @@
 // Resistance (every stage of the multibody step, dig_forces): force points on the tool.
 //  - Along the cutting edge, each edge point d below the field's surface just ahead of it meets the
 //    cutting resistance of the fundamental earthmoving equation's gravity term,
-//    F = N_gamma rho g d^2 w (w the edge length per point; N_gamma = 1.5 for a loose, cohesionless
-//    heap), opposed to the point's velocity (viscous below 5 cm/s so the force vanishes at rest).
+//    F = N_gamma rho g d^2 w (w the edge length per point; N_gamma, the world's `cutting_factor`,
+//    1.5 for a loose, cohesionless heap), opposed to the point's velocity (viscous below 5 cm/s so the force vanishes at rest).
 //  - Under the floor and the side walls' bottoms, points d below the surface are carried by a
-//    bearing penalty (stiffness per point area) with damping, and dragged by Coulomb friction.
+//    bearing penalty (`bearing_stiffness` per point area) with damping (`bearing_damping`), and dragged by Coulomb friction.
 //  The forces act on the tool; the field is world-fixed (their reaction goes to the ground), so
 //  digging loads the cylinders, the engine and the tires through the mechanism.
 //

@@ -57,6 +57,9 @@ SandModel make_sand_model(const dsl::SandFieldDesc& d, const dsl::WorldDesc& wor
   m.tan_repose = std::tan(d.repose);
   m.mu_internal = d.internal_friction;
   m.mu_wall = d.wall_friction;
+  m.cutting_factor = d.cutting_factor;
+  m.bearing_stiffness = d.bearing_stiffness;
+  m.bearing_damping = d.bearing_damping;
   m.radius = d.particle_radius;
   const double mass = d.particle_mass > 0 ? d.particle_mass : d.density * std::pow(2.0 * d.particle_radius, 3);
   m.particle_quanta = std::max<std::int32_t>(1, static_cast<std::int32_t>(std::llround(mass / d.quantum)));

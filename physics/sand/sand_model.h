@@ -52,6 +52,10 @@ struct SandModel {
   double quanta_per_m = 0.0;         // quanta per metre of column in one cell: density cell^2 / quantum
   double tan_repose = 0.67;
   double mu_internal = 0.7, mu_wall = 0.5;
+  // ---- digging resistance (sand_digging.h)
+  double cutting_factor = 1.5;       // N_gamma
+  double bearing_stiffness = 5.0e6;  // N/m^3
+  double bearing_damping = 2.0e4;    // N s/m^3
   // ---- particles (spheres): penalty contact chosen from the particle mass and the step (see sand_particles.h)
   double radius = 0.06;
   std::int32_t particle_quanta = 0;  // quanta of a dug particle

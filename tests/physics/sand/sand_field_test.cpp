@@ -12,6 +12,7 @@ namespace hudsim::test {
 namespace {
 
 using namespace physics::sand;
+using physics::Vec3;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 dsl::WorldDesc world_with(dsl::SandPileDesc pile, double repose = 34 * kDeg) {
@@ -103,6 +104,55 @@ TEST(SandField, DepositsAreTaggedByTheDeliveryZoneAndTakenFirst) {
   EXPECT_EQ(x.f.total_spilled, 3000);
   EXPECT_EQ(take_from_cell(x.m, x.f, out, 1000), 1000);  // the spill on top goes first
   EXPECT_EQ(x.f.total_spilled, 2000);
+}
+
+// The digging resistance against its closed forms (sand_digging.h): an edge point d below the
+// surface just ahead of it, moving into the pile faster than the regularization speed, meets
+// N_gamma rho g d^2 w against its velocity (the fundamental earthmoving equation's gravity term);
+// a support point d below the surface at rest carries bearing_stiffness A d. Both scale with the
+// world's `cutting_factor` and `bearing_stiffness`.
+TEST(SandDigging, ResistanceFollowsTheEarthmovingEquationAndTheBearingPenalty) {
+  dsl::SandPileDesc p;
+  p.size_x = 6, p.size_y = 6, p.height = 1.0;
+  for (const double factor : {1.5, 3.0}) {
+    dsl::WorldDesc w = world_with(p);
+    w.sand.cutting_factor = factor;
+    w.sand.bearing_stiffness = 4.0e6;
+    Field x = make(w);
+    ToolModel& t = x.m.tool;
+    t.present = true;
+    t.body = physics::BodyIndex{1};
+    t.inner_min_B = Vec3::Constant(-0.3), t.inner_max_B = Vec3::Constant(0.3);
+    t.edge_points_B = {Vec3(0.3, 0.0, -0.3)};
+    t.edge_width = 0.1;
+    physics::BodyKinematics k;
+    k.p_WBcm = Vec3(-0.6, 0.2, 0.55);
+    const Vec3 edge = k.point_position(t.edge_points_B[0]);
+    const double H = surface_height(x.m, x.f, edge.x() + 2.0 * x.m.cell, edge.y());
+    const double d = H - edge.z();
+    ASSERT_GT(d, 0.1);
+    k.v_WO = Vec3(0.5, 0.0, 0.0);  // translating along +x at 0.5 m/s (into the pile)
+    physics::Loads loads;
+    loads.resize(2, 0);
+    dig_forces(x.m, x.f, k, loads);
+    const double expected = factor * 1600.0 * 9.81 * d * d * 0.1;
+    const Vec3 f = loads.wrenches()[1].head<3>();
+    std::printf("cutting: N_gamma %.1f, depth %.3f m: %.1f N, closed form %.1f N\n", factor, d, -f.x(), expected);
+    EXPECT_NEAR(-f.x(), expected, 1e-9 * expected);
+    EXPECT_NEAR(f.y(), 0.0, 1e-9);
+    EXPECT_NEAR(f.z(), 0.0, 1e-9);
+    // bearing: a support point at the same depth, the tool at rest
+    t.edge_points_B.clear();
+    t.support_points_B = {Vec3(0.0, 0.0, -0.3)};
+    t.support_area = 0.02;
+    k.v_WO = Vec3::Zero();
+    const Vec3 s = k.point_position(t.support_points_B[0]);
+    const double ds = surface_height(x.m, x.f, s.x(), s.y()) - s.z();
+    ASSERT_GT(ds, 0.0);
+    loads.clear();
+    dig_forces(x.m, x.f, k, loads);
+    EXPECT_NEAR(loads.wrenches()[1](2), 4.0e6 * 0.02 * ds, 1e-9 * 4.0e6 * 0.02 * ds);
+  }
 }
 
 }  // namespace
