@@ -26,6 +26,10 @@ struct BucketDesc {
   std::vector<std::string> lift_cylinders;
   std::string boom_joint;
   std::string carrier_joint;
+  // The scale weighs while the boom lifts through a window of boom angles at a rate in a band
+  // (physics/sand/sand_scale.h); the empty calibration lift goes through the same window.
+  double weigh_from = 0.0, weigh_to = 0.0;        // rad, the window's boom angles (the boom joint's coordinate)
+  double weigh_rate_lo = 0.0, weigh_rate_hi = 0.0;  // rad/s, the band of a steady lift
   SourceRef where;
 };
 
