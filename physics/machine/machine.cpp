@@ -119,6 +119,8 @@ struct Assembly {
     s.boom_q = boom.q_start, s.boom_v = boom.v_start;
     s.carrier_body = BodyIndex{carrier.child};
     s.carrier_B = carrier.p_CcmM_C;
+    s.window_lo = d.weigh_from, s.window_hi = d.weigh_to;
+    s.rate_lo = d.weigh_rate_lo, s.rate_hi = d.weigh_rate_hi;
     for (const auto& name : d.lift_cylinders) {
       const dsl::HydraulicCylinderDesc* c = nullptr;
       for (const auto& x : desc.hydraulics.cylinders)
@@ -372,7 +374,7 @@ void update_signals(Machine& m) {
     if (model.elements[e] == m.sand) m.sand_signal_start = b;
   }
   // The payload estimate reads the other elements' signals (the cylinders' pressures).
-  if (m.sand) m.sand->update_scale(ctx, m.signal_values, m.signal_values[m.sand_signal_start + 9]);
+  if (m.sand) m.sand->update_scale(ctx, m.signal_values, std::span<double>(m.signal_values.data() + m.sand_signal_start + 9, 2));
 }
 
 }  // namespace hudsim::physics

@@ -58,7 +58,11 @@ void SandElement::describe_signals(std::vector<ElementSignal>& out) const {
   out.push_back({b + "particles", "1", "particles alive"});
   out.push_back({b + "capped", "1", "particle spawns refused at the particle cap (the sand stayed in the field)"});
   out.push_back({b + "bucket_mass", "kg", "the bucket's true payload (the mass sensor)"});
-  out.push_back({b + "bucket_mass_estimate", "kg", "payload from the lift cylinders' pressures, calibrated empty"});
+  out.push_back({b + "bucket_mass_estimate", "kg",
+                 "the loader scale's latest weighing: lifted through the window, less the empty calibration lift (sand_scale.h)"});
+  out.push_back({b + "bucket_scale_status", "1",
+                 "the loader scale: 0 awaiting the empty calibration lift, 1 calibrated (no weighing yet), 2 fresh weighing, "
+                 "3 weighing held from an earlier lift"});
 }
 
 void SandElement::write_signals(const ElementContext&, std::span<const double>, std::span<double> out) const {
@@ -73,12 +77,14 @@ void SandElement::write_signals(const ElementContext&, std::span<const double>, 
   out[7] = static_cast<double>(t.capped);
   out[8] = t.kg(t.in_bucket);
   out[9] = scale_.estimate;
+  out[10] = static_cast<double>(scale_.status());
 }
 
-void SandElement::update_scale(const ElementContext& ctx, std::span<const double> signals, double& out_estimate) {
+void SandElement::update_scale(const ElementContext& ctx, std::span<const double> signals, std::span<double> out) {
   if (!scale_model_.present) return;
-  sand::update_scale(scale_model_, ctx.bodies, ctx.z, ctx.zdot, signals, totals_.in_bucket == 0, scale_);
-  out_estimate = scale_.estimate;
+  sand::update_scale(scale_model_, ctx.bodies, ctx.z, ctx.zdot, signals, scale_);
+  out[0] = scale_.estimate;
+  out[1] = static_cast<double>(scale_.status());
 }
 
 std::uint64_t SandElement::state_hash() const {

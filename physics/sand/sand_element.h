@@ -39,10 +39,14 @@ class SandElement final : public ForceElement {
   void describe_signals(std::vector<ElementSignal>& out) const override;
   void write_signals(const ElementContext& ctx, std::span<const double> x, std::span<double> out) const override;
 
-  // The loader scale (optional): set once at assembly; updated after every step from the
-  // machine's element signals (the cylinders' pressures), written to `out_estimate`.
+  // The loader scale (optional, sand_scale.h): set once at assembly; updated after every step from
+  // the machine's element signals (the cylinders' pressures) and the boom's angle and rate;
+  // writes the shown estimate and the status to `out` (this element's signals 9 and 10).
   void set_scale(ScaleModel scale) { scale_model_ = std::move(scale); }
-  void update_scale(const ElementContext& ctx, std::span<const double> signals, double& out_estimate);
+  void update_scale(const ElementContext& ctx, std::span<const double> signals, std::span<double> out);
+  // The operator's zero: the next lift through the weighing window is the empty calibration.
+  void zero_scale() { request_zero(scale_); }
+  const ScaleModel& scale_model() const { return scale_model_; }
 
   const SandModel& model() const { return model_; }
   const FieldState& field() const { return field_; }

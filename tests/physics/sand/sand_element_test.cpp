@@ -82,14 +82,20 @@ TEST(SandTractor, AHeapedBucketHoldsItsRatedVolume) {
   EXPECT_NEAR(held, rated, 0.10 * rated);
 }
 
-// The loader scale, calibrated by an empty lift, follows the true payload. Issue 14's targets are
-// 2 % at rest and 5 % while driving; measured: -3.7 % at rest, 5.8 % worst while backing off (the
-// lift cylinders' seal friction, 2 x 450-675 N, is not in the pressures: it is in the calibration
-// lift and holds part of the load at rest). The bounds below are what it meets today.
+// The loader scale (physics/sand/sand_scale.h) weighs while lifting: zeroed by the empty lift
+// through its weighing window, it weighs the dig's lift out of the pile through the same window and
+// shows that weighing, latched, at rest and while driving. Issue 14's targets: within 2 % of the true
+// payload at rest, 5 % while driving.
 TEST(SandTractor, ThePressureEstimateFollowsTheTruePayload) {
+  using physics::sand::ScaleStatus;
   auto m = tractor_in_yard();
+  EXPECT_EQ(m->sand->scale().status(), ScaleStatus::kAwaitingZero);
   ASSERT_TRUE(calibration_lift(*m));
+  EXPECT_EQ(m->sand->scale().status(), ScaleStatus::kZeroed);
+  EXPECT_EQ(m->sand->scale().estimate, 0.0);  // nothing weighed yet
   ASSERT_TRUE(dig(*m, DigScript{}));
+  EXPECT_EQ(m->sand->scale().status(), ScaleStatus::kFresh);
+  EXPECT_EQ(m->sand->scale().weighings, 1);
   physics::ActuatorInputs in;
   in.four_wheel_drive = true;
   in.brake = 1.0;
@@ -98,7 +104,7 @@ TEST(SandTractor, ThePressureEstimateFollowsTheTruePayload) {
   const double truth = m->sand->totals().kg(m->sand->totals().in_bucket);
   const double at_rest = m->sand->scale().estimate;
   std::printf("at rest: estimate %.1f kg, true %.1f kg (%+.2f %%)\n", at_rest, truth, 100 * (at_rest - truth) / truth);
-  EXPECT_NEAR(at_rest, truth, 0.05 * truth);
+  EXPECT_NEAR(at_rest, truth, 0.02 * truth);
   in.brake = 0.0;
   in.throttle = 0.5;
   in.gear = -1;
@@ -110,7 +116,9 @@ TEST(SandTractor, ThePressureEstimateFollowsTheTruePayload) {
     worst = std::max(worst, std::abs(m->sand->scale().estimate - t) / t);
   }
   std::printf("driving: worst estimate error %.2f %%\n", 100 * worst);
-  EXPECT_LT(worst, 0.08);
+  EXPECT_LT(worst, 0.05);
+  EXPECT_EQ(m->sand->scale().weighings, 1);  // driving with the boom held is no lift
+  EXPECT_EQ(m->sand->scale().status(), ScaleStatus::kFresh);
 }
 
 // The same content and inputs give the same sand, bit for bit.

@@ -112,7 +112,8 @@ inline double heading(const physics::Machine& m) {
   return std::atan2(R(1, 0), R(0, 0));
 }
 
-// The operator's calibration lift of the empty scale: lower, lift slowly to 45 deg, lower again.
+// The operator's calibration lift of the empty scale (physics/sand/sand_scale.h): lower the empty
+// bucket, lift it steadily through the weighing window to 45 deg.
 inline bool calibration_lift(physics::Machine& m) {
   physics::ActuatorInputs in;
   in.four_wheel_drive = true;
