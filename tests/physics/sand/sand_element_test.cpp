@@ -121,6 +121,45 @@ TEST(SandTractor, ThePressureEstimateFollowsTheTruePayload) {
   EXPECT_EQ(m->sand->scale().status(), ScaleStatus::kFresh);
 }
 
+// The scale's procedure (physics/sand/sand_scale.h): a lift that stops inside the weighing window is
+// no weighing; a full lift of the empty bucket through it, after the calibration lift, weighs
+// nothing (the repeatability of the empty lift: the friction and the empty loader cancel).
+TEST(SandTractor, TheScaleWeighsOnlyCompleteLiftsThroughItsWindow) {
+  using physics::sand::ScaleStatus;
+  auto m = tractor_in_yard();
+  ASSERT_TRUE(calibration_lift(*m));
+  ASSERT_EQ(m->sand->scale().status(), ScaleStatus::kZeroed);
+  const auto& s = m->sand->scale_model();
+  physics::ActuatorInputs in;
+  in.four_wheel_drive = true;
+  in.parking_brake = true;
+  in.throttle = 1.0;
+  in.loader_lift = -1.0;
+  ASSERT_TRUE(run_until(*m, in, 2.5));  // lowered, below the window
+  in.loader_lift = 1.0;
+  const double mid = 0.5 * (s.window_lo + s.window_hi);
+  ASSERT_TRUE(run_until(*m, in, 5.0, [&](const physics::Machine& mm) { return joint_q(mm, "boom") > mid; }));
+  in.loader_lift = 0.0;
+  ASSERT_TRUE(run_until(*m, in, 1.0));  // stopped inside the window
+  EXPECT_GT(joint_q(*m, "boom"), s.window_lo);
+  EXPECT_LT(joint_q(*m, "boom"), s.window_hi);
+  EXPECT_EQ(m->sand->scale().weighings, 0);
+  EXPECT_EQ(m->sand->scale().status(), ScaleStatus::kZeroed);
+  in.loader_lift = -1.0;
+  ASSERT_TRUE(run_until(*m, in, 2.5));
+  in.loader_lift = 1.0;
+  ASSERT_TRUE(run_until(*m, in, 5.0, [&](const physics::Machine& mm) { return joint_q(mm, "boom") > s.window_hi + 0.05; }));
+  ASSERT_EQ(m->sand->scale().weighings, 1);
+  EXPECT_EQ(m->sand->scale().status(), ScaleStatus::kFresh);
+  const double empty = m->sand->scale().estimate;
+  std::printf("the empty bucket lifted again weighs %+.1f kg\n", empty);
+  EXPECT_NEAR(empty, 0.0, 10.0);  // 1 % of the heaped bucket's 1,040 kg
+  in.loader_lift = -1.0;
+  ASSERT_TRUE(run_until(*m, in, 2.5));  // down again: the weighing is held, no longer fresh
+  EXPECT_EQ(m->sand->scale().status(), ScaleStatus::kHeld);
+  EXPECT_EQ(m->sand->scale().estimate, empty);
+}
+
 // The same content and inputs give the same sand, bit for bit.
 TEST(SandTractor, TheSameDigTwiceGivesTheSameState) {
   auto a = tractor_in_yard(), b = tractor_in_yard();
