@@ -107,9 +107,11 @@ std::string generate_reference() {
       "  blink and message apply only while its condition holds.\n"
       "- Rules apply in the order written and the first one written wins a conflict (its message takes the\n"
       "  message area; its show, hide or highlight wins on the same gauge).\n"
-      "- The HUD's message area shows the task's title and one message: the first holding rule's, else the\n"
-      "  task's own `message`. The banner slot shows the breakdown that ended the run (its message, detail and\n"
-      "  image) or else the most important alarm: danger before warning before info, unacknowledged first.\n"
+      "- The HUD's message area shows the task's title and one message: that of the first holding rule (in the\n"
+      "  order written) that has a message, else the task's own `message`; a holding rule without a message\n"
+      "  does not blank it. The banner slot shows the breakdown that ended the run (its message, detail and\n"
+      "  image) or else the most important alarm: danger before warning before info, then unacknowledged\n"
+      "  first, then file order.\n"
       "- On repeat the tasks start with fresh conditions; the score and the alarms carry on.\n"
       "- Signals of the runtime, usable in every scenario condition: `time` (s since the start), `task.time`\n"
       "  (s since the current task began), `task.index`, `cycles`, `score`, and per place of the world\n"
@@ -120,7 +122,12 @@ std::string generate_reference() {
       "  increase or decrease. The run passes when it reaches the goal with a score >= `pass`.\n"
       "- Alarms: while the condition holds the alarm is on and blinks until acknowledged (the `alarm_ack`\n"
       "  control); an auto-clearing alarm goes off when its condition stops holding, a `latched` one only\n"
-      "  once it is acknowledged and clear. A new occurrence asks for a new acknowledgement.\n\n";
+      "  once it is acknowledged and clear. A new occurrence asks for a new acknowledgement. One press\n"
+      "  acknowledges every alarm that is on.\n"
+      "- Each of these rules is pinned by a golden trace, a scripted signal timeline run through the runtime\n"
+      "  and compared with a checked-in trace, in tests/engine/scenario_golden/: 001_for_binds_loosest,\n"
+      "  002_show_hide_last_while_task, 003_repeat, 004_rule_order, 005_message_area, 006_alarms,\n"
+      "  007_breakdown_ends_run (each case's opening comment says what it pins and why its trace is right).\n\n";
   for (Kind kind : {Kind::Machine, Kind::World, Kind::Hud, Kind::Scenario}) {
     out += fmt::format("## `hudsim 1 {}`\n", kind_name(kind));
     std::set<const Section*> done;

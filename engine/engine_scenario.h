@@ -27,9 +27,12 @@
 //     highlight and message apply only while its condition holds.
 //   - Rules of one task apply in the order written and the first one written wins a conflict: its
 //     message takes the message area, its show/hide/highlight win on the same gauge.
-//   - The message area shows the task's title and one message: the first holding rule's message,
-//     else the task's own message.
+//   - The message area shows the task's title and one message: that of the first holding rule that
+//     has a message, else the task's own message.
 //   - On repeat, the tasks start again with fresh conditions; the score and the alarms carry on.
+//   - One alarm_ack press acknowledges every alarm that is on; the banner ranks alarms by priority,
+//     then unacknowledged first, then file order.
+// Each of these is pinned by a golden trace in tests/engine/scenario_golden/ (scenario_golden_test.cpp).
 // Evaluation does not allocate (the event log is reserved up front; events beyond it are counted).
 #pragma once
 
