@@ -105,5 +105,46 @@ TEST(SandField, DepositsAreTaggedByTheDeliveryZoneAndTakenFirst) {
   EXPECT_EQ(x.f.total_spilled, 2000);
 }
 
+// The field lies on the rigid terrain, not on z = 0: a cell's base is the terrain height at its
+// centre and its quanta are the sand above that, so a pile is the same sand on any ground, a bare
+// cell is the ground itself (the bucket digs only sand, the tires and the sand meet), and a pile on
+// ground gentler than the angle of repose stays put.
+TEST(SandField, TheFieldMeasuresSandAboveTheTerrainAtEachCell) {
+  dsl::SandPileDesc p;
+  p.size_x = 6, p.size_y = 5, p.height = 1.2;  // flanks at 22-26 deg
+  dsl::WorldDesc flat_world = world_with(p);
+  dsl::WorldDesc wavy_world = flat_world;
+  wavy_world.terrain.kind = dsl::TerrainDesc::Kind::undulations;
+  wavy_world.terrain.amplitude = 0.05;  // 5 cm over a 4 m wavelength: at most 4.5 deg, 31 deg with the flanks
+  wavy_world.terrain.wavelength_x = 4.0, wavy_world.terrain.wavelength_y = 3.0;
+  Field flat = make(flat_world), wavy = make(wavy_world);
+  const auto ground = physics::vehicle::make_terrain(wavy_world.terrain);
+  EXPECT_EQ(wavy.f.q, flat.f.q);  // the same sand, quantum for quantum
+  EXPECT_EQ(wavy.f.total, flat.f.total);
+  double base_off = 0.0, depth_off = 0.0, lowest = 0.0;
+  for (int j = 0; j < wavy.m.ny; ++j)
+    for (int i = 0; i < wavy.m.nx; ++i) {
+      const int c = wavy.m.cell_index(i, j);
+      const double x = wavy.m.x0 + (i + 0.5) * wavy.m.cell, y = wavy.m.y0 + (j + 0.5) * wavy.m.cell;
+      const double g = ground->height(x, y);
+      lowest = std::min(lowest, g);
+      base_off = std::max(base_off, std::abs(wavy.m.base[static_cast<std::size_t>(c)] - g));
+      // the sand's depth over the ground is the flat pile's height over z = 0
+      depth_off = std::max(depth_off, std::abs((cell_height(wavy.m, wavy.f, c) - g) - cell_height(flat.m, flat.f, c)));
+    }
+  EXPECT_LT(lowest, -0.04);  // the ground does undulate under the field
+  EXPECT_LT(base_off, 1e-12);
+  EXPECT_LT(depth_off, 1e-9);
+  // Bare ground (between cell centres too: bilinear, within 0.1 mm) and outside the grid: the terrain.
+  for (const auto& [x, y] : {std::pair{-3.9, -3.9}, {-3.33, 3.71}, {3.8, -3.52}, {7.0, 1.0}})
+    EXPECT_NEAR(surface_height(wavy.m, wavy.f, x, y), ground->height(x, y), 1e-4) << x << ", " << y;
+  // A bare cell has no sand to give, however low its ground.
+  EXPECT_EQ(take_from_cell(wavy.m, wavy.f, cell_at(wavy.m, -3.9, -3.9), 100), 0);
+  // Below repose on the gentle ground: not a quantum moves, bare cells included.
+  const auto q0 = wavy.f.q;
+  for (int k = 0; k < 2000; ++k) relax_field(wavy.m, wavy.f);
+  EXPECT_EQ(wavy.f.q, q0);
+}
+
 }  // namespace
 }  // namespace hudsim::test
