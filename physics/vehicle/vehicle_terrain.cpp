@@ -48,7 +48,8 @@ AnalyticTerrain::AnalyticTerrain(const dsl::TerrainDesc& desc) : desc_(desc), su
   }
 }
 
-void AnalyticTerrain::height_and_gradient(double x, double y, double& h, double& dh_dx, double& dh_dy) const {
+void AnalyticTerrain::height_and_gradient(double x, double y, double& h, double& dh_dx, double& dh_dy,
+                                          bool gradient) const {
   h = desc_.height;
   dh_dx = 0.0;
   dh_dy = 0.0;
@@ -68,7 +69,7 @@ void AnalyticTerrain::height_and_gradient(double x, double y, double& h, double&
         if (local < desc_.bump_length) {
           const double k = 2.0 * kPi / desc_.bump_length;
           h += 0.5 * desc_.bump_height * (1.0 - std::cos(k * local));
-          dh_dx = 0.5 * desc_.bump_height * k * std::sin(k * local);
+          if (gradient) dh_dx = 0.5 * desc_.bump_height * k * std::sin(k * local);
         }
       }
       break;
@@ -77,8 +78,10 @@ void AnalyticTerrain::height_and_gradient(double x, double y, double& h, double&
       const double kx = 2.0 * kPi / desc_.wavelength_x, ky = 2.0 * kPi / desc_.wavelength_y;
       const double sx = std::sin(kx * x), sy = std::sin(ky * y);
       h += desc_.amplitude * sx * sy;
-      dh_dx = desc_.amplitude * kx * std::cos(kx * x) * sy;
-      dh_dy = desc_.amplitude * ky * sx * std::cos(ky * y);
+      if (gradient) {
+        dh_dx = desc_.amplitude * kx * std::cos(kx * x) * sy;
+        dh_dy = desc_.amplitude * ky * sx * std::cos(ky * y);
+      }
       break;
     }
   }
@@ -86,7 +89,7 @@ void AnalyticTerrain::height_and_gradient(double x, double y, double& h, double&
 
 double AnalyticTerrain::height(double x, double y) const {
   double h, gx, gy;
-  height_and_gradient(x, y, h, gx, gy);
+  height_and_gradient(x, y, h, gx, gy, /*gradient=*/false);  // the same h, without the cosines
   return h;
 }
 

@@ -60,7 +60,8 @@ class AnalyticTerrain final : public Terrain {
   void sample(double x, double y, double& h, Eigen::Vector3d& n) const override;
 
  private:
-  void height_and_gradient(double x, double y, double& h, double& dh_dx, double& dh_dy) const;
+  // gradient = false: h only (dh_dx, dh_dy left 0); the same h either way.
+  void height_and_gradient(double x, double y, double& h, double& dh_dx, double& dh_dy, bool gradient = true) const;
   dsl::TerrainDesc desc_;
   SurfaceMap surface_;
   double slope_gx_ = 0.0, slope_gy_ = 0.0;  // gradient of the slope part

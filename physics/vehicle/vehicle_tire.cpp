@@ -121,7 +121,10 @@ double tire_stored_energy(const Tire& wh, const Terrain& terrain, const BodyKine
     Vec3 d = -(n0 - n0.dot(a_W) * a_W);
     if (d.norm() < 1e-6) continue;
     const Vec3 p_WL = p_WD + wh.radius * d.normalized();
-    const double pen = (terrain.height(p_WL.x(), p_WL.y()) - p_WL.z()) * terrain.normal(p_WL.x(), p_WL.y()).z();
+    double ground;
+    Vec3 n;
+    terrain.sample(p_WL.x(), p_WL.y(), ground, n);  // one query for both (an analytic ground evaluates once)
+    const double pen = (ground - p_WL.z()) * n.z();
     if (pen > 0.0) {
       e += 0.5 * wh.k_disc * pen * pen;
       fn += wh.k_disc * pen;
