@@ -34,17 +34,21 @@ bool build_grid(const SandModel& m, const ParticleState& s, ParticleWorkspace& w
   w.origin = lo - Vec3::Constant(size);
   w.nx = static_cast<std::int32_t>(nx), w.ny = static_cast<std::int32_t>(ny), w.nz = static_cast<std::int32_t>(nz);
   const std::int32_t ncell = w.nx * w.ny * w.nz;
-  std::fill(w.cell_start.begin(), w.cell_start.begin() + ncell + 1, 0);
+  w.ncell = ncell;
+  // Sort keys: the awake particles' cells [0, ncell), then the sleeping ones' [ncell, 2 ncell).
+  const std::int32_t nkey = 2 * ncell;
+  std::fill(w.cell_start.begin(), w.cell_start.begin() + nkey + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 u = (s.p[i] - w.origin) * w.inv_cell;
     const auto ix = std::clamp(static_cast<std::int32_t>(u.x()), 1, w.nx - 2);
     const auto iy = std::clamp(static_cast<std::int32_t>(u.y()), 1, w.ny - 2);
     const auto iz = std::clamp(static_cast<std::int32_t>(u.z()), 1, w.nz - 2);
-    const std::int32_t c = ix + w.nx * (iy + w.ny * iz);
+    const std::int32_t c = ix + w.nx * (iy + w.ny * iz) + (s.asleep[i] ? ncell : 0);
     w.cell[i] = c;
     ++w.cell_start[c + 1];
   }
-  for (std::int32_t c = 0; c < ncell; ++c) w.cell_start[c + 1] += w.cell_start[c];
+  for (std::int32_t c = 0; c < nkey; ++c) w.cell_start[c + 1] += w.cell_start[c];
+  w.awake = w.cell_start[ncell];
   // Stable fill (index order within a cell): a running cursor per cell, kept in cell_start shifted
   // by one and restored after.
   for (std::size_t i = 0; i < n; ++i) {
@@ -52,7 +56,7 @@ bool build_grid(const SandModel& m, const ParticleState& s, ParticleWorkspace& w
     w.order[k] = static_cast<std::int32_t>(i);
     w.ps[k] = s.p[i], w.vs[k] = s.v[i], w.ms[k] = s.q[i] * m.quantum, w.sleeping[k] = s.asleep[i];
   }
-  for (std::int32_t c = ncell; c > 0; --c) w.cell_start[c] = w.cell_start[c - 1];
+  for (std::int32_t c = nkey; c > 0; --c) w.cell_start[c] = w.cell_start[c - 1];
   w.cell_start[0] = 0;
   return true;
 }
@@ -86,7 +90,7 @@ ParticleWorkspace make_particle_workspace(const SandModel& m) {
   ParticleWorkspace w;
   const std::size_t cap = static_cast<std::size_t>(m.particle_cap);
   w.max_cells = static_cast<std::int32_t>(std::max<std::size_t>(4096, 4 * cap));
-  w.cell_start.assign(static_cast<std::size_t>(w.max_cells) + 1, 0);
+  w.cell_start.assign(2 * static_cast<std::size_t>(w.max_cells) + 1, 0);
   w.cell.assign(cap, 0);
   w.order.assign(cap, 0);
   w.ps.assign(cap, Vec3::Zero());
@@ -136,10 +140,11 @@ bool space_free(const SandModel&, const ParticleState& s, const ParticleWorkspac
         const auto x1 = static_cast<std::int32_t>(std::clamp(fx + 1, 0.0, w.nx - 1.0));
         if (fx + 1 < 0 || fx - 1 > w.nx - 1) continue;
         const std::int32_t row = w.nx * (static_cast<std::int32_t>(iy) + w.ny * static_cast<std::int32_t>(iz));
-        for (std::int32_t k = w.cell_start[row + x0]; k < w.cell_start[row + x1 + 1]; ++k) {
-          const std::size_t j = static_cast<std::size_t>(w.order[k]);
-          if (j < hashed && (s.p[j] - p).squaredNorm() < c2) return false;
-        }
+        for (const std::int32_t half : {0, w.ncell})  // awake, then sleeping
+          for (std::int32_t k = w.cell_start[half + row + x0]; k < w.cell_start[half + row + x1 + 1]; ++k) {
+            const std::size_t j = static_cast<std::size_t>(w.order[k]);
+            if (j < hashed && (s.p[j] - p).squaredNorm() < c2) return false;
+          }
       }
   }
   for (std::size_t j = hashed; j < s.size(); ++j)
@@ -173,21 +178,25 @@ bool step_particles(const SandModel& m, const FieldState& fs, const BodyKinemati
   }
   if (!build_grid(m, s, w)) return false;
   for (std::size_t k = 0; k < n; ++k) w.f[k] = w.sleeping[k] ? Vec3::Zero() : Vec3(w.ms[k] * g_W);
-  // 2. Particle-particle contact over the half shell (sorted order): each pair with an awake
-  // particle once. The ranges after k: the rest of its cell and the next cell in x, then the
-  // three-cell rows (dy, dz) = (+1, 0), (-1, +1), (0, +1), (+1, +1).
+  // 2. Particle-particle contact. The awake particles come first in the sorted order, each cell's
+  // sleeping ones in a second grid of the same cells: awake pairs over the half shell in the first
+  // (the ranges after k: the rest of its cell and the next cell in x, then the three-cell rows
+  // (dy, dz) = (+1, 0), (-1, +1), (0, +1), (+1, +1)), each awake particle against the sleeping ones
+  // over the full shell in the second (9 three-cell rows); sleeping pairs are never visited (they
+  // ride rigidly with the tool).
   const double d0 = 2.0 * r, d02 = d0 * d0;
   const std::int32_t row_y = w.nx, row_z = w.nx * w.ny;
-  const std::int32_t rows[4] = {row_y, row_z - row_y, row_z, row_z + row_y};
-  for (std::size_t k = 0; k < n; ++k) {
-    const bool sleep_i = w.sleeping[k];
+  const std::int32_t half_rows[4] = {row_y, row_z - row_y, row_z, row_z + row_y};
+  const std::int32_t full_rows[9] = {-row_z - row_y, -row_z, -row_z + row_y, -row_y, 0,
+                                     row_y,          row_z - row_y, row_z,   row_z + row_y};
+  const bool any_asleep = w.awake < static_cast<std::int32_t>(n);
+  for (std::int32_t k = 0; k < w.awake; ++k) {
     const Vec3 pi = w.ps[k];
     const Vec3 vi = w.vs[k];
     const double mi = w.ms[k];
     const std::int32_t c = w.cell[static_cast<std::size_t>(w.order[k])];
     Vec3 fi = Vec3::Zero();
     auto pair = [&](std::int32_t j) {
-      if (sleep_i && w.sleeping[j]) return;
       const Vec3 dp = pi - w.ps[j];
       const double dist2 = dp.squaredNorm();
       if (dist2 >= d02 || dist2 < 1e-18) return;
@@ -195,15 +204,19 @@ bool step_particles(const SandModel& m, const FieldState& fs, const BodyKinemati
       const double mj = w.ms[j];
       const Vec3 nrm = dp / dist;
       const Vec3 f = contact_force(m, d0 - dist, nrm, vi - w.vs[j], m.mu_internal, mi * mj / (mi + mj), h);
-      // A sleeping particle is part of the tool: the tool takes its share.
-      if (sleep_i) load.add(f, pi - r * nrm);
-      else fi += f;
-      if (w.sleeping[j]) load.add(-f, w.ps[j] + r * nrm);
+      fi += f;
+      // A sleeping particle is part of the tool: the tool takes the reaction.
+      if (j >= w.awake) load.add(-f, w.ps[j] + r * nrm);
       else w.f[j] -= f;
     };
-    for (std::int32_t j = static_cast<std::int32_t>(k) + 1, e = w.cell_start[c + 2]; j < e; ++j) pair(j);
-    for (const std::int32_t dr : rows)
+    for (std::int32_t j = k + 1, e = w.cell_start[c + 2]; j < e; ++j) pair(j);
+    for (const std::int32_t dr : half_rows)
       for (std::int32_t j = w.cell_start[c + dr - 1], e = w.cell_start[c + dr + 2]; j < e; ++j) pair(j);
+    if (any_asleep) {
+      const std::int32_t cs = c + w.ncell;
+      for (const std::int32_t dr : full_rows)
+        for (std::int32_t j = w.cell_start[cs + dr - 1], e = w.cell_start[cs + dr + 2]; j < e; ++j) pair(j);
+    }
     w.f[k] += fi;
   }
   // Back to particle order: the forces of the pairs (ps, no longer needed, holds them meanwhile).

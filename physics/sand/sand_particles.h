@@ -50,10 +50,12 @@ struct ParticleState {
 // pair order and the sums are deterministic) and their positions, velocities and masses gathered
 // in that order, so a cell's particles are contiguous in memory and three cells adjacent in x are
 // one contiguous range: the half shell of a particle is 5 ranges, with no hashing and no
-// collisions to reject. Building it is O(n + cells), cells <= max(4096, 4 n).
+// collisions to reject. Sleeping particles (carried by the tool) are sorted into a second grid of
+// the same cells after the awake ones, so that pairs of them are never visited. Building it is
+// O(n + cells), cells <= max(4096, 4 n).
 struct ParticleWorkspace {
   std::vector<Vec3> f;                  // (cap) force of the step, in sorted order
-  std::vector<std::int32_t> cell_start; // (max_cells + 1) first sorted index of each cell
+  std::vector<std::int32_t> cell_start; // (2 max_cells + 1) first sorted index of each cell (awake, sleeping)
   std::vector<std::int32_t> cell;       // (cap) cell of each particle (by particle index)
   std::vector<std::int32_t> order;      // (cap) particle index at each sorted position
   std::vector<Vec3> ps, vs;             // (cap) positions and velocities in sorted order
@@ -63,6 +65,8 @@ struct ParticleWorkspace {
   Vec3 origin = Vec3::Zero();           // corner of cell (0, 0, 0) (the padding cell)
   double cell_size = 0.0, inv_cell = 0.0;
   std::int32_t nx = 0, ny = 0, nz = 0;  // grid size, padding included
+  std::int32_t ncell = 0;               // nx ny nz: cell_start holds the awake particles' cells, then the sleeping ones'
+  std::int32_t awake = 0;               // awake particles: sorted positions [0, awake)
   std::size_t hashed = 0;               // particles in the grid (indices below it)
 };
 
