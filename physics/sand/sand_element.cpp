@@ -103,4 +103,18 @@ std::uint64_t SandElement::state_hash() const {
   return h;
 }
 
+std::unique_ptr<SandElement> make_free_field(const dsl::WorldDesc& w, double h, const std::string& source) {
+  std::shared_ptr<const vehicle::Terrain> terrain(vehicle::make_terrain(w.terrain));
+  SandModel m = make_sand_model(w.sand, w, nullptr, BodyIndex{}, Vec3::Zero(), h, std::move(terrain));
+  FieldState f = make_field_state(m, w.sand, source);
+  return std::make_unique<SandElement>(std::move(m), std::move(f));
+}
+
+void step_free_field(SandElement& e, double t, double h) {
+  ElementContext ctx;
+  ctx.t = t;
+  e.begin_step(ctx, h, {});
+  e.end_step(ctx, h, {});
+}
+
 }  // namespace hudsim::physics::sand

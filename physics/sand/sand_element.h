@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -89,5 +90,12 @@ class SandElement final : public ForceElement {
   SandTotals totals_;
   std::string failure_;
 };
+
+// A field with no tool, on the world's own terrain (benchmarks, tests of the field and the
+// particles); `source` names the world in messages.
+std::unique_ptr<SandElement> make_free_field(const dsl::WorldDesc& w, double h, const std::string& source);
+// One step h of a free field ending at time t: begin_step (the particles) and end_step (settling,
+// relaxation, the balance), with no multibody around it.
+void step_free_field(SandElement& e, double t, double h);
 
 }  // namespace hudsim::physics::sand

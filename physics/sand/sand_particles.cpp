@@ -14,11 +14,11 @@ constexpr double kWakeAccel = 6.0;      // m/s^2: the tool accelerating harder w
 // order. False if a position is not finite (then there is no grid).
 bool build_grid(const SandModel& m, const ParticleState& s, ParticleWorkspace& w) {
   const std::size_t n = s.size();
-  w.hashed = 0;
+  w.in_grid = 0;
   Vec3 lo = s.p[0], hi = s.p[0];
   for (std::size_t i = 1; i < n; ++i) lo = lo.cwiseMin(s.p[i]), hi = hi.cwiseMax(s.p[i]);
   if (!lo.allFinite() || !hi.allFinite()) return false;
-  w.hashed = n;
+  w.in_grid = n;
   const std::int64_t limit = std::min<std::int64_t>(w.max_cells, std::max<std::int64_t>(4096, 4 * static_cast<std::int64_t>(n)));
   double size = 2.0 * m.radius;
   const Vec3 extent = hi - lo;
@@ -30,7 +30,7 @@ bool build_grid(const SandModel& m, const ParticleState& s, ParticleWorkspace& w
     if (nx * ny * nz <= limit) break;
     size *= 1.25;
   }
-  w.cell_size = size, w.inv_cell = 1.0 / size;
+  w.inv_cell = 1.0 / size;
   w.origin = lo - Vec3::Constant(size);
   w.nx = static_cast<std::int32_t>(nx), w.ny = static_cast<std::int32_t>(ny), w.nz = static_cast<std::int32_t>(nz);
   const std::int32_t ncell = w.nx * w.ny * w.nz;
@@ -54,7 +54,7 @@ bool build_grid(const SandModel& m, const ParticleState& s, ParticleWorkspace& w
   for (std::size_t i = 0; i < n; ++i) {
     const std::int32_t k = w.cell_start[w.cell[i]]++;
     w.order[k] = static_cast<std::int32_t>(i);
-    w.ps[k] = s.p[i], w.vs[k] = s.v[i], w.ms[k] = s.q[i] * m.quantum, w.sleeping[k] = s.asleep[i];
+    w.ps[k] = s.p[i], w.vs[k] = s.v[i], w.ms[k] = s.q[i] * m.quantum;
   }
   for (std::int32_t c = nkey; c > 0; --c) w.cell_start[c] = w.cell_start[c - 1];
   w.cell_start[0] = 0;
@@ -96,7 +96,6 @@ ParticleWorkspace make_particle_workspace(const SandModel& m) {
   w.ps.assign(cap, Vec3::Zero());
   w.vs.assign(cap, Vec3::Zero());
   w.ms.assign(cap, 0.0);
-  w.sleeping.assign(cap, 0);
   w.f.assign(cap, Vec3::Zero());
   return w;
 }
@@ -126,28 +125,27 @@ void remove_particle(ParticleState& s, std::size_t i) {
 
 bool space_free(const SandModel&, const ParticleState& s, const ParticleWorkspace& w, const Vec3& p, double clearance) {
   const double c2 = clearance * clearance;
-  const std::size_t hashed = std::min(w.hashed, s.size());
-  if (hashed > 0) {
+  const std::size_t in_grid = std::min(w.in_grid, s.size());
+  const Vec3 u = (p - w.origin) * w.inv_cell;
+  const double fx = std::floor(u.x()), fy = std::floor(u.y()), fz = std::floor(u.z());
+  if (in_grid > 0 && fx + 1 >= 0 && fx - 1 <= w.nx - 1) {
     // The 27 cells around p's (the particles moved by at most a few mm since the grid was built,
     // and clearance <= 2 r <= a cell): 9 runs of three cells adjacent in x.
-    const Vec3 u = (p - w.origin) * w.inv_cell;
-    const double fx = std::floor(u.x()), fy = std::floor(u.y()), fz = std::floor(u.z());
+    const auto x0 = static_cast<std::int32_t>(std::clamp(fx - 1, 0.0, w.nx - 1.0));
+    const auto x1 = static_cast<std::int32_t>(std::clamp(fx + 1, 0.0, w.nx - 1.0));
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy) {
         const double iy = fy + dy, iz = fz + dz;
         if (iy < 0 || iz < 0 || iy >= w.ny || iz >= w.nz) continue;
-        const auto x0 = static_cast<std::int32_t>(std::clamp(fx - 1, 0.0, w.nx - 1.0));
-        const auto x1 = static_cast<std::int32_t>(std::clamp(fx + 1, 0.0, w.nx - 1.0));
-        if (fx + 1 < 0 || fx - 1 > w.nx - 1) continue;
         const std::int32_t row = w.nx * (static_cast<std::int32_t>(iy) + w.ny * static_cast<std::int32_t>(iz));
         for (const std::int32_t half : {0, w.ncell})  // awake, then sleeping
           for (std::int32_t k = w.cell_start[half + row + x0]; k < w.cell_start[half + row + x1 + 1]; ++k) {
             const std::size_t j = static_cast<std::size_t>(w.order[k]);
-            if (j < hashed && (s.p[j] - p).squaredNorm() < c2) return false;
+            if (j < in_grid && (s.p[j] - p).squaredNorm() < c2) return false;
           }
       }
   }
-  for (std::size_t j = hashed; j < s.size(); ++j)
+  for (std::size_t j = in_grid; j < s.size(); ++j)
     if ((s.p[j] - p).squaredNorm() < c2) return false;
   return true;
 }
@@ -157,7 +155,7 @@ bool step_particles(const SandModel& m, const FieldState& fs, const BodyKinemati
   load = ToolLoad{};
   const std::size_t n = s.size();
   if (n == 0) {
-    w.hashed = 0;
+    w.in_grid = 0;
     if (tool) s.tool_v_prev = tool->point_velocity(tool->p_WBcm);
     return true;
   }
@@ -177,7 +175,7 @@ bool step_particles(const SandModel& m, const FieldState& fs, const BodyKinemati
     }
   }
   if (!build_grid(m, s, w)) return false;
-  for (std::size_t k = 0; k < n; ++k) w.f[k] = w.sleeping[k] ? Vec3::Zero() : Vec3(w.ms[k] * g_W);
+  for (std::size_t k = 0; k < n; ++k) w.f[k] = static_cast<std::int32_t>(k) < w.awake ? Vec3(w.ms[k] * g_W) : Vec3::Zero();
   // 2. Particle-particle contact. The awake particles come first in the sorted order, each cell's
   // sleeping ones in a second grid of the same cells: awake pairs over the half shell in the first
   // (the ranges after k: the rest of its cell and the next cell in x, then the three-cell rows

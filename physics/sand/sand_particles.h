@@ -60,14 +60,13 @@ struct ParticleWorkspace {
   std::vector<std::int32_t> order;      // (cap) particle index at each sorted position
   std::vector<Vec3> ps, vs;             // (cap) positions and velocities in sorted order
   std::vector<double> ms;               // (cap) masses in sorted order
-  std::vector<std::uint8_t> sleeping;   // (cap) asleep flags in sorted order
   std::int32_t max_cells = 0;           // what cell_start holds
   Vec3 origin = Vec3::Zero();           // corner of cell (0, 0, 0) (the padding cell)
-  double cell_size = 0.0, inv_cell = 0.0;
+  double inv_cell = 0.0;                // 1 / the cell size
   std::int32_t nx = 0, ny = 0, nz = 0;  // grid size, padding included
   std::int32_t ncell = 0;               // nx ny nz: cell_start holds the awake particles' cells, then the sleeping ones'
   std::int32_t awake = 0;               // awake particles: sorted positions [0, awake)
-  std::size_t hashed = 0;               // particles in the grid (indices below it)
+  std::size_t in_grid = 0;              // particles in the grid (indices below it)
 };
 
 // The wrench of the particles on the tool over a step, about the world origin.

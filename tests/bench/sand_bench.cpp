@@ -32,18 +32,10 @@ std::unique_ptr<SandElement> field(int cap) {
   dsl::SandPileDesc p;
   p.name = "pile", p.x = 4, p.y = 4, p.size_x = 3, p.size_y = 3, p.height = 0.8;
   w.sand.piles.push_back(p);
-  std::shared_ptr<const physics::vehicle::Terrain> flat(physics::vehicle::make_terrain(w.terrain));
-  SandModel m = make_sand_model(w.sand, w, nullptr, physics::BodyIndex{}, physics::Vec3::Zero(), 1.3e-3, flat);
-  FieldState f = make_field_state(m, w.sand, "bench.world");
-  return std::make_unique<SandElement>(std::move(m), std::move(f));
+  return make_free_field(w, 1.3e-3, "bench.world");
 }
 
-void step(SandElement& e, double t) {
-  physics::ElementContext ctx;
-  ctx.t = t;
-  e.begin_step(ctx, 1.3e-3, {});
-  e.end_step(ctx, 1.3e-3, {});
-}
+void step(SandElement& e, double t) { step_free_field(e, t, 1.3e-3); }
 
 // A block of n particles, 20 per row and column layer footprint, dropped from just above the ground.
 double time_block(int n) {

@@ -18,18 +18,10 @@ std::unique_ptr<SandElement> flat_field(int cap = 4000) {
   w.sand.particle_cap = cap;
   w.zones.push_back({"dump", 1.5, 0, 3, 6});  // x in 0..3
   w.sand.delivery = "dump";
-  std::shared_ptr<const physics::vehicle::Terrain> flat(physics::vehicle::make_terrain(w.terrain));
-  SandModel m = make_sand_model(w.sand, w, nullptr, physics::BodyIndex{}, physics::Vec3::Zero(), 1.3e-3, flat);
-  FieldState f = make_field_state(m, w.sand, "test.world");
-  return std::make_unique<SandElement>(std::move(m), std::move(f));
+  return make_free_field(w, 1.3e-3, "test.world");
 }
 
-void step(SandElement& e, double t) {
-  physics::ElementContext ctx;
-  ctx.t = t;
-  e.begin_step(ctx, 1.3e-3, {});
-  e.end_step(ctx, 1.3e-3, {});
-}
+void step(SandElement& e, double t) { step_free_field(e, t, 1.3e-3); }
 
 TEST(SandParticles, DroppedParticlesComeToRestAndMergeAsDeliveredOrSpilled) {
   auto e = flat_field();
