@@ -94,6 +94,14 @@ struct ZoneDesc {
   double size_x = 2.0, size_y = 2.0;
 };
 
+// Where the machine starts. Its floating base, authored over flat ground at z = 0, is turned about
+// the vertical to `heading`, moved so the ground point under its origin is (x, y), and set on the
+// terrain there (the plane fitted to the terrain around (x, y)). The default leaves it as authored.
+struct StartDesc {
+  double x = 0.0, y = 0.0;  // m
+  double heading = 0.0;     // rad, from +x towards +y
+};
+
 struct WorldDesc {
   std::string name;
   std::string source_file;
@@ -102,6 +110,7 @@ struct WorldDesc {
   TerrainDesc terrain;    // rigid ground for the tires (vehicle helper); flat by default
   SandFieldDesc sand;     // sand.present: the world has a sand field
   std::vector<ZoneDesc> zones;
+  StartDesc start;
 };
 
 }  // namespace hudsim::dsl

@@ -74,6 +74,15 @@ const Section zone_section{
         prop("size", vec(2, dims::length), "extent along x and y").required(),
     }};
 
+const Section start_section{
+    "start",
+    "Where the machine starts: its floating base (authored over flat ground at z = 0) is turned to the "
+    "heading, moved over (x, y) and set on the terrain there, on the plane fitted to the ground around it.",
+    {
+        prop("at", vec(2, dims::length), "ground point under the machine's origin (x, y)").defaults("(0, 0) m"),
+        prop("heading", number(dims::angle), "direction the machine faces, from +x towards +y").defaults("0 deg"),
+    }};
+
 constexpr double kMaxCells = 4e6;  // a larger grid is an error: memory and the per-step cost
 
 SandPileDesc::Shape pile_shape(const std::string& s) {
@@ -182,6 +191,12 @@ void lower_world(Block& root, WorldDesc& w) {
     w.zones.push_back(d);
   }
   lower_sand(root.child("sand"), w);
+  Block start = root.child("start");
+  if (start.present()) {
+    auto at = start.vector("at");
+    if (at.size() == 2) w.start.x = at[0], w.start.y = at[1];
+    w.start.heading = start.number("heading");
+  }
 }
 
 const bool registered = register_schema<WorldDesc>(
@@ -192,6 +207,7 @@ const bool registered = register_schema<WorldDesc>(
         block("ground", {}, ground_section, "the ground plane").optional_block(),
         block("sand", {}, sand_section, "the deformable sand field").optional_block(),
         block("zone", {label("name", name(), "name of the zone")}, zone_section, "a marked zone").many(),
+        block("start", {}, start_section, "where the machine starts").optional_block(),
     },
     &lower_world);
 

@@ -55,13 +55,14 @@ add_test(NAME hudsim.run.compact_autopilot COMMAND sh -c
   "$<TARGET_FILE:hudsim> run ${HUDSIM_SOURCE_DIR}/content/scenarios/compact.scenario --quiet --report compact-report; test $? -eq 0 && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_summary.py compact-report"
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(hudsim.run.compact_autopilot PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION "compact-report: ok: outcome success")
-# The variants end in their breakdowns (exit 1).
+# The variants end in their breakdowns (exit 1), after the tractor has driven (at 5 s or later: not a
+# jolt at the start).
 foreach(variant short_fuel:out_of_fuel side_slope:rollover)
   string(REPLACE ":" ";" parts ${variant})
   list(GET parts 0 file)
   list(GET parts 1 breakdown)
   add_test(NAME hudsim.run.${file} COMMAND sh -c
-    "$<TARGET_FILE:hudsim> run ${HUDSIM_SOURCE_DIR}/content/scenarios/${file}.scenario --quiet > run_${file}.txt; rc=$?; cat run_${file}.txt; grep -q 'breakdown (${breakdown})' run_${file}.txt && test $rc -eq 1"
+    "$<TARGET_FILE:hudsim> run ${HUDSIM_SOURCE_DIR}/content/scenarios/${file}.scenario --quiet > run_${file}.txt; rc=$?; cat run_${file}.txt; grep -Eq 'breakdown [(]${breakdown}[)] after ([5-9]|[1-9][0-9]+)[.]' run_${file}.txt && test $rc -eq 1"
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties(hudsim.run.${file} PROPERTIES LABELS tools)
 endforeach()

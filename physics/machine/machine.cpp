@@ -6,6 +6,7 @@
 
 #include "physics/contact/contact_mechanism.h"
 #include "physics/contact/contact_model.h"
+#include "physics/machine/machine_placement.h"
 #include "physics/machine/terrain_heightfield.h"
 #include "physics/multibody/mb_assembly.h"
 #include "physics/multibody/mb_build.h"
@@ -254,6 +255,7 @@ struct Assembly {
     set_elements(model, elements);
     m.state = make_state(model);
     m.ws = make_workspace(model);
+    if (m.terrain) place_machine(model, m.state, world.start, *m.terrain);
     const AssemblyResult a = assemble(model, m.state, m.ws);
     if (!a.ok) fail(a.message);
     // Signals of every element, "<element>.<signal>".

@@ -36,6 +36,15 @@ double normal_load_sum(const Machine& m) {
   return f;
 }
 
+double heading_of(const Machine& m) {
+  const Eigen::Vector3d x = chassis_pose(m).R.col(0);
+  return std::atan2(x.y(), x.x());
+}
+double roll_of(const Machine& m) {  // the frame's roll: its y axis against the horizontal
+  const Eigen::Matrix3d R = chassis_pose(m).R;
+  return std::asin(std::clamp(R(2, 1), -1.0, 1.0));
+}
+
 TEST(Tractor, HasThePapersStructure) {
   auto m = tractor();
   const physics::Model& model = m->model;
@@ -62,29 +71,33 @@ TEST(Tractor, SettlesOnFlatGroundWithWheelLoadsSummingToWeight) {
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(m->state.v[static_cast<std::size_t>(i)], 0.0, 2e-3) << i;
 }
 
-
-// Places the chassis on a plane rising at `angle` towards `heading` (0: ahead, +x; pi/2: to the left,
-// +y): rear axle centre 0.77 m above the surface along its normal, frame axes turned with the plane.
-dsl::MachineDesc on_slope(dsl::MachineDesc d, double angle, double heading) {
-  for (auto& j : d.mechanism.joints) {
-    if (j.type != dsl::JointType::kFloating) continue;
-    const Eigen::Vector3d axis(-std::sin(heading), std::cos(heading), 0.0);  // tilting about it raises `heading`
-    const Eigen::Quaterniond e(Eigen::AngleAxisd(-angle, axis));
-    const Eigen::Vector3d n = e * Eigen::Vector3d::UnitZ();
-    const double r = j.initial_position[2];
-    j.initial_position = {r * n.x(), r * n.y(), r * n.z(), e.w(), e.x(), e.y(), e.z()};
-  }
-  return d;
+// The world's start: the tractor is turned to the start heading, moved over the start point and set
+// on the slope there. Facing uphill on a 15 degree slope it stands pitched 15 degrees nose up with no
+// roll, its rear axle centre 0.77 m from the plane along its normal, and, parked, it settles with
+// the tires carrying m g cos(15 deg) normal to the plane, where it was put.
+TEST(Tractor, StartsAtTheWorldsStartPointAndHeadingOnTheTerrain) {
+  const double angle = 15 * kDeg;
+  dsl::WorldDesc w = slope_world(angle, std::numbers::pi / 2);
+  w.start.x = 3.0, w.start.y = -2.0, w.start.heading = std::numbers::pi / 2;
+  auto m = physics::assemble_machine(load_machine_file("tractor.machine"), w);
+  const ChassisPose c = chassis_pose(*m);
+  EXPECT_NEAR(heading_of(*m), std::numbers::pi / 2, 1e-12);
+  EXPECT_NEAR(std::asin(c.R(2, 0)), angle, 1e-12);  // the nose (x axis) rises by the slope
+  EXPECT_NEAR(roll_of(*m), 0.0, 1e-12);
+  const Eigen::Vector3d n(0.0, -std::sin(angle), std::cos(angle));
+  const Eigen::Vector3d on_plane(3.0, -2.0, std::tan(angle) * -2.0);
+  EXPECT_NEAR((c.p - on_plane).dot(n), 0.77, 1e-12);
+  EXPECT_NEAR((c.p - on_plane - 0.77 * n).norm(), 0.0, 1e-12);
+  ASSERT_TRUE(run(*m, parked(), steps_for(*m, 3.0)));
+  const double mg = m->model.total_mass() * kG;
+  std::printf("started on 15 deg facing uphill: wheel loads %.1f N, m g cos %.1f N, moved %.3g m\n",
+              normal_load_sum(*m), mg * std::cos(angle), (chassis_pose(*m).p - c.p).norm());
+  EXPECT_NEAR(normal_load_sum(*m), mg * std::cos(angle), 0.02 * mg);
+  EXPECT_LT((chassis_pose(*m).p - c.p).norm(), 0.05);
+  EXPECT_NEAR(roll_of(*m), 0.0, 0.5 * kDeg);
 }
 
-double heading_of(const Machine& m) {
-  const Eigen::Vector3d x = chassis_pose(m).R.col(0);
-  return std::atan2(x.y(), x.x());
-}
-double roll_of(const Machine& m) {  // the frame's roll: its y axis against the horizontal
-  const Eigen::Matrix3d R = chassis_pose(m).R;
-  return std::asin(std::clamp(R(2, 1), -1.0, 1.0));
-}
+
 
 // First gear at full throttle: the ground speed the engine speed, the gear and axle ratios and the
 // rear tires' loaded radius (the rear axle's height above the ground) predict.
@@ -194,7 +207,7 @@ TEST(Tractor, TiltsTheBucketOverItsFullRange) {
 // less than 1 cm in 60 s.
 TEST(Tractor, ParkedOnAFifteenPercentSlopeCreepsLessThanOneCentimetre) {
   const double angle = std::atan(0.15);
-  auto m = physics::assemble_machine(on_slope(load_machine_file("tractor.machine"), angle, 0.0), slope_world(angle, 0.0));
+  auto m = physics::assemble_machine(load_machine_file("tractor.machine"), slope_world(angle, 0.0));
   ASSERT_TRUE(run(*m, parked(), steps_for(*m, 3.0)));
   const Eigen::Vector3d p0 = chassis_pose(*m).p;
   ASSERT_TRUE(run(*m, parked(), steps_for(*m, 60.0)));
@@ -214,7 +227,7 @@ TEST(Tractor, ALoadRaisedHighOnASideSlopeRollsItPastTwentyDegrees) {
       b.mass = m0 + m1;
     }
   const double angle = 18.5 * kDeg;
-  auto m = physics::assemble_machine(on_slope(d, angle, std::numbers::pi / 2), slope_world(angle, std::numbers::pi / 2));
+  auto m = physics::assemble_machine(d, slope_world(angle, std::numbers::pi / 2));
   ActuatorInputs in = parked();
   in.throttle = 1.0;
   ASSERT_TRUE(run(*m, in, steps_for(*m, 2.0)));
@@ -320,7 +333,7 @@ TEST(Tractor, StepsWithoutAllocation) {
 // within 0.15 deg of the cabin's true roll (the sensor's noise, quantisation and filter).
 TEST(Tractor, AtRestOnASideSlopeTheInclinometerReadsTheSlope) {
   const double angle = 8 * kDeg;
-  auto m = physics::assemble_machine(on_slope(load_machine_file("tractor.machine"), angle, std::numbers::pi / 2),
+  auto m = physics::assemble_machine(load_machine_file("tractor.machine"),
                                      slope_world(angle, std::numbers::pi / 2));
   ASSERT_TRUE(run(*m, parked(), steps_for(*m, 4.0)));
   const int i = m->sensors->index("cabin.roll");
