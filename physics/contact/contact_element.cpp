@@ -117,7 +117,9 @@ void ContactElement::evaluate(const ElementContext& ctx, std::span<const double>
 
   // 4. Terrain: box corners and force points against the height field.
   if (!terrain_) return;
+  const double top = terrain_->max_height();  // nothing above it can touch: no height query
   const auto terrain_point = [&](BodyIndex body, const Vec3& p_WP, int material) {
+    if (!(p_WP.z() < top)) return;
     const double h = terrain_->height(p_WP.x(), p_WP.y());
     if (!(p_WP.z() < h)) return;
     const Vec3 n = terrain_->normal(p_WP.x(), p_WP.y());
@@ -128,6 +130,7 @@ void ContactElement::evaluate(const ElementContext& ctx, std::span<const double>
   for (std::size_t i = 0; i < model_.boxes.size(); ++i) {
     const BoxShape& s = model_.boxes[i];
     if (s.body == kGround || !s.terrain || parked_[i]) continue;
+    if (!(world_[i].p.z() - world_[i].aabb_half().z() < top)) continue;
     for (int k = 0; k < 8; ++k) terrain_point(s.body, world_[i].corner(k), s.material);
   }
   for (const ForcePoint& f : model_.points) {

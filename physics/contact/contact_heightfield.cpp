@@ -11,6 +11,9 @@ PlaneHeightField::PlaneHeightField(double z0, double slope_x, double slope_y)
     : z0_(z0), sx_(slope_x), sy_(slope_y), n_(Eigen::Vector3d(-slope_x, -slope_y, 1.0).normalized()) {}
 
 double PlaneHeightField::height(double x, double y) const { return z0_ + sx_ * x + sy_ * y; }
+double PlaneHeightField::max_height() const {
+  return sx_ == 0.0 && sy_ == 0.0 ? z0_ : std::numeric_limits<double>::infinity();
+}
 Eigen::Vector3d PlaneHeightField::normal(double, double) const { return n_; }
 
 GridHeightField::GridHeightField(double x0, double y0, double dx, double dy, int nx, int ny, std::vector<double> heights)
@@ -31,6 +34,12 @@ void GridHeightField::locate(double x, double y, int& i, int& j, double& u, doub
   j = std::min(static_cast<int>(fy), ny_ - 2);
   u = fx - i;
   v = fy - j;
+}
+
+double GridHeightField::max_height() const {
+  double m = -std::numeric_limits<double>::infinity();
+  for (const double h : h_) m = std::max(m, h);
+  return h_.empty() ? std::numeric_limits<double>::infinity() : m;
 }
 
 double GridHeightField::height(double x, double y) const {

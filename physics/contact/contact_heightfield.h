@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 namespace hudsim::physics::contact {
@@ -15,6 +16,9 @@ class HeightField {
   virtual double height(double x, double y) const = 0;
   // Unit upward surface normal at (x, y). Must not allocate.
   virtual Eigen::Vector3d normal(double x, double y) const = 0;
+  // An upper bound of height() over the whole field (infinity when there is none): a point above
+  // it cannot touch, so its height query is skipped.
+  virtual double max_height() const { return std::numeric_limits<double>::infinity(); }
 };
 
 // The plane z = z0 + sx x + sy y (flat ground when sx = sy = 0, a slope otherwise).
@@ -23,6 +27,7 @@ class PlaneHeightField final : public HeightField {
   explicit PlaneHeightField(double z0 = 0.0, double slope_x = 0.0, double slope_y = 0.0);
   double height(double x, double y) const override;
   Eigen::Vector3d normal(double x, double y) const override;
+  double max_height() const override;
 
  private:
   double z0_, sx_, sy_;
@@ -36,6 +41,7 @@ class GridHeightField final : public HeightField {
   GridHeightField(double x0, double y0, double dx, double dy, int nx, int ny, std::vector<double> heights);
   double height(double x, double y) const override;
   Eigen::Vector3d normal(double x, double y) const override;  // of the bilinear patch
+  double max_height() const override;  // the highest node
   double& at(int i, int j) { return h_[static_cast<std::size_t>(j) * nx_ + i]; }
 
  private:

@@ -69,6 +69,7 @@ HydraulicCircuit::HydraulicCircuit(HydraulicsModel model, std::string name)
   ws_spool_end_.assign(model_.valve.size(), 0.0);
   const std::size_t nc = model_.cylinder.size();
   ws_s_n_.assign(nc, 0.0);
+  energy_strokes_.assign(nc, 0.0);
   ws_v_n_.assign(nc, 0.0);
   ws_s_.assign(nc, 0.0);
   ws_v_.assign(nc, 0.0);
@@ -561,34 +562,14 @@ void HydraulicCircuit::write_signals(const ElementContext& ctx, std::span<const 
 }
 
 double HydraulicCircuit::stored_energy(const ElementContext& ctx, std::span<const double> x) const {
-  double e = 0.0;
-  for (std::size_t i = 0; i < model_.volume_count; ++i) {
-    double vol = model_.volume_base[i];
-    for (std::size_t c = 0; c < model_.cylinder.size(); ++c) {
-      const auto& cyl = model_.cylinder[c];
-      if (cyl.node_a != static_cast<int>(i) && cyl.node_b != static_cast<int>(i)) continue;
-      double s, v;
-      cylinder_kinematics(ctx, c, s, v);
-      s = std::clamp(s, 0.0, cyl.stroke);
-      if (cyl.node_a == static_cast<int>(i)) vol += cyl.dead_a + cyl.area_a * s;
-      if (cyl.node_b == static_cast<int>(i)) vol += cyl.dead_b + cyl.area_b * (cyl.stroke - s);
-    }
-    const auto& law = model_.volume_bulk[i];
-    const double p = x[i];
-    if (law.constant()) {
-      e += vol * p * p / (2.0 * law(p));
-    } else {
-      // Simpson's rule for int_0^p p'/B(p') dp'.
-      constexpr int n = 32;
-      double sum = 0.0;
-      for (int j = 0; j <= n; ++j) {
-        const double pj = p * j / n;
-        const double w = (j == 0 || j == n) ? 1.0 : (j % 2 ? 4.0 : 2.0);
-        sum += w * pj / law(pj);
-      }
-      e += vol * sum * p / (3.0 * n);
-    }
+  // V W(p) per volume (BulkModulusLaw::stored, closed form) at the cylinders' present strokes.
+  for (std::size_t c = 0; c < model_.cylinder.size(); ++c) {
+    double v;
+    cylinder_kinematics(ctx, c, energy_strokes_[c], v);
   }
+  double e = 0.0;
+  for (std::size_t i = 0; i < model_.volume_count; ++i)
+    e += node_volume(i, energy_strokes_) * model_.volume_bulk[i].stored(x[i]);
   return e;
 }
 

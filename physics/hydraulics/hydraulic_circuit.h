@@ -213,6 +213,7 @@ class HydraulicCircuit final : public ForceElement {
   std::vector<double> ws_pump_q_;     // (pumps) flow over the step
   std::vector<double> ws_spool_end_;  // (valves) U_{n+1}
   std::vector<double> ws_s_n_;        // (cylinders) stroke at t_n
+  mutable std::vector<double> energy_strokes_;  // (cylinders) scratch of stored_energy()
   std::vector<double> ws_v_n_;        // (cylinders) rate at t_n
   std::vector<double> ws_s_;          // (cylinders) stroke at the stage (scratch)
   std::vector<double> ws_v_;          // (cylinders) rate at the stage (scratch)

@@ -54,6 +54,27 @@ struct BulkModulusLaw {
     }
     return g;
   }
+  // Energy stored per unit volume at p: W(p) = int_0^p p'/B_e(p') dp' = p G(p) - int_0^p G, in closed
+  // form with r = p_atm / p_abs, a = r^(1/n):
+  //   W = p^2 (1/B_oil + 1/B_wall) / 2 + X0 (p_atm n/(n-1) (a/r - 1) - p a)      (n != 1)
+  //   W = p^2 (1/B_oil + 1/B_wall) / 2 + X0 p_atm (ln(1/r) + r - 1)              (n = 1)
+  // Below the law's 1 kPa absolute floor the compliance C_f is constant: W(p_f) + C_f (p^2 - p_f^2) / 2.
+  double stored(double p_gauge) const {
+    double c0 = 1.0 / oil;
+    if (wall > 0.0) c0 += 1.0 / wall;
+    const double w = 0.5 * p_gauge * p_gauge * c0;
+    if (air_fraction <= 0.0) return w;
+    constexpr double kFloor = 1.0e3;  // Pa absolute, as in operator()
+    const double p_abs = p_gauge + p_atm;
+    if (p_abs < kFloor) {
+      const double p_f = kFloor - p_atm;
+      return stored(p_f) + 0.5 * (p_gauge * p_gauge - p_f * p_f) / (*this)(p_f);
+    }
+    const double r = p_atm / p_abs, n = polytropic;
+    if (std::abs(n - 1.0) < 1e-9) return w + air_fraction * p_atm * (-std::log(r) + r - 1.0);
+    const double a = std::pow(r, 1.0 / n);
+    return w + air_fraction * (p_atm * n / (n - 1.0) * (a / r - 1.0) - p_gauge * a);
+  }
   bool constant() const { return air_fraction <= 0.0; }
 };
 

@@ -14,6 +14,7 @@ class TerrainHeightField final : public contact::HeightField {
   explicit TerrainHeightField(std::shared_ptr<const vehicle::Terrain> t) : terrain_(std::move(t)) {}
   double height(double x, double y) const override { return terrain_->height(x, y); }
   Eigen::Vector3d normal(double x, double y) const override { return terrain_->normal(x, y); }
+  double max_height() const override { return terrain_->max_height(); }
 
  private:
   std::shared_ptr<const vehicle::Terrain> terrain_;

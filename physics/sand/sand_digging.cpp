@@ -78,6 +78,8 @@ void cut_field(const SandModel& m, FieldState& f, const BodyKinematics& k, Parti
       for (int i = i0; i <= i1 && d.reservoir < room_max; ++i) {
         const int c = m.cell_index(i, j);
         if (f.q[static_cast<std::size_t>(c)] == 0) continue;
+        // Sand wholly below the box cannot be inside it (the clipped segment starts at or above lo.z).
+        if (cell_height(m, f, c) <= lo.z()) continue;
         const double xc = m.x0 + (i + 0.5) * m.cell, yc = m.y0 + (j + 0.5) * m.cell;
         // The vertical line through the cell centre in the tool frame: a + z b; clip to the box.
         const Vec3 a = R_BW * (Vec3(xc, yc, 0.0) - k.p_WBcm);

@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include "physics/vehicle/vehicle_trig.h"
+
 namespace hudsim::physics::vehicle {
 
 namespace {
@@ -76,20 +78,35 @@ void AnalyticTerrain::height_and_gradient(double x, double y, double& h, double&
     }
     case dsl::TerrainDesc::Kind::undulations: {
       const double kx = 2.0 * kPi / desc_.wavelength_x, ky = 2.0 * kPi / desc_.wavelength_y;
-      const double sx = std::sin(kx * x), sy = std::sin(ky * y);
+      double sx, cx, sy, cy;
+      sincos_terrain(kx * x, sx, cx);
+      sincos_terrain(ky * y, sy, cy);
       h += desc_.amplitude * sx * sy;
       if (gradient) {
-        dh_dx = desc_.amplitude * kx * std::cos(kx * x) * sy;
-        dh_dy = desc_.amplitude * ky * sx * std::cos(ky * y);
+        dh_dx = desc_.amplitude * kx * cx * sy;
+        dh_dy = desc_.amplitude * ky * sx * cy;
       }
       break;
     }
   }
 }
 
+double AnalyticTerrain::max_height() const {
+  switch (desc_.kind) {
+    case dsl::TerrainDesc::Kind::flat:
+    case dsl::TerrainDesc::Kind::heightmap: return desc_.height;
+    case dsl::TerrainDesc::Kind::bumps: return desc_.height + std::max(0.0, desc_.bump_height);
+    case dsl::TerrainDesc::Kind::undulations: return desc_.height + std::abs(desc_.amplitude);
+    case dsl::TerrainDesc::Kind::slope:
+      if (slope_gx_ == 0.0 && slope_gy_ == 0.0) return desc_.height;
+      break;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
 double AnalyticTerrain::height(double x, double y) const {
   double h, gx, gy;
-  height_and_gradient(x, y, h, gx, gy, /*gradient=*/false);  // the same h, without the cosines
+  height_and_gradient(x, y, h, gx, gy, /*gradient=*/false);  // the same h, without the gradient
   return h;
 }
 
@@ -107,13 +124,14 @@ void AnalyticTerrain::sample(double x, double y, double& h, Eigen::Vector3d& n) 
 
 HeightFieldTerrain::HeightFieldTerrain(int nx, int ny, double x0, double y0, double dx, double dy,
                                        std::vector<double> heights, SurfaceMap surface)
-    : nx_(nx), ny_(ny), x0_(x0), y0_(y0), dx_(dx), dy_(dy), heights_(std::move(heights)), surface_(std::move(surface)) {
+    : nx_(nx), ny_(ny), x0_(x0), y0_(y0), dx_(dx), dy_(dy), heights_(std::move(heights)), max_height_(0.0), surface_(std::move(surface)) {
   if (nx < 2 || ny < 2 || !(dx > 0.0) || !(dy > 0.0) ||
       heights_.size() != static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny)) {
     throw std::runtime_error(fmt::format("terrain: height field needs at least 2x2 samples and positive spacing "
                                          "(got {}x{}, dx {}, dy {}, {} values)",
                                          nx, ny, dx, dy, heights_.size()));
   }
+  max_height_ = *std::max_element(heights_.begin(), heights_.end());
 }
 
 double HeightFieldTerrain::sample(int i, int j) const {

@@ -3,6 +3,7 @@
 // World frame W: z up. All queries are const, allocation-free and thread-compatible.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,6 +28,8 @@ class Terrain {
   // Upward unit normal of the ground at (x, y): n ~ (-dh/dx, -dh/dy, 1).
   virtual Eigen::Vector3d normal(double x, double y) const = 0;
   virtual SurfaceMaterial material(double x, double y) const = 0;
+  // An upper bound of height() everywhere (infinity when there is none, as on a slope).
+  virtual double max_height() const { return std::numeric_limits<double>::infinity(); }
   // Height and normal in one query (what the tires ask per disc); override when cheaper.
   virtual void sample(double x, double y, double& h, Eigen::Vector3d& n) const {
     h = height(x, y);
@@ -58,6 +61,7 @@ class AnalyticTerrain final : public Terrain {
   Eigen::Vector3d normal(double x, double y) const override;
   SurfaceMaterial material(double x, double y) const override { return surface_.at(x, y); }
   void sample(double x, double y, double& h, Eigen::Vector3d& n) const override;
+  double max_height() const override;
 
  private:
   // gradient = false: h only (dh_dx, dh_dy left 0); the same h either way.
@@ -77,6 +81,7 @@ class HeightFieldTerrain final : public Terrain {
   Eigen::Vector3d normal(double x, double y) const override;
   SurfaceMaterial material(double x, double y) const override { return surface_.at(x, y); }
   void sample(double x, double y, double& h, Eigen::Vector3d& n) const override;
+  double max_height() const override { return max_height_; }
   int nx() const { return nx_; }
   int ny() const { return ny_; }
 
@@ -86,6 +91,7 @@ class HeightFieldTerrain final : public Terrain {
   int nx_, ny_;
   double x0_, y0_, dx_, dy_;
   std::vector<double> heights_;
+  double max_height_;
   SurfaceMap surface_;
 };
 

@@ -20,6 +20,27 @@ constexpr double kH = 1.3e-3;  // the simulator's step
 
 HydraulicCircuit make(const dsl::HydraulicsDesc& d) { return HydraulicCircuit(compile_hydraulics(d, body_by_name)); }
 
+// The energy stored per unit volume, W(p) = int_0^p p'/B_e(p') dp', in closed form against a fine
+// Simpson integration of the law itself: oil with 1 % entrained air (polytropic n = 1.4 and
+// isothermal n = 1), from below the law's 1 kPa absolute floor (a constant compliance there) to
+// 300 bar.
+TEST(BulkModulusLaw, StoredEnergyMatchesTheIntegralOfTheLaw) {
+  for (const double n : {1.4, 1.0}) {
+    physics::hydraulics::BulkModulusLaw law;
+    law.oil = 1.5e9, law.wall = 8e9, law.air_fraction = 0.01, law.polytropic = n;
+    for (const double p : {-1.005e5, -0.5e5, 1e3, 1e5, 20e5, 100e5, 300e5}) {
+      constexpr int m = 200000;
+      double sum = 0.0;
+      for (int j = 0; j <= m; ++j) {
+        const double pj = p * j / m;
+        sum += ((j == 0 || j == m) ? 1.0 : (j % 2 ? 4.0 : 2.0)) * pj / law(pj);
+      }
+      const double reference = sum * p / (3.0 * m);
+      EXPECT_NEAR(law.stored(p), reference, 1e-6 * std::abs(reference)) << "n " << n << ", p " << p;
+    }
+  }
+}
+
 double signal(HydraulicCircuit& c, Harness& hs, const std::string& name) {
   std::vector<physics::ElementSignal> desc;
   c.describe_signals(desc);

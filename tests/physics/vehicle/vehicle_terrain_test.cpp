@@ -1,10 +1,13 @@
 // Rigid terrain: analytic shapes vs their closed forms, normals vs finite differences of the
 // height, PNG height maps (written here with OpenCV) and friction regions.
 #include "physics/vehicle/vehicle_terrain.h"
+#include "physics/vehicle/vehicle_trig.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
@@ -12,6 +15,34 @@ namespace hudsim::physics::vehicle {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+
+// The terrain's own sin and cos agree with libm's to a few ulp over the arguments ground
+// coordinates give (|x| up to 2,000 rad), at quadrant boundaries, and beyond (where libm is used).
+TEST(TerrainTrig, SinAndCosAgreeWithLibm) {
+  double worst = 0.0;
+  for (int i = -200000; i <= 200000; ++i) {
+    volatile double xv = i * 0.01 + 1e-3 * std::sin(i);  // not on a regular lattice of pi; volatile: one
+    const double x = xv;                                  // rounding of x for both (no contraction)
+    double s, c;
+    sincos_terrain(x, s, c);
+    worst = std::max({worst, std::abs(s - std::sin(x)), std::abs(c - std::cos(x))});
+  }
+  for (int k = -1000; k <= 1000; ++k) {  // multiples of pi/4: the reduction's edges
+    volatile double xv = k * kPi / 4;
+    const double x = xv;
+    double s, c;
+    sincos_terrain(x, s, c);
+    worst = std::max({worst, std::abs(s - std::sin(x)), std::abs(c - std::cos(x))});
+  }
+  std::printf("largest difference from libm: %.3g\n", worst);
+  EXPECT_LT(worst, 1e-15);
+  double s, c;
+  sincos_terrain(3e7, s, c);
+  EXPECT_EQ(s, std::sin(3e7));
+  EXPECT_EQ(c, std::cos(3e7));
+  sincos_terrain(std::nan(""), s, c);
+  EXPECT_TRUE(std::isnan(s) && std::isnan(c));
+}
 
 // The normal must be the normalised (-dh/dx, -dh/dy, 1) of the height function.
 void expect_normal_matches_height(const Terrain& t, double x, double y) {
