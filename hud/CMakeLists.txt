@@ -5,3 +5,4 @@ target_include_directories(hudsim_hud PUBLIC ${HUDSIM_SOURCE_DIR})
 # Only the modules the HUD draws with (highgui, which pulls in Qt, is for hudsnap --preview).
 target_link_libraries(hudsim_hud PUBLIC hudsim_dsl opencv_core opencv_imgproc opencv_imgcodecs opencv_freetype fmt::fmt)
 target_compile_definitions(hudsim_hud PUBLIC HUDSIM_FONT="${HUDSIM_FONT}")
+add_subdirectory(scene)

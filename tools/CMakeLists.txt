@@ -3,8 +3,9 @@ add_subdirectory(report)
 add_subdirectory(replay)
 # hudsim = hudsim.cpp + one file per subcommand (cmd_*.cpp).
 file(GLOB HUDSIM_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(hudsim hudsim.cpp scenario_job.cpp ${HUDSIM_COMMANDS})
-target_link_libraries(hudsim PRIVATE hudsim_engine hudsim_physics_plugin hudsim_hud hudsim_dsl hudsim_report hudsim_replay CLI11::CLI11 spdlog::spdlog)
+add_executable(hudsim hudsim.cpp scenario_job.cpp scene_view.cpp ${HUDSIM_COMMANDS})
+target_link_libraries(hudsim PRIVATE hudsim_engine hudsim_physics_plugin hudsim_hud hudsim_scene hudsim_dsl hudsim_report hudsim_replay
+                      opencv_videoio CLI11::CLI11 spdlog::spdlog)
 target_compile_definitions(hudsim PRIVATE HUDSIM_CONTENT_DIR="${HUDSIM_SOURCE_DIR}/content")
 target_include_directories(hudsim PRIVATE ${HUDSIM_SOURCE_DIR})
 
@@ -15,8 +16,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hudlint.cpp)
   target_include_directories(hudlint PRIVATE ${HUDSIM_SOURCE_DIR})
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hudsnap.cpp)
-  add_executable(hudsnap hudsnap.cpp)
-  target_link_libraries(hudsnap PRIVATE hudsim_engine hudsim_dsl hudsim_hud opencv_highgui CLI11::CLI11)
+  add_executable(hudsnap hudsnap.cpp scene_view.cpp)
+  target_link_libraries(hudsnap PRIVATE hudsim_engine hudsim_physics_plugin hudsim_replay hudsim_dsl hudsim_hud hudsim_scene
+                        opencv_highgui opencv_videoio CLI11::CLI11)
   target_compile_definitions(hudsnap PRIVATE HUDSIM_CONTENT_DIR="${HUDSIM_SOURCE_DIR}/content")
   target_include_directories(hudsnap PRIVATE ${HUDSIM_SOURCE_DIR})
   # Command-line checks: frames are written; an unknown signal is a file:line:col error (exit 2).
@@ -39,6 +41,16 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hudsnap.cpp)
                    --signals ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_ok.csv --out ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_task)
   set_tests_properties(hudsnap.unknown_task PROPERTIES
                        PASS_REGULAR_EXPRESSION "--task: the scenario has no task 'aproach' \\(its tasks: approach, lower")
+  # The scenario's 3D scene under the HUD (headless OpenGL); an unknown camera is named (exit 2).
+  add_test(NAME hudsnap.camera_cabin
+           COMMAND hudsnap ${HUDSIM_SOURCE_DIR}/content/scenarios/default.scenario --camera cabin
+                   --signals ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_ok.csv --out ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_scene --size 320x240)
+  set_tests_properties(hudsnap.camera_cabin PROPERTIES PASS_REGULAR_EXPRESSION "2 frames written"
+                       ENVIRONMENT "MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa_shader_cache")
+  add_test(NAME hudsnap.unknown_camera COMMAND sh -c
+    "$<TARGET_FILE:hudsnap> ${HUDSIM_SOURCE_DIR}/content/scenarios/default.scenario --camera driver --signals ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_ok.csv --out ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_scene 2>&1; echo exit=$?")
+  set_tests_properties(hudsnap.unknown_camera PROPERTIES
+                       PASS_REGULAR_EXPRESSION "unknown camera 'driver' \\(the cameras: cabin, chase, top\\)\nexit=2")
   set_tests_properties(hudsnap.unknown_signal PROPERTIES
                        PASS_REGULAR_EXPRESSION "hudsnap_bad.csv:1:7: error: unknown signal 'engine.sped'; did you mean 'engine.speed'")
 endif()
@@ -47,6 +59,22 @@ endif()
 add_test(NAME hudsim.main_job COMMAND hudsim WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(hudsim.main_job PROPERTIES LABELS tools FIXTURES_SETUP main_report
   PASS_REGULAR_EXPRESSION "hudsim: success after [0-9.]+ s simulated.*score [0-9.]+ \\(passed\\).*report in hudsim-report")
+# The scene view: PNG frames of scene + HUD at the frame rate, a video, a bad camera name (exit 2).
+set(mesa_env "MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa_shader_cache")
+add_test(NAME hudsim.run.scene_frames COMMAND sh -c
+  "rm -rf scene_frames && $<TARGET_FILE:hudsim> run --until 2 --frames scene_frames --camera chase --frame-rate 5 --frame-size 320x240 > scene_frames.txt; cat scene_frames.txt; ls scene_frames | wc -l"
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(hudsim.run.scene_frames PROPERTIES LABELS tools ENVIRONMENT "${mesa_env}"
+  PASS_REGULAR_EXPRESSION "scene: 10 frames \\(chase camera, 320x240, [^)]+\\).*\n10\n$")
+add_test(NAME hudsim.run.scene_video COMMAND sh -c
+  "rm -f scene_video.avi && $<TARGET_FILE:hudsim> run --until 1 --video scene_video.avi --camera top --frame-size 320x240 --quiet; test -s scene_video.avi && echo video written"
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(hudsim.run.scene_video PROPERTIES LABELS tools ENVIRONMENT "${mesa_env}" PASS_REGULAR_EXPRESSION "video written")
+add_test(NAME hudsim.run.unknown_camera COMMAND sh -c
+  "$<TARGET_FILE:hudsim> run --until 1 --frames scene_bad --camera driver 2>&1; echo exit=$?"
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(hudsim.run.unknown_camera PROPERTIES LABELS tools
+  PASS_REGULAR_EXPRESSION "hudsim: error: --camera: unknown camera 'driver' \\(the cameras: cabin, chase, top\\)\nexit=2")
 # The main job's report: the summary's keys, its sand balance, the plots and the page.
 add_test(NAME hudsim.main_job_report COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_summary.py ${CMAKE_BINARY_DIR}/hudsim-report)
 set_tests_properties(hudsim.main_job_report PROPERTIES LABELS tools FIXTURES_REQUIRED main_report)

@@ -19,7 +19,13 @@ const bool registered = hudsim::tools::register_command([](CLI::App& app) -> hud
                   "see engine/engine_input.h)")
       ->capture_default_str();
   sub->add_option("--report", job->report, "Write the run's report (summary, signals, recording, plots) to this folder");
-  sub->add_option("--frames", job->frames, "Write the HUD frames (PNG, at the HUD rate) to this folder");
+  sub->add_option("--frames", job->frames, "Write the scene + HUD frames (PNG, at --frame-rate) to this folder");
+  sub->add_option("--video", job->video, "Write the scene + HUD frames as a video (MJPG in .avi) to this file");
+  sub->add_option("--camera", job->camera, "Camera of the frames and the video: cabin, chase or top")->capture_default_str();
+  sub->add_option("--frame-rate", job->frame_rate, "Frames per simulated second of --frames and --video")
+      ->check(hudsim::tools::number_in(0.1, 240.0))
+      ->capture_default_str();
+  sub->add_option("--frame-size", job->frame_size, "Size WxH of the frames and the video")->capture_default_str();
   sub->add_option("--until,--duration", job->until, "End the run at this simulated time in s at the latest "
                                                     "(default: the scenario's time limit)")
       ->check(hudsim::tools::number_in(1e-3, 86400.0));

@@ -4,10 +4,13 @@
 //           [--background IMAGE|sky|soil|horizon|transparent]
 //   hudsnap SCENARIO|LAYOUT.hud --preview [--size WxH]
 //   hudsnap SCENARIO --task NAME [--signals FILE --out DIR | --preview]
+//   hudsnap SCENARIO --camera cabin|chase|top --signals FILE --out DIR [--size WxH]
 //
 // With --task, the HUD is drawn as that task of the scenario shows it: its gauges shown and hidden,
 // its highlights, blinks, title and messages (its rules evaluated on the signals of each frame), so
 // a lesson can be checked before anyone drives it. The preview has a task slider as well.
+// With --camera, the background is the scenario's 3D scene (its machine at rest in its world, drawn
+// headless with OpenGL, tools/scene_view.h) from that camera, and the HUD sits on its windshield area.
 //
 // Signals files hold one frame per row: `time` plus signal values in SI units (rad/s, m, kg,
 // fraction). A CSV column may name its unit in brackets (`engine.speed [rpm]`); a JSON file is an
@@ -34,6 +37,7 @@
 #include "hud/hud.h"
 #include "hud/hud_signals_file.h"
 #include "tools/scenario_hud.h"
+#include "tools/scene_view.h"
 
 namespace {
 
@@ -215,8 +219,9 @@ int run(int argc, char** argv) {
   std::string input, signals, out_dir, size_text = "1280x720", bg_spec;
   bool show_preview = false;
   int preview_frames = 0;
-  std::string task;
+  std::string task, camera;
   app.add_option("SCENARIO", input, "a scenario (its HUD) or a .hud layout file")->required();
+  app.add_option("--camera", camera, "draw the scenario's 3D scene under the HUD from this camera: cabin, chase or top");
   app.add_option("--signals", signals, "CSV or JSON file: time plus signal values, one frame per row");
   app.add_option("--out", out_dir, "folder for the PNG frames");
   app.add_option("--size", size_text, "frame size WxH")->capture_default_str();
@@ -255,6 +260,23 @@ int run(int argc, char** argv) {
     for (const auto& b : tree.scenario.breakdowns)
       if (!b.image.empty()) renderer.preload_image(b.image);
     cv::Rect area = hud::hud_area(model.layout().viewing, size);
+    // The 3D scene under the HUD: the scenario's machine at rest in its world.
+    std::unique_ptr<tools::JobContent> content;
+    std::unique_ptr<physics::MachinePlugin> plugin;
+    std::unique_ptr<tools::SceneRecorder> scene;
+    if (!camera.empty()) {
+      tools::camera_from_name(camera);  // an unknown name fails before anything is loaded
+      if (tree.scenario_file < 0) throw BadInput(fmt::format("{}: error: --camera needs a scenario (its machine and world)", input));
+      if (transparent) throw BadInput("--camera draws the scene under the HUD: it does not go with --background transparent");
+      content = std::make_unique<tools::JobContent>(tools::load_job_content(input));
+      plugin = std::make_unique<physics::MachinePlugin>();
+      plugin->load(content->machine, content->world);
+      tools::SceneOutputOptions o;
+      o.camera = camera;
+      o.size = size;
+      scene = std::make_unique<tools::SceneRecorder>(*content, *plugin, o);
+      area = scene->hud_area();
+    }
     for (std::size_t k = 0; k < rows.size(); ++k) {
       hud::FrameInput in;
       in.values = rows[k].values;
@@ -262,7 +284,10 @@ int run(int argc, char** argv) {
       if (view) view->show(task_no, rows[k].values, rows[k].time, model.gauge_count(), in);
       std::string name = (std::filesystem::path(out_dir) / fmt::format("frame_{:04d}.png", k)).string();
       bool ok;
-      if (transparent) {
+      if (scene) {
+        scene->capture(rows[k].time, 0.0, renderer.render(in, area.size()));
+        ok = cv::imwrite(name, scene->last_frame());
+      } else if (transparent) {
         ok = cv::imwrite(name, hud::unpremultiply(renderer.render(in, size)));
       } else {
         cv::Mat frame = bg.clone();
@@ -275,6 +300,9 @@ int run(int argc, char** argv) {
     return 0;
   } catch (const hud::SignalsFileError& e) {
     std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const tools::SceneUnavailable& e) {
+    std::fprintf(stderr, "hudsnap: error: %s\n", e.what());
     return 2;
   } catch (const BadInput& e) {
     std::fprintf(stderr, "%s\n", e.what());

@@ -12,11 +12,35 @@ import os
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "content", "meshes")
 
 
+# Materials of the drawn machines (one .mtl per machine folder; the scene view reads their diffuse
+# colours, the physics ignores them). Distinct on purpose: tractor, loader, bucket and tyres at a glance.
+MATERIALS = {
+    "body": (0.18, 0.49, 0.20),    # the tractor: bonnet, transmission, fenders (green)
+    "tyre": (0.07, 0.07, 0.07),    # tyres
+    "cab": (0.16, 0.17, 0.19),     # cabin frame, roof, pillars, floor (dark grey)
+    "seat": (0.10, 0.10, 0.11),
+    "axle": (0.22, 0.22, 0.24),    # axle, steering pivots, tie rod
+    "loader": (0.95, 0.74, 0.10),  # the loader's arms and links (yellow)
+    "bucket": (0.85, 0.33, 0.10),  # the bucket (orange)
+}
+
+
 class Mesh:
     def __init__(self):
         self.v, self.f = [], []
+        self.material = "body"
+        self.groups = []  # (first face, material)
+
+    def use(self, material):
+        """Faces added from now on are of this material."""
+        self.material = material
+
+    def tag(self):
+        if not self.groups or self.groups[-1][1] != self.material:
+            self.groups.append((len(self.f), self.material))
 
     def quad(self, a, b, c, d):
+        self.tag()
         n = len(self.v)
         self.v += [a, b, c, d]
         self.f += [(n, n + 1, n + 2), (n, n + 2, n + 3)]
@@ -54,6 +78,7 @@ class Mesh:
         for k in range(segments):
             (x0, z0), (x1, z1) = ring[k], ring[(k + 1) % segments]
             self.quad((x0, y0, z0), (x1, y0, z1), (x1, y1, z1), (x0, y1, z0))
+            self.tag()
             n = len(self.v)
             self.v += [(cx, y0, cz), (x1, y0, z1), (x0, y0, z0), (cx, y1, cz), (x0, y1, z0), (x1, y1, z1)]
             self.f += [(n, n + 1, n + 2), (n + 3, n + 4, n + 5)]
@@ -61,10 +86,21 @@ class Mesh:
     def write(self, path, note):
         with open(path, "w") as out:
             out.write(f"# {note}\n# written by tools/make_machine_meshes.py; body frame, metres, z up\n")
+            out.write("mtllib materials.mtl\n")
             for x, y, z in self.v:
                 out.write(f"v {x:.4f} {y:.4f} {z:.4f}\n")
-            for a, b, c in self.f:
+            starts = dict(self.groups)
+            for k, (a, b, c) in enumerate(self.f):
+                if k in starts:
+                    out.write(f"usemtl {starts[k]}\n")
                 out.write(f"f {a + 1} {b + 1} {c + 1}\n")
+
+
+def write_materials(folder):
+    with open(os.path.join(folder, "materials.mtl"), "w") as out:
+        out.write("# written by tools/make_machine_meshes.py: the diffuse colours of the machine's parts\n")
+        for name, (r, g, b) in MATERIALS.items():
+            out.write(f"newmtl {name}\nKd {r:.3f} {g:.3f} {b:.3f}\n")
 
 
 def machine(name, g):
@@ -74,28 +110,37 @@ def machine(name, g):
     s = g["scale"]
     meshes = {}
     m = meshes["frame"] = Mesh()
+    m.use("body")
     m.box((-0.45 * s, -0.45 * s, -0.2 * s), (g["wheelbase"] + 0.3 * s, 0.45 * s, 0.45 * s))  # bonnet and transmission
     for side in (1, -1):
+        m.use("tyre")
         m.wheel((0, side * g["track"] / 2, 0), g["rear_r"], g["rear_w"])
+        m.use("body")
         m.box((-0.5 * s, side * g["track"] / 2 - g["rear_w"] / 2, 0.25 * s),
               (0.5 * s, side * g["track"] / 2 + g["rear_w"] / 2, 0.3 * s))  # fender
     m = meshes["cabin"] = Mesh()
+    m.use("cab")
     c = g["cabin"]
     m.box((-c / 2, -c / 2, 0), (c / 2, c / 2, 0.08 * s))  # floor
     m.box((-c / 2, -c / 2, g["cabin_h"] - 0.08 * s), (c / 2, c / 2, g["cabin_h"]))  # roof
     for x in (-c / 2, c / 2 - 0.08 * s):
         for y in (-c / 2, c / 2 - 0.08 * s):
             m.box((x, y, 0), (x + 0.08 * s, y + 0.08 * s, g["cabin_h"]))  # pillars
+    m.use("seat")
     m.box((-c / 2, -0.35 * s, 0.08 * s), (-c / 2 + 0.5 * s, 0.35 * s, 0.55 * s))  # seat
     m = meshes["front_axle"] = Mesh()
+    m.use("axle")
     m.box((-0.08 * s, -g["kingpin"], -0.08 * s), (0.08 * s, g["kingpin"], 0.08 * s))
     for side, body in ((1, "pivot_left"), (-1, "pivot_right")):
         m = meshes[body] = Mesh()
+        m.use("axle")
         m.box((-0.08 * s, -0.05 * s, -0.15 * s), (0.08 * s, 0.05 * s, 0.15 * s))
         ax, ay = g["arm"]
         m.box((min(0, ax), min(0, -side * ay) - 0.02, -0.02), (max(0, ax), max(0, -side * ay) + 0.02, 0.02))
+        m.use("tyre")
         m.wheel((0, side * g["wheel_offset"], 0), g["front_r"], g["front_w"])
     m = meshes["tie_rod"] = Mesh()
+    m.use("axle")
     m.box((-0.02, -g["tie_rod"], -0.02), (0.02, 0, 0.02))
     tip = g["tip"]
     m = meshes["link1"] = Mesh()
@@ -116,11 +161,16 @@ def machine(name, g):
     m.bar((0, 0), (g["crank"], 0), 0.3 * s, 0.06 * s)
     m.bar((0, 0), (0, g["eye_z"]), 1.3 * s, 0.06 * s)
     m = meshes["bucket"] = Mesh()
+    m.use("bucket")
     w, d, h = g["bucket_w"], g["edge"][0], -g["edge"][1]
     m.box((0, -w / 2, -h), (d, w / 2, -h + 0.02))  # floor
     m.box((-0.02, -w / 2, -h), (0.02, w / 2, 0.1 * s))  # back
     for y in (-w / 2, w / 2 - 0.02):
         m.box((0, y, -h), (d * 0.7, y + 0.02, 0.1 * s))  # sides
+    for body in ("link1", "link2", "link3", "link4", "link5", "link6"):
+        for k, (first, _) in enumerate(meshes[body].groups):
+            meshes[body].groups[k] = (first, "loader")
+    write_materials(folder)
     for body, mesh in meshes.items():
         mesh.write(os.path.join(folder, body + ".obj"), f"{name}: body {body}")
 

@@ -12,6 +12,7 @@
 #include "hud/hud.h"
 #include "physics/plugin/physics_plugin.h"
 #include "tools/scenario_hud.h"
+#include "tools/scene_view.h"
 
 namespace hudsim::tools {
 
@@ -51,19 +52,18 @@ engine::AutopilotConfig autopilot_config(const JobContent& content) {
 
 namespace {
 
-// Renders the HUD as the scenario shows it, at the HUD rate; optionally writes every frame.
+// Renders the HUD as the scenario shows it, at the HUD rate, at `size` (the HUD area of the view).
 class HudSystem final : public engine::System {
  public:
   HudSystem(const dsl::HudLayout& layout, const engine::SignalBus& bus, const engine::ScenarioRuntime& rt,
-            std::string frames, double* ms, std::int64_t* count)
-      : model_(layout), renderer_(model_), rt_(rt), frames_(std::move(frames)), ms_(ms), count_(count) {
+            cv::Size size, double* ms, std::int64_t* count)
+      : model_(layout), renderer_(model_), rt_(rt), size_(size), ms_(ms), count_(count) {
     for (const auto& name : model_.signals()) {
       auto id = bus.find(name);
       ids_.push_back(id ? *id : engine::SignalId{});
     }
     values_.resize(ids_.size());
     highlight_.resize(model_.gauge_count());
-    if (!frames_.empty()) std::filesystem::create_directories(frames_);
     for (const auto& b : rt.scenario().breakdowns)
       if (!b.image.empty()) renderer_.preload_image(b.image);
     for (const auto& a : rt.scenario().alarms)
@@ -77,20 +77,20 @@ class HudSystem final : public engine::System {
     in.values = values_;
     in.time = t;
     fill_frame(rt_, model_.gauge_count(), t, highlight_, in);
-    const cv::Mat& layer = renderer_.render(in, {1280, 720});
+    layer_ = &renderer_.render(in, size_);
     *ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
     ++*count_;
-    if (!frames_.empty()) {
-      const std::string name = (std::filesystem::path(frames_) / fmt::format("hud_{:08.3f}s.png", t)).string();
-      if (!cv::imwrite(name, hud::unpremultiply(layer))) throw std::runtime_error(fmt::format("cannot write '{}'", name));
-    }
   }
+  // The last HUD layer (premultiplied BGRA); empty before the first frame.
+  const cv::Mat& layer() const { return layer_ ? *layer_ : empty_; }
 
  private:
   hud::HudModel model_;
   hud::HudRenderer renderer_;
   const engine::ScenarioRuntime& rt_;
-  std::string frames_;
+  cv::Size size_;
+  const cv::Mat* layer_ = nullptr;
+  cv::Mat empty_;
   double* ms_;
   std::int64_t* count_;
   std::vector<engine::SignalId> ids_;
@@ -98,10 +98,30 @@ class HudSystem final : public engine::System {
   std::vector<hud::Highlight> highlight_;
 };
 
-// A progress bar on stderr, redrawn about twice a second of wall time.
+// The scene view at the frame rate: scene + the HUD's last layer, written as PNGs and / or a video.
+class SceneSystem final : public engine::System {
+ public:
+  SceneSystem(std::unique_ptr<SceneRecorder> recorder, const HudSystem* hud)
+      : recorder_(std::move(recorder)), hud_(hud) {}
+  void update(const engine::StepContext& ctx) override {
+    const double t = static_cast<double>(ctx.step + 1) * ctx.h;
+    recorder_->capture(t, last_ < 0 ? 0.0 : t - last_, hud_ ? hud_->layer() : empty_);
+    last_ = t;
+  }
+  const SceneRecorder& recorder() const { return *recorder_; }
+
+ private:
+  std::unique_ptr<SceneRecorder> recorder_;
+  const HudSystem* hud_;
+  cv::Mat empty_;
+  double last_ = -1.0;
+};
+
+// A progress bar on stderr, redrawn about twice a second of wall time (with the frames written).
 class ProgressSystem final : public engine::System {
  public:
-  ProgressSystem(const engine::ScenarioRuntime& rt, double total) : rt_(rt), total_(total) {}
+  ProgressSystem(const engine::ScenarioRuntime& rt, double total, const SceneRecorder* scene)
+      : rt_(rt), total_(total), scene_(scene) {}
   void update(const engine::StepContext& ctx) override {
     const auto now = std::chrono::steady_clock::now();
     if (now - last_ < std::chrono::milliseconds(400)) return;
@@ -114,6 +134,7 @@ class ProgressSystem final : public engine::System {
     bar[width] = '\0';
     const std::string& title = rt_.title();
     std::fprintf(stderr, "\r[%s] %5.1f s  task %-34.34s score %7.1f", bar, t, title.c_str(), rt_.score());
+    if (scene_) std::fprintf(stderr, "  frames %lld", static_cast<long long>(scene_->frames()));
     std::fflush(stderr);
     drawn_ = true;
   }
@@ -124,6 +145,7 @@ class ProgressSystem final : public engine::System {
  private:
   const engine::ScenarioRuntime& rt_;
   double total_;
+  const SceneRecorder* scene_;
   std::chrono::steady_clock::time_point last_{};
   bool drawn_ = false;
 };
@@ -150,9 +172,34 @@ std::unique_ptr<ScenarioSystems> add_scenario_systems(engine::Simulation& sim, c
     void update(const engine::StepContext& ctx) override { rt->update(ctx); }
   };
   sim.add_system({"scenario", engine::Stage::kScenario, engine::Rate::hz(job.scenario_rate)}, std::make_unique<Forward>(rt));
-  if (!content.hud.empty())
-    sim.add_system({"hud", engine::Stage::kHud, engine::Rate::hz(job.hud_rate)},
-                   std::make_unique<HudSystem>(content.hud, sim.bus(), *rt, job.frames, &s->hud_ms, &s->hud_frames));
+  // The scene view (frames, video): made first, so that a missing GL context fails before the run.
+  std::unique_ptr<SceneRecorder> recorder;
+  cv::Size hud_size{1280, 720};
+  if (!job.frames.empty() || !job.video.empty()) {
+    const auto* plugin = dynamic_cast<const physics::MachinePlugin*>(&sim.plugin());
+    if (!plugin) throw SceneUnavailable("the scene view needs the machine plugin");
+    SceneOutputOptions o;
+    o.frames = job.frames;
+    o.video = job.video;
+    o.camera = job.camera;
+    o.rate = job.frame_rate;
+    o.size = parse_frame_size(job.frame_size, "--frame-size");
+    recorder = std::make_unique<SceneRecorder>(content, *plugin, o);  // throws SceneUnavailable
+    hud_size = recorder->hud_area().size();
+  }
+  HudSystem* hud = nullptr;
+  if (!content.hud.empty()) {
+    // With the scene view, the HUD is drawn at least as often as the frames, at the HUD area's size.
+    const double rate = recorder ? std::max(job.hud_rate, job.frame_rate) : job.hud_rate;
+    auto h = std::make_unique<HudSystem>(content.hud, sim.bus(), *rt, hud_size, &s->hud_ms, &s->hud_frames);
+    hud = h.get();
+    sim.add_system({"hud", engine::Stage::kHud, engine::Rate::hz(rate)}, std::move(h));
+  }
+  if (recorder) {
+    s->scene = recorder.get();
+    sim.add_system({"scene", engine::Stage::kHud, engine::Rate::hz(job.frame_rate)},
+                   std::make_unique<SceneSystem>(std::move(recorder), hud));
+  }
   if (job.log_signals) {
     auto log = std::make_unique<engine::SignalLog>(sim.bus(), std::vector<std::string>{});
     const auto rate = engine::Rate::hz(job.hud_rate);
@@ -162,7 +209,7 @@ std::unique_ptr<ScenarioSystems> add_scenario_systems(engine::Simulation& sim, c
   }
   if (job.progress && isatty(STDERR_FILENO))
     sim.add_system({"progress", engine::Stage::kRecord, engine::Rate::every(64)},
-                   std::make_unique<ProgressSystem>(*rt, static_cast<double>(max_steps) * sim.h()));
+                   std::make_unique<ProgressSystem>(*rt, static_cast<double>(max_steps) * sim.h(), s->scene));
   return s;
 }
 
@@ -306,6 +353,11 @@ int run_scenario_job(const ScenarioJob& job_in) {
     fmt::print("HUD: {} frames at {:.4g} Hz, {:.3f} ms a frame\n", systems->hud_frames,
                sim.scheduler().effective_rate("hud"),
                systems->hud_frames ? systems->hud_ms / static_cast<double>(systems->hud_frames) : 0.0);
+    if (const SceneRecorder* sc = systems->scene)
+      fmt::print("scene: {} frames ({} camera, {}x{}, {}), {:.2f} ms a frame (scene, HUD composite; "
+                 "writing apart), {} triangles\n",
+                 sc->frames(), job.camera, sc->last_frame().cols, sc->last_frame().rows, sc->gl_renderer(),
+                 sc->ms_per_frame(), sc->renderer().triangle_count());
     fmt::print("state hash: 0x{:016x}\n", r.state_hash);
   }
   const std::string where = job.report.empty() ? std::string() : fmt::format(", report in {}", job.report);

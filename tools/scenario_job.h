@@ -30,7 +30,11 @@ struct ScenarioJob {
   std::string scenario;              // default: content/scenarios/default.scenario
   std::string driver = "autopilot";  // "autopilot" or a controls file (CSV, engine/engine_input.h)
   std::string report;                // folder for the report; empty: none
-  std::string frames;                // folder for HUD frames (PNG at the HUD rate); empty: none
+  std::string frames;                // folder for scene + HUD frames (PNG at frame_rate); empty: none
+  std::string video;                 // video of scene + HUD (MJPG in AVI at frame_rate); empty: none
+  std::string camera = "cabin";      // the scene's camera for frames and video: cabin, chase, top
+  double frame_rate = 10.0;          // Hz of simulated time, frames and video
+  std::string frame_size = "1280x720";
   std::string record;                // recording file; empty: DIR/controls.rec when there is a report
   double until = 0.0;                // s: end the run here at the latest (0: the time limit + 1 s, or 30 min)
   std::int64_t seed = -1;            // the sensors' noise seed (-1: the machine's)
@@ -51,6 +55,7 @@ struct ScenarioSystems {
   engine::SignalLog* log = nullptr;  // every signal at the HUD rate (null without log_signals)
   double hud_ms = 0.0;               // total HUD render time
   std::int64_t hud_frames = 0;
+  const class SceneRecorder* scene = nullptr;  // the scene view (null without frames or video)
   std::vector<std::string> unpublished;  // declared sensors nothing publishes (they read 0)
 };
 std::unique_ptr<ScenarioSystems> add_scenario_systems(engine::Simulation& sim, const JobContent& content,

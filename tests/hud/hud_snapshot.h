@@ -1,9 +1,9 @@
 // Golden-image comparison for the HUD snapshot tests.
 //
-//   Goldens:  tests/snapshots/hud/<name>.png (committed).
+//   Goldens:  tests/snapshots/<folder>/<name>.png (committed; folder "hud" or "scene").
 //   Compare:  a pixel differs when any channel differs by more than kChannelTolerance (of 255);
 //             the test fails when more than kMaxDifferingPixels pixels differ.
-//   Failure:  <build>/snapshots/hud/<name>.{expected,actual,diff}.png are written and the first
+//   Failure:  <build>/snapshots/<folder>/<name>.{expected,actual,diff}.png are written and the first
 //             differing pixel is printed.
 //   Refresh:  only with HUDSIM_UPDATE_SNAPSHOTS=1 in the environment. A missing golden FAILS.
 #pragma once
@@ -21,17 +21,22 @@ namespace hudsim::hud::testing {
 inline constexpr int kChannelTolerance = 12;    // of 255, per channel (anti-aliasing differences)
 inline constexpr int kMaxDifferingPixels = 40;  // per image
 
-inline std::filesystem::path golden_dir() { return std::filesystem::path(HUDSIM_TESTS_DIR) / "snapshots" / "hud"; }
-inline std::filesystem::path failure_dir() { return std::filesystem::path(HUDSIM_BUILD_DIR) / "snapshots" / "hud"; }
+inline std::filesystem::path golden_dir(const std::string& folder = "hud") {
+  return std::filesystem::path(HUDSIM_TESTS_DIR) / "snapshots" / folder;
+}
+inline std::filesystem::path failure_dir(const std::string& folder = "hud") {
+  return std::filesystem::path(HUDSIM_BUILD_DIR) / "snapshots" / folder;
+}
 inline bool updating_snapshots() {
   const char* v = std::getenv("HUDSIM_UPDATE_SNAPSHOTS");
   return v && std::string(v) == "1";
 }
 
 // Compares a BGR image with its golden; returns an assertion result with a full explanation.
-inline ::testing::AssertionResult matches_snapshot(const std::string& name, const cv::Mat& actual) {
+inline ::testing::AssertionResult matches_snapshot(const std::string& name, const cv::Mat& actual,
+                                                   const std::string& folder = "hud") {
   namespace fs = std::filesystem;
-  const fs::path golden = golden_dir() / (name + ".png");
+  const fs::path golden = golden_dir(folder) / (name + ".png");
   if (updating_snapshots()) {
     fs::create_directories(golden.parent_path());
     if (!cv::imwrite(golden.string(), actual))
@@ -39,8 +44,8 @@ inline ::testing::AssertionResult matches_snapshot(const std::string& name, cons
     return ::testing::AssertionSuccess() << "golden refreshed: " << golden;
   }
   auto write_failure = [&](const cv::Mat* expected, const cv::Mat* diff) {
-    fs::create_directories(failure_dir());
-    std::string base = (failure_dir() / name).string();
+    fs::create_directories(failure_dir(folder));
+    std::string base = (failure_dir(folder) / name).string();
     cv::imwrite(base + ".actual.png", actual);
     if (expected) cv::imwrite(base + ".expected.png", *expected);
     if (diff) cv::imwrite(base + ".diff.png", *diff);

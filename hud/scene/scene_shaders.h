@@ -1,0 +1,211 @@
+// The scene's GLSL 3.30 programs (internal to hud/scene). One lighting model for every surface:
+// a sun (Lambert) with a shadow map (one tap, the sampler's linear compare filters 2x2), a sky ambient term, and exponential distance fog
+// towards the horizon's colour.
+#pragma once
+
+namespace hudsim::scene::shaders {
+
+// Shared by the lit programs: sun, shadow, fog.
+#define HUDSIM_SCENE_LIGHTING                                                                     \
+  "uniform vec3 sun_dir;\n"                                                                       \
+  "uniform vec3 eye;\n"                                                                           \
+  "uniform vec3 fog_rgb;\n"                                                                       \
+  "uniform float fog_density;\n"                                                                  \
+  "uniform sampler2DShadow shadow_map;\n"                                                         \
+  "uniform int use_shadow;\n"                                                                     \
+  "float sun_visibility(vec4 ls) {\n"                                                             \
+  "  if (use_shadow == 0) return 1.0;\n"                                                          \
+  "  vec3 p = ls.xyz / ls.w * 0.5 + 0.5;\n"                                                       \
+  "  if (p.x <= 0.0 || p.x >= 1.0 || p.y <= 0.0 || p.y >= 1.0 || p.z >= 1.0) return 1.0;\n"      \
+  "  return texture(shadow_map, vec3(p.xy, p.z - 0.0015));  /* linear compare: 2x2 PCF */\n"   \
+  "}\n"                                                                                           \
+  "vec3 shade(vec3 albedo, vec3 n, vec3 world, vec4 ls) {\n"                                      \
+  "  float lambert = max(dot(n, sun_dir), 0.0);\n"                                                \
+  "  float sky = 0.55 + 0.45 * n.z;\n"                                                            \
+  "  vec3 lit = albedo * (vec3(1.0, 0.96, 0.88) * 0.85 * lambert * sun_visibility(ls) +\n"       \
+  "                       vec3(0.55, 0.62, 0.75) * 0.42 * sky);\n"                                \
+  "  float d = length(world - eye);\n"                                                            \
+  "  float fog = 1.0 - exp(-fog_density * d);\n"                                                  \
+  "  return mix(lit, fog_rgb, clamp(fog, 0.0, 1.0));\n"                                           \
+  "}\n"
+
+// Body meshes: per-vertex colour, one model matrix per body.
+inline constexpr const char* kMeshVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec3 colour;
+uniform mat4 model;
+uniform mat4 view_proj;
+uniform mat4 light_view_proj;
+out vec3 v_normal;
+out vec3 v_world;
+out vec3 v_colour;
+out vec4 v_light;
+void main() {
+  vec4 w = model * vec4(position, 1.0);
+  v_world = w.xyz;
+  v_normal = mat3(model) * normal;
+  v_colour = colour;
+  v_light = light_view_proj * w;
+  gl_Position = view_proj * w;
+}
+)";
+inline constexpr const char* kMeshFragment = "#version 330 core\n" HUDSIM_SCENE_LIGHTING R"(
+in vec3 v_normal;
+in vec3 v_world;
+in vec3 v_colour;
+in vec4 v_light;
+out vec4 frag;
+void main() {
+  vec3 n = normalize(v_normal);
+  if (dot(n, eye - v_world) < 0.0) n = -n;  // two-sided: the normal towards the viewer
+  frag = vec4(shade(v_colour, n, v_world, v_light), 1.0);
+}
+)";
+
+// Depth only, from the sun (shadow casters).
+inline constexpr const char* kDepthVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+uniform mat4 model;
+uniform mat4 light_view_proj;
+void main() { gl_Position = light_view_proj * model * vec4(position, 1.0); }
+)";
+inline constexpr const char* kDepthFragment = R"(#version 330 core
+void main() {}
+)";
+
+// The ground and the sand: soil where the sand is thin, sand where it is deep; a faint 1 m grid
+// on the soil; the dump zone and the pile painted on by rectangle (up to 8 marks).
+inline constexpr const char* kTerrainVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in float depth;
+uniform mat4 view_proj;
+uniform mat4 light_view_proj;
+out vec3 v_normal;
+out vec3 v_world;
+out float v_depth;
+out vec4 v_light;
+void main() {
+  v_world = position;
+  v_normal = normal;
+  v_depth = depth;
+  v_light = light_view_proj * vec4(position, 1.0);
+  gl_Position = view_proj * vec4(position, 1.0);
+}
+)";
+inline constexpr const char* kTerrainFragment = "#version 330 core\n" HUDSIM_SCENE_LIGHTING R"(
+in vec3 v_normal;
+in vec3 v_world;
+in float v_depth;
+in vec4 v_light;
+uniform int mark_count;
+uniform vec4 mark_rect[8];   // x0, y0, x1, y1
+uniform int mark_kind[8];    // 0: zone, 1: pile
+uniform float line_scale;    // grid line weight (0: no grid)
+out vec4 frag;
+// 1 inside a band of width w along the rectangle's border, 0 elsewhere (anti-aliased).
+float border(vec2 p, vec4 r, float w) {
+  vec2 lo = p - r.xy, hi = r.zw - p;
+  float inside = min(min(lo.x, lo.y), min(hi.x, hi.y));
+  float aa = max(fwidth(inside), 1e-4);
+  return smoothstep(-aa, aa, inside) * (1.0 - smoothstep(w - aa, w + aa, inside));
+}
+float inside_rect(vec2 p, vec4 r) {
+  return step(r.x, p.x) * step(p.x, r.z) * step(r.y, p.y) * step(p.y, r.w);
+}
+void main() {
+  vec2 p = v_world.xy;
+  vec3 soil = vec3(0.34, 0.36, 0.22);
+  // a gentle two-tone variation and a faint metre grid give the eye distance and speed
+  float patch = 0.5 + 0.5 * sin(p.x * 0.9 + sin(p.y * 0.7)) * sin(p.y * 0.8 + 0.5 * sin(p.x * 0.6));
+  soil *= 0.9 + 0.14 * patch;
+  vec2 g = abs(fract(p + 0.5) - 0.5) / max(fwidth(p), vec2(1e-4));
+  float grid = 1.0 - clamp(min(g.x, g.y), 0.0, 1.0);
+  soil *= 1.0 - 0.18 * grid * line_scale;
+  vec3 sand = vec3(0.80, 0.66, 0.42) * (0.94 + 0.06 * patch);
+  vec3 albedo = mix(soil, sand, smoothstep(0.004, 0.04, v_depth));
+  for (int k = 0; k < mark_count; ++k) {
+    if (mark_kind[k] == 0) {
+      albedo = mix(albedo, vec3(0.10, 0.45, 0.95), 0.18 * inside_rect(p, mark_rect[k]));
+      float dash = step(0.5, fract((p.x + p.y) * 1.0));
+      albedo = mix(albedo, mix(vec3(0.95), vec3(0.05, 0.40, 0.95), dash), border(p, mark_rect[k], 0.22));
+    } else {
+      float dash = step(0.5, fract((p.x - p.y) * 1.5));
+      albedo = mix(albedo, vec3(0.92, 0.25, 0.10), dash * border(p, mark_rect[k], 0.12));
+    }
+  }
+  frag = vec4(shade(albedo, normalize(v_normal), v_world, v_light), 1.0);
+}
+)";
+
+// Sand particles: one low-poly sphere, instanced at each particle's centre.
+inline constexpr const char* kParticleVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 centre;
+uniform mat4 view_proj;
+uniform mat4 light_view_proj;
+uniform float radius;
+out vec3 v_normal;
+out vec3 v_world;
+out vec4 v_light;
+void main() {
+  vec3 w = centre + radius * position;
+  v_world = w;
+  v_normal = position;
+  v_light = light_view_proj * vec4(w, 1.0);
+  gl_Position = view_proj * vec4(w, 1.0);
+}
+)";
+inline constexpr const char* kParticleFragment = "#version 330 core\n" HUDSIM_SCENE_LIGHTING R"(
+in vec3 v_normal;
+in vec3 v_world;
+in vec4 v_light;
+out vec4 frag;
+void main() { frag = vec4(shade(vec3(0.74, 0.58, 0.34), normalize(v_normal), v_world, v_light), 1.0); }
+)";
+
+// The sky: a full-screen triangle; the colour from the view ray's elevation, and the sun's disc.
+inline constexpr const char* kSkyVertex = R"(#version 330 core
+out vec2 v_ndc;
+void main() {
+  vec2 p = vec2((gl_VertexID == 1) ? 3.0 : -1.0, (gl_VertexID == 2) ? 3.0 : -1.0);
+  v_ndc = p;
+  gl_Position = vec4(p, 0.9999, 1.0);
+}
+)";
+inline constexpr const char* kSkyFragment = R"(#version 330 core
+in vec2 v_ndc;
+uniform mat4 inv_view_proj;
+uniform vec3 sun_dir;
+uniform vec3 fog_rgb;
+out vec4 frag;
+void main() {
+  vec4 a = inv_view_proj * vec4(v_ndc, -1.0, 1.0);
+  vec4 b = inv_view_proj * vec4(v_ndc, 1.0, 1.0);
+  vec3 d = normalize(b.xyz / b.w - a.xyz / a.w);
+  float up = clamp(d.z, 0.0, 1.0);
+  vec3 zenith = vec3(0.22, 0.45, 0.80);
+  vec3 sky = mix(fog_rgb, zenith, pow(up, 0.55));
+  float s = max(dot(d, sun_dir), 0.0);
+  sky += vec3(1.0, 0.92, 0.75) * (smoothstep(0.9990, 0.9996, s) + 0.25 * pow(s, 64.0));
+  if (d.z < 0.0) sky = mix(fog_rgb, vec3(0.36, 0.37, 0.30), clamp(-d.z * 4.0, 0.0, 1.0));
+  frag = vec4(sky, 1.0);
+}
+)";
+
+// The path so far (top camera): a flat ribbon of one colour.
+inline constexpr const char* kFlatVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+uniform mat4 view_proj;
+void main() { gl_Position = view_proj * vec4(position, 1.0); }
+)";
+inline constexpr const char* kFlatFragment = R"(#version 330 core
+uniform vec3 colour;
+out vec4 frag;
+void main() { frag = vec4(colour, 1.0); }
+)";
+
+#undef HUDSIM_SCENE_LIGHTING
+
+}  // namespace hudsim::scene::shaders
