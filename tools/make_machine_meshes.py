@@ -17,7 +17,7 @@ ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "content",
 MATERIALS = {
     "body": (0.18, 0.49, 0.20),    # the tractor: bonnet, transmission, fenders (green)
     "tyre": (0.07, 0.07, 0.07),    # tyres
-    "cab": (0.16, 0.17, 0.19),     # cabin frame, roof, pillars, floor (dark grey)
+    "cab": (0.30, 0.32, 0.35),     # cabin frame, roof, pillars, floor (grey)
     "seat": (0.10, 0.10, 0.11),
     "axle": (0.22, 0.22, 0.24),    # axle, steering pivots, tie rod
     "loader": (0.95, 0.74, 0.10),  # the loader's arms and links (yellow)

@@ -75,7 +75,7 @@ struct SceneRenderer::Impl {
   cv::Mat image;
   std::size_t mesh_triangles = 0;
 
-  const Eigen::Vector3f sun_dir = Eigen::Vector3f(0.45f, -0.40f, 0.80f).normalized();
+  const Eigen::Vector3f sun_dir = Eigen::Vector3f(-0.45f, 0.35f, 0.80f).normalized();  // behind the start, high: lit faces towards the pile
   const Eigen::Vector3f fog_rgb{0.78f, 0.84f, 0.90f};
 
   void make_framebuffers() {

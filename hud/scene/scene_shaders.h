@@ -21,7 +21,7 @@ namespace hudsim::scene::shaders {
   "}\n"                                                                                           \
   "vec3 shade(vec3 albedo, vec3 n, vec3 world, vec4 ls) {\n"                                      \
   "  float lambert = max(dot(n, sun_dir), 0.0);\n"                                                \
-  "  float sky = 0.55 + 0.45 * n.z;\n"                                                            \
+  "  float sky = 0.65 + 0.35 * n.z;\n"                                                            \
   "  vec3 lit = albedo * (vec3(1.0, 0.96, 0.88) * 0.85 * lambert * sun_visibility(ls) +\n"       \
   "                       vec3(0.55, 0.62, 0.75) * 0.42 * sky);\n"                                \
   "  float d = length(world - eye);\n"                                                            \

@@ -155,8 +155,8 @@ void TerrainMesh::draw() const {
     glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
     return;
   }
-  glMultiDrawElements(GL_TRIANGLES, row_count_.data(), GL_UNSIGNED_INT, row_offset_.data(),
-                      static_cast<GLsizei>(row_count_.size()));
+  for (std::size_t q = 0; q < row_count_.size(); ++q)
+    if (row_count_[q] > 0) glDrawElements(GL_TRIANGLES, row_count_[q], GL_UNSIGNED_INT, row_offset_[q]);
 }
 
 }  // namespace hudsim::scene

@@ -5,7 +5,8 @@
 // Vertex: position (3), normal (3), sand depth above the base (1).
 // With `skip_bare`, quads whose four corners lie on the base are not drawn (the ground mesh under
 // the field draws that surface): each quad row has a fixed slice of the index buffer, rewritten
-// with the row, and the rows are drawn with one glMultiDrawElements.
+// with the row, and each row with sand is one glDrawElements (Mesa 22's llvmpipe drew nothing for a
+// glMultiDrawElements with empty rows in it).
 #pragma once
 
 #include <epoxy/gl.h>
