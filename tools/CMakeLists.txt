@@ -75,6 +75,12 @@ add_test(NAME hudsim.run.unknown_camera COMMAND sh -c
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(hudsim.run.unknown_camera PROPERTIES LABELS tools
   PASS_REGULAR_EXPRESSION "hudsim: error: --camera: unknown camera 'driver' \\(the cameras: cabin, chase, top\\)\nexit=2")
+# No GL context (glvnd finds no EGL vendor, as on a machine without Mesa's EGL): said, with the packages, exit 2.
+add_test(NAME hudsim.run.no_gl_context COMMAND sh -c
+  "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json $<TARGET_FILE:hudsim> run --until 1 --frames scene_no_gl 2>&1; echo exit=$?"
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(hudsim.run.no_gl_context PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION
+  "hudsim: error: the scene view needs OpenGL 3.3: EGL has no surfaceless platform.*install the Debian packages libegl1 libegl-mesa0 libgl1 libgl1-mesa-dri.*\nexit=2")
 # The main job's report: the summary's keys, its sand balance, the plots and the page.
 add_test(NAME hudsim.main_job_report COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_summary.py ${CMAKE_BINARY_DIR}/hudsim-report)
 set_tests_properties(hudsim.main_job_report PROPERTIES LABELS tools FIXTURES_REQUIRED main_report)

@@ -26,6 +26,9 @@ const bool registered = hudsim::tools::register_command([](CLI::App& app) -> hud
       ->check(hudsim::tools::number_in(0.1, 240.0))
       ->capture_default_str();
   sub->add_option("--frame-size", job->frame_size, "Size WxH of the frames and the video")->capture_default_str();
+  sub->add_option("--msaa", job->msaa, "Samples per pixel of the scene: 1 (none), 2, 4 or 8")
+      ->check(CLI::IsMember({1, 2, 4, 8}))
+      ->capture_default_str();
   sub->add_option("--until,--duration", job->until, "End the run at this simulated time in s at the latest "
                                                     "(default: the scenario's time limit)")
       ->check(hudsim::tools::number_in(1e-3, 86400.0));

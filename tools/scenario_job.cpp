@@ -184,6 +184,7 @@ std::unique_ptr<ScenarioSystems> add_scenario_systems(engine::Simulation& sim, c
     o.camera = job.camera;
     o.rate = job.frame_rate;
     o.size = parse_frame_size(job.frame_size, "--frame-size");
+    o.render.samples = job.msaa;
     recorder = std::make_unique<SceneRecorder>(content, *plugin, o);  // throws SceneUnavailable
     hud_size = recorder->hud_area().size();
   }

@@ -35,6 +35,7 @@ struct ScenarioJob {
   std::string camera = "cabin";      // the scene's camera for frames and video: cabin, chase, top
   double frame_rate = 10.0;          // Hz of simulated time, frames and video
   std::string frame_size = "1280x720";
+  int msaa = 4;                      // samples per pixel of the scene (1: no multisampling)
   std::string record;                // recording file; empty: DIR/controls.rec when there is a report
   double until = 0.0;                // s: end the run here at the latest (0: the time limit + 1 s, or 30 min)
   std::int64_t seed = -1;            // the sensors' noise seed (-1: the machine's)

@@ -350,9 +350,11 @@ const cv::Mat& SceneRenderer::render(const SceneFrame& frame, const SceneCamera&
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, s.shadow_tex);
 
-  // The bodies first (nearest in the cabin view: the depth test then rejects what they hide).
+  // The bodies first (nearest in the cabin view: the depth test then rejects what they hide); from
+  // the top they come last, over their path.
+  const bool top = camera.kind() == CameraKind::kTop;
   s.set_lighting(s.mesh_prog, camera, vp, light_vp);
-  s.draw_meshes(frame, s.mesh_prog);
+  if (!top) s.draw_meshes(frame, s.mesh_prog);
   timings_.triangles += s.mesh_triangles;
   // Sand particles.
   const std::size_t np = std::min(frame.particles.size() / 3, static_cast<std::size_t>(std::max(0, s.particle_cap)));
@@ -381,7 +383,7 @@ const cv::Mat& SceneRenderer::render(const SceneFrame& frame, const SceneCamera&
     timings_.triangles += s.ground->triangle_count();
   }
   // The path so far (the instructor's map): over everything on the ground.
-  if (camera.kind() == CameraKind::kTop && s.options.draw_path && s.path.size() >= 12) {
+  if (top && s.options.draw_path && s.path.size() >= 12) {
     glBindBuffer(GL_ARRAY_BUFFER, s.path_vbo);
     if (s.path.size() > s.path_capacity) {
       while (s.path_capacity < s.path.size()) s.path_capacity *= 2;
@@ -400,9 +402,10 @@ const cv::Mat& SceneRenderer::render(const SceneFrame& frame, const SceneCamera&
     glBindVertexArray(s.path_vao);
     glDrawArrays(GL_TRIANGLE_STRIP, 0, static_cast<GLsizei>(s.path.size() / 3));
     glEnable(GL_DEPTH_TEST);
-    // The machine over its path.
+    glClear(GL_DEPTH_BUFFER_BIT);  // the machine over its path
+  }
+  if (top) {
     s.set_lighting(s.mesh_prog, camera, vp, light_vp);
-    glClear(GL_DEPTH_BUFFER_BIT);
     s.draw_meshes(frame, s.mesh_prog);
   }
   // The sky last, behind everything (only the pixels nothing covered are shaded).

@@ -80,15 +80,17 @@ TEST(SceneRenderer, UploadsOnlyTheChangedSandRows) {
   EXPECT_EQ(r.timings().sand_rows_uploaded, 4);
 }
 
-// Where the sand field is bare its surface lies exactly on the ground: the sand's colour must win
-// everywhere (polygon offset on the ground), seen at a grazing angle from far away.
+// Where the sand's surface lies exactly on the ground (here 5 cm of sand over a base 5 cm below the
+// ground, so that the two surfaces coincide and differ in colour), the sand must win everywhere,
+// seen at a grazing angle from 25 m away: the ground is pushed back by a polygon offset. The
+// reference is the same scene with the ground 5 cm lower, where the sand wins by geometry; without
+// the offset, dozens of the field's pixels (75 of 160x120) turn to soil.
 TEST(SceneRenderer, BareSandDoesNotZFightWithTheGround) {
   ASSERT_TRUE(test_context());
   Yard y;
   y.desc.marks.clear();
   y.desc.meshes.clear();
-  // Paint the ground's soil and the field's surface apart: a thin film of sand over the field
-  // (depth 1 cm: still soil-coloured) is the same colour; compare with the field absent.
+  std::fill(y.desc.sand_base.height.begin(), y.desc.sand_base.height.end(), -0.05f);
   std::fill(y.sand.begin(), y.sand.end(), 0.0f);
   SceneCamera cam(CameraKind::kChase);
   BodyPose far;
@@ -98,19 +100,15 @@ TEST(SceneRenderer, BareSandDoesNotZFightWithTheGround) {
   f.poses = poses;
   f.sand_height = y.sand;
   cam.update(y.desc, f, 0.0);
-  SceneRenderer with_field(y.desc, {160, 120});
-  const cv::Mat a = with_field.render(f, cam).clone();
-  SceneDesc no_field = y.desc;
-  no_field.sand_base = {};
-  SceneRenderer without(no_field, {160, 120});
-  SceneFrame g = f;
-  g.sand_height = {};
-  const cv::Mat b = without.render(g, cam).clone();
-  cv::Mat diff;
+  SceneRenderer coincident(y.desc, {160, 120});
+  const cv::Mat a = coincident.render(f, cam).clone();
+  SceneDesc lowered = y.desc;
+  for (float& h : lowered.ground.height) h -= 0.05f;
+  SceneRenderer reference(lowered, {160, 120});
+  const cv::Mat b = reference.render(f, cam).clone();
+  cv::Mat diff, grey;
   cv::absdiff(a, b, diff);
-  cv::Mat grey;
   cv::cvtColor(diff, grey, cv::COLOR_BGR2GRAY);
-  // Interpolation differences (the sand grid is finer) stay tiny; z-fighting would flip pixels.
   EXPECT_LT(cv::countNonZero(grey > 24), 20);
 }
 
@@ -127,6 +125,35 @@ TEST(SceneRenderer, DrawsOnlyTheSandyQuads) {
   const double sandy = static_cast<double>(r.triangle_count() - 3224u);
   EXPECT_GT(sandy, 0.9 * 2 * M_PI * 1.5 * 1.5 / 0.01);
   EXPECT_LT(sandy, 1.2 * 2 * M_PI * 1.5 * 1.5 / 0.01);
+}
+
+}  // namespace
+}  // namespace hudsim::scene
+
+namespace hudsim::scene {
+namespace {
+
+// The instructor's map: the chassis' path so far, a magenta ribbon under the machine.
+TEST(SceneRenderer, TopCameraDrawsThePathSoFar) {
+  ASSERT_TRUE(testing::test_context());
+  Yard y;
+  SceneRenderer r(y.desc, {160, 120});
+  SceneCamera cam(CameraKind::kTop);
+  cam.set_map_area(y.desc.map_area[0], y.desc.map_area[1], y.desc.map_area[2], y.desc.map_area[3]);
+  auto magenta = [](const cv::Mat& m) {
+    cv::Mat mask;
+    cv::inRange(m, cv::Scalar(110, 0, 180), cv::Scalar(170, 60, 255), mask);
+    return cv::countNonZero(mask);
+  };
+  SceneFrame f = y.frame();
+  cam.update(y.desc, f, 0.0);
+  EXPECT_EQ(magenta(r.render(f, cam)), 0);
+  for (int k = 0; k <= 20; ++k) {  // drives 5 m along y = -2.5 m (beside the machine's final place)
+    y.poses[0].p[0] = -2.0 + 0.25 * k;
+    y.poses[0].p[1] = -2.5;
+    r.trace_path(y.frame());
+  }
+  EXPECT_GT(magenta(r.render(y.frame(), cam)), 40);
 }
 
 }  // namespace
