@@ -298,6 +298,7 @@ int run_scenario_job(const ScenarioJob& job_in) {
   if (!job.report.empty()) std::filesystem::create_directories(job.report);
   if (job.record.empty() && !job.report.empty()) job.record = (std::filesystem::path(job.report) / "controls.rec").string();
   check_writable(job.record);
+  if (!job.frames.empty() || !job.video.empty()) camera_from_name(job.camera);  // before the content loads
   const JobContent content = load_job_content(job.scenario, job.seed);  // throws std::invalid_argument
   const dsl::ScenarioDesc& sc = content.scenario;
 
