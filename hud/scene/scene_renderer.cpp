@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <vector>
 
 #include "hud/scene/scene_gl.h"
@@ -232,21 +234,29 @@ SceneRenderer::SceneRenderer(const SceneDesc& desc, cv::Size size, SceneOptions 
   s.particle_cap = desc.particle_cap;
   s.mesh_prog = make_program("mesh", shaders::kMeshVertex, shaders::kMeshFragment);
   s.depth_prog = make_program("depth", shaders::kDepthVertex, shaders::kDepthFragment);
-  s.terrain_prog = make_program("terrain", shaders::kTerrainVertex, shaders::kTerrainFragment);
+  // The marks never change: the terrain program carries them as constants.
+  std::string marks;
+  for (const GroundMark& m : s.marks) {
+    char call[192];
+    std::snprintf(call, sizeof call, "albedo = %s(albedo, p, vec4(%.6f, %.6f, %.6f, %.6f), aa);\n    ",
+                  m.kind == GroundMark::Kind::kZone ? "zone_mark" : "pile_mark", m.x0, m.y0, m.x1, m.y1);
+    marks += call;
+  }
+  std::string terrain_fragment = shaders::kTerrainFragment;
+  terrain_fragment.replace(terrain_fragment.find("/*MARKS*/"), 9, marks);
+  s.terrain_prog = make_program("terrain", shaders::kTerrainVertex, terrain_fragment.c_str());
   s.particle_prog = make_program("particle", shaders::kParticleVertex, shaders::kParticleFragment);
   s.sky_prog = make_program("sky", shaders::kSkyVertex, shaders::kSkyFragment);
   s.flat_prog = make_program("flat", shaders::kFlatVertex, shaders::kFlatFragment);
-  // The marks on the ground never change: the terrain program keeps them.
   glUseProgram(s.terrain_prog);
-  glUniform1i(glGetUniformLocation(s.terrain_prog, "mark_count"), static_cast<GLint>(s.marks.size()));
+  double lo_x = 1.0, lo_y = 1.0, hi_x = 0.0, hi_y = 0.0;  // empty: no marks
   for (std::size_t k = 0; k < s.marks.size(); ++k) {
     const GroundMark& m = s.marks[k];
-    const std::string i = std::to_string(k);
-    glUniform4f(glGetUniformLocation(s.terrain_prog, ("mark_rect[" + i + "]").c_str()), float(m.x0), float(m.y0),
-                float(m.x1), float(m.y1));
-    glUniform1i(glGetUniformLocation(s.terrain_prog, ("mark_kind[" + i + "]").c_str()),
-                m.kind == GroundMark::Kind::kZone ? 0 : 1);
+    lo_x = k ? std::min(lo_x, m.x0) : m.x0, lo_y = k ? std::min(lo_y, m.y0) : m.y0;
+    hi_x = k ? std::max(hi_x, m.x1) : m.x1, hi_y = k ? std::max(hi_y, m.y1) : m.y1;
   }
+  glUniform4f(glGetUniformLocation(s.terrain_prog, "mark_bounds"), float(lo_x - 0.5), float(lo_y - 0.5),
+              float(hi_x + 0.5), float(hi_y + 0.5));
   glUseProgram(0);
   s.make_framebuffers();
   s.make_meshes(desc);

@@ -1,36 +1,38 @@
 // The scene's GLSL 3.30 programs (internal to hud/scene). One lighting model for every surface:
-// a sun (Lambert) with a shadow map (one tap, the sampler's linear compare filters 2x2), a sky ambient term, and exponential distance fog
-// towards the horizon's colour.
+// a sun (Lambert) with a shadow map (one tap, the sampler's linear compare filters 2x2), a sky
+// ambient term, and exponential distance fog towards the horizon's colour.
 #pragma once
 
 namespace hudsim::scene::shaders {
 
-// Shared by the lit programs: sun, shadow, fog.
+// Shared by the lit programs. The fog is computed per vertex (HUDSIM_SCENE_FOG, vertex stages);
+// per pixel: the sun with its shadow and the sky light (HUDSIM_SCENE_LIGHTING, fragment stages).
+// Per-pixel work is what llvmpipe pays for, four times over with MSAA: keep it short.
+#define HUDSIM_SCENE_FOG                                                                          \
+  "uniform vec3 eye;\n"                                                                           \
+  "uniform float fog_density;\n"                                                                  \
+  "float fog_of(vec3 world) { return clamp(1.0 - exp(-fog_density * length(world - eye)), 0.0, 1.0); }\n"
 #define HUDSIM_SCENE_LIGHTING                                                                     \
   "uniform vec3 sun_dir;\n"                                                                       \
-  "uniform vec3 eye;\n"                                                                           \
   "uniform vec3 fog_rgb;\n"                                                                       \
-  "uniform float fog_density;\n"                                                                  \
   "uniform sampler2DShadow shadow_map;\n"                                                         \
   "uniform int use_shadow;\n"                                                                     \
   "float sun_visibility(vec4 ls) {\n"                                                             \
   "  if (use_shadow == 0) return 1.0;\n"                                                          \
   "  vec3 p = ls.xyz / ls.w * 0.5 + 0.5;\n"                                                       \
   "  if (p.x <= 0.0 || p.x >= 1.0 || p.y <= 0.0 || p.y >= 1.0 || p.z >= 1.0) return 1.0;\n"      \
-  "  return texture(shadow_map, vec3(p.xy, p.z - 0.0015));  /* linear compare: 2x2 PCF */\n"   \
+  "  return texture(shadow_map, vec3(p.xy, p.z - 0.0015));  /* linear compare: 2x2 PCF */\n"     \
   "}\n"                                                                                           \
-  "vec3 shade(vec3 albedo, vec3 n, vec3 world, vec4 ls) {\n"                                      \
+  "vec3 shade(vec3 albedo, vec3 n, float fog, vec4 ls) {\n"                                       \
   "  float lambert = max(dot(n, sun_dir), 0.0);\n"                                                \
   "  float sky = 0.65 + 0.35 * n.z;\n"                                                            \
   "  vec3 lit = albedo * (vec3(1.0, 0.96, 0.88) * 0.85 * lambert * sun_visibility(ls) +\n"       \
   "                       vec3(0.55, 0.62, 0.75) * 0.42 * sky);\n"                                \
-  "  float d = length(world - eye);\n"                                                            \
-  "  float fog = 1.0 - exp(-fog_density * d);\n"                                                  \
-  "  return mix(lit, fog_rgb, clamp(fog, 0.0, 1.0));\n"                                           \
+  "  return mix(lit, fog_rgb, fog);\n"                                                            \
   "}\n"
 
 // Body meshes: per-vertex colour, one model matrix per body.
-inline constexpr const char* kMeshVertex = R"(#version 330 core
+inline constexpr const char* kMeshVertex = "#version 330 core\n" HUDSIM_SCENE_FOG R"(
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec3 colour;
@@ -38,28 +40,31 @@ uniform mat4 model;
 uniform mat4 view_proj;
 uniform mat4 light_view_proj;
 out vec3 v_normal;
-out vec3 v_world;
+out vec3 v_to_eye;
 out vec3 v_colour;
 out vec4 v_light;
+out float v_fog;
 void main() {
   vec4 w = model * vec4(position, 1.0);
-  v_world = w.xyz;
+  v_to_eye = eye - w.xyz;
   v_normal = mat3(model) * normal;
   v_colour = colour;
   v_light = light_view_proj * w;
+  v_fog = fog_of(w.xyz);
   gl_Position = view_proj * w;
 }
 )";
 inline constexpr const char* kMeshFragment = "#version 330 core\n" HUDSIM_SCENE_LIGHTING R"(
 in vec3 v_normal;
-in vec3 v_world;
+in vec3 v_to_eye;
 in vec3 v_colour;
 in vec4 v_light;
+in float v_fog;
 out vec4 frag;
 void main() {
   vec3 n = normalize(v_normal);
-  if (dot(n, eye - v_world) < 0.0) n = -n;  // two-sided: the normal towards the viewer
-  frag = vec4(shade(v_colour, n, v_world, v_light), 1.0);
+  if (dot(n, v_to_eye) < 0.0) n = -n;  // two-sided: the normal towards the viewer
+  frag = vec4(shade(v_colour, n, v_fog, v_light), 1.0);
 }
 )";
 
@@ -75,94 +80,100 @@ void main() {}
 )";
 
 // The ground and the sand: soil where the sand is thin, sand where it is deep; a faint 1 m grid
-// on the soil; the dump zone and the pile painted on by rectangle (up to 8 marks).
-inline constexpr const char* kTerrainVertex = R"(#version 330 core
+// on the soil; the dump zone and the pile painted on by rectangle, looked at only inside their
+// common bounds: the renderer writes one call per mark, with its rectangle as constants, in place
+// of /*MARKS*/ (llvmpipe runs a loop over uniform arrays far slower). The soil's two-tone variation is per vertex.
+inline constexpr const char* kTerrainVertex = "#version 330 core\n" HUDSIM_SCENE_FOG R"(
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in float depth;
 uniform mat4 view_proj;
 uniform mat4 light_view_proj;
 out vec3 v_normal;
-out vec3 v_world;
+out vec2 v_xy;
 out float v_depth;
 out vec4 v_light;
+out float v_fog;
+out float v_patch;
 void main() {
-  v_world = position;
+  vec2 p = position.xy;
+  v_xy = p;
   v_normal = normal;
   v_depth = depth;
   v_light = light_view_proj * vec4(position, 1.0);
+  v_fog = fog_of(position);
+  v_patch = 0.5 + 0.5 * sin(p.x * 0.9 + sin(p.y * 0.7)) * sin(p.y * 0.8 + 0.5 * sin(p.x * 0.6));
   gl_Position = view_proj * vec4(position, 1.0);
 }
 )";
 inline constexpr const char* kTerrainFragment = "#version 330 core\n" HUDSIM_SCENE_LIGHTING R"(
 in vec3 v_normal;
-in vec3 v_world;
+in vec2 v_xy;
 in float v_depth;
 in vec4 v_light;
-uniform int mark_count;
-uniform vec4 mark_rect[8];   // x0, y0, x1, y1
-uniform int mark_kind[8];    // 0: zone, 1: pile
+in float v_fog;
+in float v_patch;
+uniform vec4 mark_bounds;    // all marks' rectangles, x0, y0, x1, y1
 uniform float line_scale;    // grid line weight (0: no grid)
 out vec4 frag;
-// 1 inside a band of width w along the rectangle's border, 0 elsewhere (anti-aliased).
-float border(vec2 p, vec4 r, float w) {
+// 1 inside a band of width w along the rectangle's border, 0 elsewhere (anti-aliased over aa).
+float border(vec2 p, vec4 r, float w, float aa) {
   vec2 lo = p - r.xy, hi = r.zw - p;
   float inside = min(min(lo.x, lo.y), min(hi.x, hi.y));
-  float aa = max(fwidth(inside), 1e-4);
-  return smoothstep(-aa, aa, inside) * (1.0 - smoothstep(w - aa, w + aa, inside));
+  return clamp(inside / aa + 0.5, 0.0, 1.0) * clamp((w - inside) / aa + 0.5, 0.0, 1.0);
 }
-float inside_rect(vec2 p, vec4 r) {
-  return step(r.x, p.x) * step(p.x, r.z) * step(r.y, p.y) * step(p.y, r.w);
+// The dump zone: a blue tint inside, blue and white dashes along the border.
+vec3 zone_mark(vec3 albedo, vec2 p, vec4 r, float aa) {
+  float inside = step(r.x, p.x) * step(p.x, r.z) * step(r.y, p.y) * step(p.y, r.w);
+  albedo = mix(albedo, vec3(0.10, 0.45, 0.95), 0.18 * inside);
+  float dash = step(0.5, fract(p.x + p.y));
+  return mix(albedo, mix(vec3(0.95), vec3(0.05, 0.40, 0.95), dash), border(p, r, 0.22, aa));
+}
+// A pile's footprint: red dashes.
+vec3 pile_mark(vec3 albedo, vec2 p, vec4 r, float aa) {
+  float dash = step(0.5, fract((p.x - p.y) * 1.5));
+  return mix(albedo, vec3(0.92, 0.25, 0.10), dash * border(p, r, 0.12, aa));
 }
 void main() {
-  vec2 p = v_world.xy;
-  vec3 soil = vec3(0.34, 0.36, 0.22);
-  // a gentle two-tone variation and a faint metre grid give the eye distance and speed
-  float patch = 0.5 + 0.5 * sin(p.x * 0.9 + sin(p.y * 0.7)) * sin(p.y * 0.8 + 0.5 * sin(p.x * 0.6));
-  soil *= 0.9 + 0.14 * patch;
-  vec2 g = abs(fract(p + 0.5) - 0.5) / max(fwidth(p), vec2(1e-4));
+  vec2 p = v_xy;
+  vec2 fw = max(fwidth(p), vec2(1e-4));
+  vec2 g = abs(fract(p + 0.5) - 0.5) / fw;
   float grid = 1.0 - clamp(min(g.x, g.y), 0.0, 1.0);
-  soil *= 1.0 - 0.18 * grid * line_scale;
-  vec3 sand = vec3(0.80, 0.66, 0.42) * (0.94 + 0.06 * patch);
-  vec3 albedo = mix(soil, sand, smoothstep(0.004, 0.04, v_depth));
-  for (int k = 0; k < mark_count; ++k) {
-    if (mark_kind[k] == 0) {
-      albedo = mix(albedo, vec3(0.10, 0.45, 0.95), 0.18 * inside_rect(p, mark_rect[k]));
-      float dash = step(0.5, fract((p.x + p.y) * 1.0));
-      albedo = mix(albedo, mix(vec3(0.95), vec3(0.05, 0.40, 0.95), dash), border(p, mark_rect[k], 0.22));
-    } else {
-      float dash = step(0.5, fract((p.x - p.y) * 1.5));
-      albedo = mix(albedo, vec3(0.92, 0.25, 0.10), dash * border(p, mark_rect[k], 0.12));
-    }
+  vec3 soil = vec3(0.34, 0.36, 0.22) * ((0.9 + 0.14 * v_patch) * (1.0 - 0.18 * grid * line_scale));
+  vec3 sand = vec3(0.80, 0.66, 0.42) * (0.94 + 0.06 * v_patch);
+  vec3 albedo = mix(soil, sand, clamp((v_depth - 0.004) * 27.8, 0.0, 1.0));
+  if (p.x >= mark_bounds.x && p.y >= mark_bounds.y && p.x <= mark_bounds.z && p.y <= mark_bounds.w) {
+    float aa = max(fw.x, fw.y);
+    /*MARKS*/
   }
-  frag = vec4(shade(albedo, normalize(v_normal), v_world, v_light), 1.0);
+  frag = vec4(shade(albedo, normalize(v_normal), v_fog, v_light), 1.0);
 }
 )";
 
 // Sand particles: one low-poly sphere, instanced at each particle's centre.
-inline constexpr const char* kParticleVertex = R"(#version 330 core
+inline constexpr const char* kParticleVertex = "#version 330 core\n" HUDSIM_SCENE_FOG R"(
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 centre;
 uniform mat4 view_proj;
 uniform mat4 light_view_proj;
 uniform float radius;
 out vec3 v_normal;
-out vec3 v_world;
 out vec4 v_light;
+out float v_fog;
 void main() {
   vec3 w = centre + radius * position;
-  v_world = w;
   v_normal = position;
   v_light = light_view_proj * vec4(w, 1.0);
+  v_fog = fog_of(w);
   gl_Position = view_proj * vec4(w, 1.0);
 }
 )";
 inline constexpr const char* kParticleFragment = "#version 330 core\n" HUDSIM_SCENE_LIGHTING R"(
 in vec3 v_normal;
-in vec3 v_world;
 in vec4 v_light;
+in float v_fog;
 out vec4 frag;
-void main() { frag = vec4(shade(vec3(0.74, 0.58, 0.34), normalize(v_normal), v_world, v_light), 1.0); }
+void main() { frag = vec4(shade(vec3(0.74, 0.58, 0.34), normalize(v_normal), v_fog, v_light), 1.0); }
 )";
 
 // The sky: a full-screen triangle; the colour from the view ray's elevation, and the sun's disc.
@@ -207,5 +218,6 @@ void main() { frag = vec4(colour, 1.0); }
 )";
 
 #undef HUDSIM_SCENE_LIGHTING
+#undef HUDSIM_SCENE_FOG
 
 }  // namespace hudsim::scene::shaders
