@@ -1,8 +1,10 @@
 // Draws a SceneDesc at a SceneFrame from a SceneCamera into an offscreen image (cv::Mat, BGR):
 //   1. shadow pass   the body meshes' depth from the sun (1024^2, orthographic over the machine)
-//   2. colour pass   into a 4x multisampled framebuffer: sky, ground (pushed back by a polygon
-//                    offset, so the sand surface over it never z-fights), sand surface, body
-//                    meshes, sand particles (instanced spheres), the path so far (top camera)
+//   2. colour pass   into a 4x multisampled framebuffer, nearest first so that the depth test
+//                    rejects what is hidden: body meshes, sand particles (instanced spheres), the
+//                    sand surface (only its sandy quads), the ground (pushed back by a polygon
+//                    offset, so the bare sand never z-fights with it), the path so far (top
+//                    camera, with the machine over it), the sky last (only where nothing is)
 //   3. resolve       the multisampled image blitted to a single-sampled one, read back as BGR
 //                    (the projection flips y, so the rows come out top first with no copy)
 // Needs a current GL context (scene_gl_context.h) for its whole life. Buffers are made once; a
