@@ -32,7 +32,10 @@ target_compile_definitions(scene_tests PRIVATE
   HUDSIM_CONTENT_DIR="${HUDSIM_SOURCE_DIR}/content"
   HUDSIM_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   HUDSIM_BUILD_DIR="${CMAKE_BINARY_DIR}")
-gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scene
+# One process for all of them: the GL context and the shaders are made once (about 1 s), not once per
+# test; the gtest output names the failing case.
+add_test(NAME scene_tests COMMAND scene_tests)
+set_tests_properties(scene_tests PROPERTIES LABELS scene
                      ENVIRONMENT "MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa_shader_cache")
 
 # Benchmarks: one program per tests/bench/*_bench.cpp, built into build/bin/.
