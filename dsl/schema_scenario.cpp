@@ -122,7 +122,10 @@ const Section breakdown_section{
         prop("message", text(), "banner text (hudlint warns when missing)"),
         prop("detail", text(), "a second, smaller line"),
         prop("image", path(), "an icon (PNG) shown with the banner"),
-        prop("ends_run", boolean(), "the breakdown ends the run").defaults("on"),
+        prop("ends_run", boolean(),
+             "the breakdown ends the run; off: its banner shows while it holds (above every alarm) and the run "
+             "goes on")
+            .defaults("on"),
     }};
 
 SourcePos pos_of(const Block& b) {

@@ -392,6 +392,14 @@ void ScenarioRuntime::update_hud(double) {
     banner_ = {true, &b.message, &b.detail, &b.image, dsl::AlarmPriority::danger, true};
     return;
   }
+  // A breakdown that does not end the run (ends_run = off) shows its banner while it holds, above
+  // every alarm (the first such breakdown written wins).
+  for (std::size_t i = 0; i < breakdowns_.size(); ++i) {
+    const dsl::BreakdownDesc& b = scenario_.breakdowns[i];
+    if (b.ends_run || !breakdowns_[i].value()) continue;
+    banner_ = {true, &b.message, &b.detail, &b.image, dsl::AlarmPriority::danger, true};
+    return;
+  }
   // The most important alarm: higher priority first, then unacknowledged, then file order.
   int best = -1;
   auto rank = [&](std::size_t i) {

@@ -70,7 +70,8 @@ struct ScenarioEvent {
   int index = -1;  // task, alarm, or (kCue) the index into cue_names()
 };
 
-// The banner the HUD draws: a breakdown (after the run ended in one) or the most important alarm.
+// The banner the HUD draws: a breakdown (after the run ended in one, or while one with ends_run = off
+// holds) or else the most important alarm.
 struct BannerState {
   bool active = false;
   const std::string* text = nullptr;

@@ -142,6 +142,37 @@ TEST(ScenarioRuntime, BreakdownEndsTheRunWithItsOwnBanner) {
   EXPECT_EQ(r.rt->end_time(), t_end);
 }
 
+// A breakdown with ends_run = off does not end the run: its banner shows (danger, blinking, above
+// the alarms) while its condition holds, and goes when it clears.
+TEST(ScenarioRuntime, ABreakdownThatDoesNotEndTheRunShowsItsBannerWhileItHolds) {
+  Rig r(R"(
+scenario "stall" {
+  goal = sand.moved >= 100 kg
+  breakdown stalled when engine.speed < 10 rad/s for 1 s { message = "STALLED"  detail = "restart"  ends_run = off }
+  alarm fuel when fuel.level <= 10 % { priority = danger  message = "FUEL" }
+  task t "T" { done when time > 100 s }
+}
+)");
+  r.set("engine.speed", 200);
+  r.set("fuel.level", 0.05);
+  r.run_to(0.5);
+  ASSERT_TRUE(r.rt->banner().active);
+  EXPECT_EQ(*r.rt->banner().text, "FUEL");
+  r.set("engine.speed", 0);
+  r.run_to(1.2);  // not yet held for 1 s
+  EXPECT_EQ(*r.rt->banner().text, "FUEL");
+  r.run_to(1.6);
+  EXPECT_EQ(r.rt->outcome(), Outcome::kRunning);
+  EXPECT_EQ(*r.rt->banner().text, "STALLED");
+  EXPECT_EQ(*r.rt->banner().detail, "restart");
+  EXPECT_EQ(r.rt->banner().priority, dsl::AlarmPriority::danger);
+  EXPECT_TRUE(r.rt->banner().blink);
+  r.set("engine.speed", 200);
+  r.run_to(1.7);
+  EXPECT_EQ(r.rt->outcome(), Outcome::kRunning);
+  EXPECT_EQ(*r.rt->banner().text, "FUEL");
+}
+
 TEST(ScenarioRuntime, GoalAndTimeLimitEndTheRun) {
   Rig ok(kBasic);
   ok.set("sand.moved", 100);
