@@ -103,9 +103,9 @@ void SceneCamera::update(const SceneDesc& desc, const SceneFrame& frame, double 
   placed_ = true;
 }
 
-Eigen::Matrix4f SceneCamera::view() const {
-  const Eigen::Vector3d f = (target_ - eye_).normalized();
-  Eigen::Vector3d s = f.cross(up_);
+Eigen::Matrix4d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, const Eigen::Vector3d& up) {
+  const Eigen::Vector3d f = (target - eye).normalized();
+  Eigen::Vector3d s = f.cross(up);
   if (s.norm() < 1e-9) s = f.cross(Eigen::Vector3d::UnitX());
   s.normalize();
   const Eigen::Vector3d u = s.cross(f);
@@ -113,9 +113,11 @@ Eigen::Matrix4f SceneCamera::view() const {
   m.block<1, 3>(0, 0) = s.transpose();
   m.block<1, 3>(1, 0) = u.transpose();
   m.block<1, 3>(2, 0) = -f.transpose();
-  m(0, 3) = -s.dot(eye_), m(1, 3) = -u.dot(eye_), m(2, 3) = f.dot(eye_);
-  return m.cast<float>();
+  m(0, 3) = -s.dot(eye), m(1, 3) = -u.dot(eye), m(2, 3) = f.dot(eye);
+  return m;
 }
+
+Eigen::Matrix4f SceneCamera::view() const { return look_at(eye_, target_, up_).cast<float>(); }
 
 Eigen::Matrix4f SceneCamera::projection(double aspect) const {
   Eigen::Matrix4d p = Eigen::Matrix4d::Zero();

@@ -21,6 +21,10 @@ std::optional<CameraKind> parse_camera(std::string_view name);
 const char* camera_name(CameraKind kind);
 inline constexpr const char* kCameraNames = "cabin, chase, top";
 
+// The view matrix of an eye looking at target with `up` as the up direction (right-handed, the
+// camera looking down its -z); when up is along the line of sight, x is the up direction instead.
+Eigen::Matrix4d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, const Eigen::Vector3d& up);
+
 class SceneCamera {
  public:
   explicit SceneCamera(CameraKind kind = CameraKind::kChase) : kind_(kind) {}

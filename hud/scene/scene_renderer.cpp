@@ -205,14 +205,7 @@ struct SceneRenderer::Impl {
       c = Eigen::Vector3f(float(p.p[0]), float(p.p[1]), float(p.p[2]));
     }
     const Eigen::Vector3f eye = c + 40.0f * sun_dir;
-    const Eigen::Vector3f f = (c - eye).normalized();
-    const Eigen::Vector3f s = f.cross(Eigen::Vector3f::UnitZ()).normalized();
-    const Eigen::Vector3f u = s.cross(f);
-    Eigen::Matrix4f v = Eigen::Matrix4f::Identity();
-    v.block<1, 3>(0, 0) = s.transpose();
-    v.block<1, 3>(1, 0) = u.transpose();
-    v.block<1, 3>(2, 0) = -f.transpose();
-    v(0, 3) = -s.dot(eye), v(1, 3) = -u.dot(eye), v(2, 3) = f.dot(eye);
+    const Eigen::Matrix4f v = look_at(eye.cast<double>(), c.cast<double>(), Eigen::Vector3d::UnitZ()).cast<float>();
     const float r = 9.0f, n = 20.0f, fr = 60.0f;
     Eigen::Matrix4f p = Eigen::Matrix4f::Zero();
     p(0, 0) = 1.0f / r, p(1, 1) = 1.0f / r;
