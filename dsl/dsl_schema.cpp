@@ -52,7 +52,11 @@ std::string Type::describe() const {
       if (std::isfinite(min) && std::isfinite(max)) base += fmt::format(" from {} to {}", min, max);
       else if (std::isfinite(min)) base += fmt::format(" >= {}", min);
       break;
-    case TypeKind::Integer: base = "a whole number"; break;
+    case TypeKind::Integer:
+      base = "a whole number";
+      if (std::isfinite(min) && std::isfinite(max)) base += fmt::format(" from {} to {}", min, max);
+      else if (std::isfinite(min)) base += fmt::format(" >= {}", min);
+      break;
     case TypeKind::Bool: base = "on/off (true/false)"; break;
     case TypeKind::String: base = "a string"; break;
     case TypeKind::Path: base = "a file path (string)"; break;
@@ -299,9 +303,13 @@ bool check_value(Session& s, const Expr& x, const Type& type, std::string_view w
     case TypeKind::Number: return check_number(s, x, type, what);
     case TypeKind::Integer:
       if (x.kind != ExprKind::Number || x.has_unit || x.number != std::floor(x.number)) return wrong();
-      if (x.number < type.min || x.number > type.max) {
-        s.diags.error("E025", x.range, fmt::format("'{}' is out of bounds: {} not in {}..{}", what, x.number, type.min, type.max));
-        return false;
+      {
+        // Whole numbers are read as 32-bit integers: the key's own bounds within that range.
+        double lo = std::max(type.min, kIntegerMin), hi = std::min(type.max, kIntegerMax);
+        if (!(x.number >= lo && x.number <= hi)) {
+          s.diags.error("E025", x.range, fmt::format("'{}' is out of bounds: {} not in {}..{}", what, x.number, lo, hi));
+          return false;
+        }
       }
       return true;
     case TypeKind::Bool: return x.kind == ExprKind::Bool ? true : wrong();
@@ -532,7 +540,14 @@ double Block::number(std::string_view key) const {
   const Expr* x = expr(key);
   return x && x->kind == ExprKind::Number ? x->number : 0.0;
 }
-int Block::integer(std::string_view key) const { return static_cast<int>(number(key)); }
+int Block::integer(std::string_view key) const {
+  // Checked against kIntegerMin..kIntegerMax when the file was checked; clamped here as well so that
+  // an unchecked value can never make the cast undefined.
+  double v = number(key);
+  if (!(v >= kIntegerMin)) return v > 0 ? static_cast<int>(kIntegerMax) : static_cast<int>(kIntegerMin);
+  if (v > kIntegerMax) return static_cast<int>(kIntegerMax);
+  return static_cast<int>(v);
+}
 bool Block::boolean(std::string_view key) const {
   const Expr* x = expr(key);
   return x && x->kind == ExprKind::Bool && x->number != 0.0;

@@ -56,6 +56,9 @@ struct Type {
 Type number(Dim d = dims::none);  // a quantity of dimension d
 Type any_quantity();              // a number of any dimension
 Type integer();
+// The range of every whole-number setting (a 32-bit integer); a key may narrow it.
+inline constexpr double kIntegerMin = -2147483648.0;
+inline constexpr double kIntegerMax = 2147483647.0;
 Type boolean();
 Type text();
 Type path();

@@ -67,7 +67,7 @@ const Section torque_section{
     "A constant generalized force on a tree joint coordinate (a motor torque, a prismatic force).",
     {
         prop("joint", name(), "tree joint").required(),
-        prop("coordinate", integer(), "coordinate of the joint (0 = first)").defaults("0"),
+        prop("coordinate", integer().at_least(0.0), "coordinate of the joint (0 = first)").defaults("0"),
         prop("value", any_quantity(), "torque (N m) or force (N)").required(),
     }};
 
@@ -101,7 +101,7 @@ const Section mechanism_section{
              "loop-closure method: penalty, ALI3-P (trapezoidal), or Lagrange multipliers with Baumgarte terms")
             .defaults("penalty"),
         prop("step", number(dims::time).at_least(1e-7), "integration step").defaults("1.3 ms"),
-        prop("newton_iterations", integer(), "maximum Newton iterations (trapezoidal)").defaults("20"),
+        prop("newton_iterations", integer().between(1, 1000), "maximum Newton iterations (trapezoidal)").defaults("20"),
         prop("newton_tolerance", number().at_least(1e-16),
              "stop test of the trapezoidal rule's iterations, relative: the position correction h^2/4 |da| "
              "at most this times the step's displacement h |v| + h^2/4 |a| (or at most 1e-4 of the step's "
