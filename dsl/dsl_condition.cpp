@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "dsl/dsl_diag.h"
 #include "dsl/dsl_syntax.h"
@@ -67,6 +68,12 @@ class Compiler {
   }
 
   int numeric(const Expr& x, NumInfo& info) {
+    ++depth_;
+    struct Leave {
+      int& d;
+      ~Leave() { --d; }
+    } leave{depth_};
+    if (too_much(x)) return -1;
     switch (x.kind) {
       case ExprKind::Number: {
         CondNode n;
@@ -359,7 +366,65 @@ class Compiler {
     return emit(n);
   }
 
+  // Guards every recursive step: too deep or too large is one error (E026) at `x`, then the
+  // compilation unwinds without further work.
+  bool too_much(const Expr& x) {
+    if (aborted_) return true;
+    auto through = [&](Diagnostic& d) {
+      if (!stack_.empty()) d.note(fmt::format("inside the named conditions: {}", fmt::join(stack_, " -> ")));
+    };
+    if (depth_ > kMaxConditionDepth) {
+      Diagnostic& d = diags_.error("E026", x.range,
+                                   fmt::format("condition nested too deep, limit {} levels (named conditions count "
+                                               "as the levels of their bodies)",
+                                               kMaxConditionDepth));
+      through(d);
+      aborted_ = true;
+    } else if (out_.nodes.size() > kMaxConditionNodes) {
+      Diagnostic& d = diags_.error("E026", x.range,
+                                   fmt::format("condition too large, limit {} operations (its named conditions "
+                                               "included)",
+                                               kMaxConditionNodes));
+      through(d);
+      aborted_ = true;
+    }
+    if (aborted_) ok_ = false;
+    return aborted_;
+  }
+
+  // A chain `a and b or c ...` is a left-deep tree as long as the chain: walk its left spine in a
+  // loop so that only parentheses (and named conditions) recurse.
+  int chain(const Expr& top) {
+    std::vector<const Expr*> spine;
+    const Expr* leaf = &top;
+    while (leaf->kind == ExprKind::And || leaf->kind == ExprKind::Or) {
+      spine.push_back(leaf);
+      leaf = &leaf->args[0];
+    }
+    int acc = boolean(*leaf);
+    for (size_t i = spine.size(); i-- > 0;) {
+      if (aborted_) return fail();
+      int b = boolean(spine[i]->args[1]);
+      if (acc < 0 || b < 0) {
+        acc = -1;
+        continue;
+      }
+      CondNode n;
+      n.op = spine[i]->kind == ExprKind::And ? CondOp::And : CondOp::Or;
+      n.a = acc;
+      n.b = b;
+      acc = emit(n);
+    }
+    return acc;
+  }
+
   int boolean(const Expr& x) {
+    ++depth_;
+    struct Leave {
+      int& d;
+      ~Leave() { --d; }
+    } leave{depth_};
+    if (too_much(x)) return -1;
     switch (x.kind) {
       case ExprKind::Inside: return inside(x);
       case ExprKind::Compare: return compare(x);
@@ -381,16 +446,7 @@ class Compiler {
         return emit(n);
       }
       case ExprKind::And:
-      case ExprKind::Or: {
-        int a = boolean(x.args[0]);
-        int b = boolean(x.args[1]);
-        if (a < 0 || b < 0) return -1;
-        CondNode n;
-        n.op = x.kind == ExprKind::And ? CondOp::And : CondOp::Or;
-        n.a = a;
-        n.b = b;
-        return emit(n);
-      }
+      case ExprKind::Or: return chain(x);
       case ExprKind::For: {
         int a = boolean(x.args[0]);
         const Expr& d = x.args[1];
@@ -421,9 +477,15 @@ class Compiler {
                   .note(fmt::format("through: {} -> {}", fmt::join(stack_, " -> "), x.text));
               return fail();
             }
+          // Compiled once per program and shared by every later use: the nodes of a named condition
+          // are a pure function of its body (its stateful nodes -- hold, latch, deadband -- see the
+          // same inputs wherever it is used), so sharing them keeps the program linear in the source
+          // where expanding each use again grows exponentially with names used several times.
+          if (auto it = compiled_.find(x.text); it != compiled_.end()) return it->second;
           stack_.push_back(x.text);
           int r = boolean(*body);
           stack_.pop_back();
+          if (!aborted_) compiled_.emplace(x.text, r);
           return r;
         }
         if (scope_.signal && scope_.signal(x.text).known) {
@@ -450,6 +512,9 @@ class Compiler {
   Diagnostics& diags_;
   ConditionProgram& out_;
   std::vector<std::string> stack_;
+  std::map<std::string, int, std::less<>> compiled_;  // named condition -> its node (-1: failed)
+  int depth_ = 0;         // boolean()/numeric() calls under way
+  bool aborted_ = false;  // a limit was hit: stop compiling
   bool ok_ = true;
   bool unknown_dim_ = false;
 };

@@ -90,6 +90,12 @@ struct ConditionScope {
 // Compiles a checked condition expression. Errors (E022 unknown name, E023 unknown signal, E024
 // incompatible unit, E028 self-reference, E031 not a condition, E034 inverted hysteresis) go to
 // `diags`; returns false after an error.
+// Limits of the compiler (error E026 at the location where they are exceeded): the depth of nested
+// sub-conditions counting the bodies of the named conditions used, and the size of the program
+// (a named condition is compiled once per program and shared by its uses).
+inline constexpr int kMaxConditionDepth = 256;
+inline constexpr size_t kMaxConditionNodes = 100000;
+
 bool compile_condition(const Expr& x, const ConditionScope& scope, Diagnostics& diags, ConditionProgram& out);
 
 // Evaluates a program. Construct once per program (allocates its state once), bind once, then

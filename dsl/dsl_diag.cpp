@@ -155,9 +155,6 @@ void render_snippet(std::string& out, const SourceFile& f, SourceRange r) {
   std::string_view text = f.line_text(line);
   std::string number = std::to_string(line);
   std::string pad(number.size(), ' ');
-  std::string shown;
-  for (char c : text) shown += (c == '\t') ? ' ' : c;
-  out += fmt::format(" {} | {}\n", number, shown);
   // Underline: columns from col to the range end on this line (at least one caret).
   int end_line = 0, end_col = 0;
   f.line_col(r.end, end_line, end_col);
@@ -168,6 +165,38 @@ void render_snippet(std::string& out, const SourceFile& f, SourceRange r) {
     for (char c : text)
       if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) ++line_cols;
     width = std::max(1, line_cols - col);
+  }
+  // A very long line (a generated condition of thousands of terms) shows a window around the
+  // column, marked with "...", so that one diagnostic stays one screen line.
+  constexpr int kBefore = 60, kAfter = 100;
+  if (text.size() > static_cast<size_t>(kBefore + kAfter + 40)) {
+    auto lead = [&](size_t i) { return i >= text.size() || (static_cast<unsigned char>(text[i]) & 0xC0) != 0x80; };
+    size_t at = 0;
+    for (int c = 1; at < text.size() && c < col; ++at)
+      if (lead(at + 1)) ++c;
+    size_t from = 0, cols_before = 0;
+    for (size_t i = at; i > 0 && cols_before < static_cast<size_t>(kBefore); --i)
+      if (lead(i - 1)) {
+        from = i - 1;
+        ++cols_before;
+      }
+    if (cols_before < static_cast<size_t>(kBefore)) from = 0;
+    size_t to = at;
+    for (int c = 0; to < text.size() && c < kAfter; ++to)
+      if (lead(to + 1)) ++c;
+    std::string_view window = text.substr(from, to - from);
+    bool cut_front = from > 0, cut_back = to < text.size();
+    text = window;
+    col = static_cast<int>(cols_before) + 1 + (cut_front ? 3 : 0);
+    width = std::min(width, kAfter);
+    std::string shown = cut_front ? "..." : "";
+    for (char c : text) shown += (c == '\t') ? ' ' : c;
+    if (cut_back) shown += "...";
+    out += fmt::format(" {} | {}\n", number, shown);
+  } else {
+    std::string shown;
+    for (char c : text) shown += (c == '\t') ? ' ' : c;
+    out += fmt::format(" {} | {}\n", number, shown);
   }
   out += fmt::format(" {} | {}{}\n", pad, std::string(static_cast<size_t>(col - 1), ' '),
                      std::string(static_cast<size_t>(width), '^'));

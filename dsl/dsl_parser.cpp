@@ -55,9 +55,8 @@ const std::vector<std::string_view>& content_kinds() {
 
 namespace {
 
-constexpr int kMaxDepth = 64;
+constexpr int kMaxDepth = kMaxNesting;
 constexpr int kMaxErrorsPerFile = 50;
-constexpr size_t kMaxFileSize = 64u << 20;
 
 enum class Tok {
   Ident, Number, String, Colour,
@@ -469,7 +468,7 @@ class Parser {
 
   void parse_entry(Entry& e, int depth) {
     if (depth > kMaxDepth) {
-      error("E026", cur_range(), fmt::format("blocks nested deeper than {} levels", kMaxDepth));
+      error("E026", cur_range(), fmt::format("blocks nested too deep, limit {} levels", kMaxDepth));
       throw ParseAbort{};
     }
     const Token& key = cur();
@@ -563,13 +562,28 @@ class Parser {
   }
   void enter(int& depth) {
     if (++depth > kMaxDepth) {
-      error("E026", cur_range(), fmt::format("expression nested deeper than {} levels", kMaxDepth));
+      error("E026", cur_range(), fmt::format("expression nested too deep, limit {} levels", kMaxDepth));
+      throw ParseAbort{};
+    }
+  }
+
+  // Counts the `and`/`or` operands of one whole expression (reset at its outermost parse_expr), so
+  // that the left-deep trees of long chains stay shallow enough for every recursive walk.
+  void term() {
+    if (++terms_ >= kMaxTerms) {  // operators: one fewer than the operands
+      error("E026", cur_range(), fmt::format("too many terms in one expression, limit {} (`and`/`or` operands)", kMaxTerms))
+          .help("split the condition into named conditions (`condition name = ...`)");
       throw ParseAbort{};
     }
   }
 
   Expr parse_expr(int depth) {
     enter(depth);
+    if (expr_level_++ == 0) terms_ = 0;
+    struct Leave {
+      int& level;
+      ~Leave() { --level; }
+    } leave{expr_level_};
     Expr x = parse_or(depth);
     if (at_ident("for") && !cur().newline_before) {
       ++pos_;
@@ -582,6 +596,7 @@ class Parser {
     Expr x = parse_and(depth);
     while (at_ident("or")) {
       ++pos_;
+      term();
       x = binary(ExprKind::Or, std::move(x), parse_and(depth));
     }
     return x;
@@ -590,6 +605,7 @@ class Parser {
     Expr x = parse_not(depth);
     while (at_ident("and")) {
       ++pos_;
+      term();
       x = binary(ExprKind::And, std::move(x), parse_not(depth));
     }
     return x;
@@ -929,6 +945,8 @@ class Parser {
   int source_;
   Diagnostics& diags_;
   int errors_ = 0;
+  int expr_level_ = 0;  // parse_expr calls under way
+  int terms_ = 0;       // `and`/`or` operands of the current outermost expression
 };
 
 }  // namespace

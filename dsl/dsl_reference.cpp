@@ -5,6 +5,7 @@
 #include <set>
 
 #include "dsl/dsl.h"
+#include "dsl/dsl_condition.h"
 
 namespace hudsim::dsl {
 
@@ -156,6 +157,20 @@ std::string generate_reference() {
   out += "| unit | SI value of 1 unit | dimension | name |\n| --- | --- | --- | --- |\n";
   for (const auto& u : unit_table())
     out += fmt::format("| `{}` | {:.10g} {} | {} | {} |\n", u.name, u.factor, u.dim.si_unit(), u.dim.name(), u.doc);
+  out += "\n## Limits\n\n"
+         "Content beyond these limits is refused with an error at its location (E026 unless named), so that no\n"
+         "input can make a program crash or run out of memory.\n\n"
+         "| limit | value | what counts |\n| --- | --- | --- |\n";
+  out += fmt::format("| file size | {} MB | bytes of one source file |\n", kMaxFileSize >> 20);
+  out += fmt::format("| nesting | {} levels | blocks in blocks; in one expression: parentheses, tuples, lists, `not`, unary `-` |\n",
+                     kMaxNesting);
+  out += fmt::format("| terms | {} | operands of `and` and `or` in one expression, all parentheses together |\n", kMaxTerms);
+  out += fmt::format("| condition depth | {} levels | nested sub-conditions of a compiled condition, through the bodies of the named conditions it uses |\n",
+                     kMaxConditionDepth);
+  out += fmt::format("| condition size | {} operations | operations of one compiled condition, its named conditions included (each named condition is compiled once and shared by its uses) |\n",
+                     kMaxConditionNodes);
+  out += fmt::format("| whole numbers | {:.0f}..{:.0f} | every integer setting (E025); a key may narrow it (see its type) |\n",
+                     kIntegerMin, kIntegerMax);
   out += "\n## Diagnostics\n\n| code | meaning |\n| --- | --- |\n";
   for (const auto& c : diagnostic_codes()) out += fmt::format("| {} | {} |\n", c.code, escape(c.title));
   return out;

@@ -96,6 +96,11 @@ struct File {
 
 // The content kinds and the language version this build reads.
 inline constexpr int kLanguageVersion = 1;
+
+// Limits of the parser (documented in the reference; exceeding one is error E026 at its location).
+inline constexpr size_t kMaxFileSize = 64u << 20;  // bytes of one source file
+inline constexpr int kMaxNesting = 64;             // blocks in blocks; parentheses, lists, `not`, `-` in an expression
+inline constexpr int kMaxTerms = 10000;            // operands of `and`/`or` in one expression (all levels together)
 const std::vector<std::string_view>& content_kinds();  // machine, world, hud, scenario
 
 // Parses one source file. Errors go to `diags`; the result holds whatever could be parsed.

@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <new>
 
+#include <fmt/format.h>
+
 #include "dsl/dsl.h"
 
 // Counts heap allocations so the test can assert that evaluation allocates nothing.
@@ -266,4 +268,107 @@ TEST(Condition, EvaluationDoesNotAllocate) {
   }
   EXPECT_EQ(g_allocations.load() - before, 0);
   EXPECT_TRUE(any);
+}
+
+// ---- limits (issue 19): no condition crashes, hangs or exhausts memory
+
+namespace {
+// "x > 0 m and x > 1 m or x > 2 m ..." with `terms` operands.
+std::string flat_chain(int terms) {
+  std::string s;
+  s.reserve(static_cast<size_t>(terms) * 16);
+  for (int i = 0; i < terms; ++i) {
+    if (i) s += i % 3 ? " and " : " or ";
+    s += fmt::format("x > {} m", i % 7);
+  }
+  return s;
+}
+}  // namespace
+
+TEST(ConditionLimits, LongFlatChainCompilesWithoutDeepRecursion) {
+  // The longest chain allowed, and one inside parentheses in another: compiled by a loop over the
+  // chain's left spine, so this runs on a small stack too.
+  auto c = compile(flat_chain(kMaxTerms));
+  ASSERT_TRUE(c->ok) << c->session.diags.render_text().substr(0, 500);
+  auto e = evaluator(c->program);
+  double v[3] = {10, 0, 0};
+  EXPECT_TRUE(e.update(v, 0.0));
+  auto nested = compile("x < 0 m or (" + flat_chain(kMaxTerms - 2) + ")");
+  ASSERT_TRUE(nested->ok) << nested->session.diags.render_text().substr(0, 500);
+}
+
+TEST(ConditionLimits, TooManyTermsIsOneLocatedError) {
+  // 100,000 terms: parsing stops at the first term past the limit, with its line and column.
+  std::string text = flat_chain(100000);
+  Session s;
+  int src = s.sources.add("<chain>", text);
+  Expr x;
+  EXPECT_FALSE(parse_expr(s.sources, src, s.diags, x));
+  std::string out = s.diags.render_text();
+  EXPECT_EQ(s.diags.error_count(), 1) << out.substr(0, 500);
+  EXPECT_NE(out.find(fmt::format("error[E026]: too many terms in one expression, limit {}", kMaxTerms)),
+            std::string::npos)
+      << out.substr(0, 500);
+  // Column of the operand after the 10,000th: 1 + the length of the text before it.
+  size_t cut = flat_chain(kMaxTerms).size() + 1;
+  cut = text.find_first_not_of(' ', text.find(' ', cut));
+  EXPECT_NE(out.find(fmt::format("<chain>:1:{}:", cut + 1)), std::string::npos) << out.substr(0, 300);
+}
+
+TEST(ConditionLimits, DeepParenthesesAreLimitedByTheParser) {
+  std::string deep = std::string(100000, '(') + "x > 0 m" + std::string(100000, ')');
+  Session s;
+  int src = s.sources.add("<deep>", deep);
+  Expr x;
+  EXPECT_FALSE(parse_expr(s.sources, src, s.diags, x));
+  EXPECT_NE(s.diags.render_text().find(fmt::format("expression nested too deep, limit {} levels", kMaxNesting)),
+            std::string::npos)
+      << s.diags.render_text();
+}
+
+TEST(ConditionLimits, NamedConditionsAreSharedNotExpanded) {
+  // c_i uses c_{i-1} three times: 3^40 comparisons if each use were expanded (the 13 s and
+  // std::bad_alloc of issue 19); shared, the program has a few operations per name.
+  std::vector<std::pair<std::string, std::string>> named = {{"c0", "x > 1 m"}};
+  for (int i = 1; i <= 40; ++i)
+    named.emplace_back(fmt::format("c{}", i), fmt::format("c{0} and c{0} or not c{0}", i - 1));
+  auto c = compile("c40 and speed > 100 rpm", named);
+  ASSERT_TRUE(c->ok) << c->session.diags.render_text();
+  EXPECT_LT(c->program.nodes.size(), 200u);
+  // c_i = c_{i-1} or not c_{i-1} = true for every i >= 1.
+  auto e = evaluator(c->program);
+  double v[3] = {0, 20, 0};
+  EXPECT_TRUE(e.update(v, 0.0));
+}
+
+TEST(ConditionLimits, DepthThroughNamedConditionsIsLimited) {
+  std::vector<std::pair<std::string, std::string>> named = {{"c0", "x > 1 m"}};
+  for (int i = 1; i <= 400; ++i) named.emplace_back(fmt::format("c{}", i), fmt::format("not c{}", i - 1));
+  auto c = compile("c400", named);
+  EXPECT_FALSE(c->ok);
+  std::string out = c->session.diags.render_text();
+  EXPECT_EQ(c->session.diags.error_count(), 1) << out.substr(0, 2000);
+  EXPECT_NE(out.find(fmt::format("error[E026]: condition nested too deep, limit {} levels", kMaxConditionDepth)),
+            std::string::npos)
+      << out.substr(0, 2000);
+  // 200 levels of names pass.
+  EXPECT_TRUE(compile("c100", named)->ok);
+}
+
+TEST(ConditionLimits, SizeIsLimited) {
+  // Five named chains of the longest length, 4 operations a term: 200,000 operations.
+  std::vector<std::pair<std::string, std::string>> named;
+  std::string all;
+  for (int i = 0; i < 5; ++i) {
+    named.emplace_back(fmt::format("n{}", i), flat_chain(kMaxTerms));
+    all += fmt::format("{}n{}", i ? " and " : "", i);
+  }
+  auto c = compile(all, named);
+  EXPECT_FALSE(c->ok);
+  std::string out = c->session.diags.render_text();
+  EXPECT_EQ(c->session.diags.error_count(), 1) << out.substr(0, 2000);
+  EXPECT_NE(out.find(fmt::format("error[E026]: condition too large, limit {} operations", kMaxConditionNodes)),
+            std::string::npos)
+      << out.substr(0, 2000);
+  EXPECT_TRUE(c->program.nodes.empty());
 }
