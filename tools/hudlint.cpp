@@ -6,8 +6,10 @@
 #include <cstdio>
 
 #include "dsl/dsl_lint.h"
+#include "tools/last_resort.h"
 
-int main(int argc, char** argv) {
+namespace {
+int run(int argc, char** argv) {
   CLI::App app{"hudlint: check hudsim content (machines, worlds, HUD layouts, scenarios)"};
   std::vector<std::string> paths;
   hudsim::dsl::LintOptions options;
@@ -27,4 +29,9 @@ int main(int argc, char** argv) {
   std::fputs(report.c_str(), stdout);
   std::fprintf(stderr, "%s\n", summary.c_str());
   return code;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  return hudsim::tools::run_guarded("hudlint", [&] { return run(argc, argv); });
 }

@@ -4,8 +4,10 @@
 #include <exception>
 
 #include "tools/hudsim_commands.h"
+#include "tools/last_resort.h"
 
-int main(int argc, char** argv) {
+namespace {
+int run(int argc, char** argv) {
   CLI::App app{"hudsim: real-time multibody tractor simulator with a data-driven heads-up display"};
   app.require_subcommand(0, 1);
   std::vector<hudsim::tools::CommandRun> runs;
@@ -23,9 +25,16 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "hudsim: no default job is available in this build\n");
       return 2;
     }
+  } catch (const std::bad_alloc&) {
+    throw;  // reported by the last-resort handler (with a hint)
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hudsim: error: %s\n", e.what());
     return 2;
   }
   return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  return hudsim::tools::run_guarded("hudsim", [&] { return run(argc, argv); });
 }

@@ -36,6 +36,7 @@
 #include "dsl/dsl.h"
 #include "hud/hud.h"
 #include "hud/hud_signals_file.h"
+#include "tools/last_resort.h"
 #include "tools/scenario_hud.h"
 #include "tools/scene_view.h"
 
@@ -315,4 +316,6 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return run(argc, argv); }
+int main(int argc, char** argv) {
+  return hudsim::tools::run_guarded("hudsnap", [&] { return run(argc, argv); });
+}
