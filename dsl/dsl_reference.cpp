@@ -6,6 +6,7 @@
 
 #include "dsl/dsl.h"
 #include "dsl/dsl_condition.h"
+#include "dsl/lint_hud.h"
 
 namespace hudsim::dsl {
 
@@ -171,6 +172,10 @@ std::string generate_reference() {
                      kMaxConditionNodes);
   out += fmt::format("| whole numbers | {:.0f}..{:.0f} | every integer setting (E025); a key may narrow it (see its type) |\n",
                      kIntegerMin, kIntegerMax);
+  out += fmt::format("| number format | {} characters | the width and the precision of a gauge's `format` and `label_format` (`{{:8.2f}}`: 8 and 2) |\n",
+                     kMaxFormatWidth);
+  out += fmt::format("| tick step | {:g} of the range | `ticks` and `minor` against the larger magnitude of the range's ends (finer steps cannot be told apart) |\n",
+                     kMinTickStepRelative);
   out += "\n## Diagnostics\n\n| code | meaning |\n| --- | --- |\n";
   for (const auto& c : diagnostic_codes()) out += fmt::format("| {} | {} |\n", c.code, escape(c.title));
   return out;

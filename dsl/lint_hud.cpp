@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
+
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -14,6 +16,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 std::string fmt_or(const std::string& format, double v, const std::string& fallback) {
+  if (!number_format_excess(format).empty()) return fallback;
   try {
     return fmt::format(fmt::runtime(format), v);
   } catch (const fmt::format_error&) {
@@ -219,6 +222,14 @@ struct Linter {
       return;
     }
     if (!(r.hi > r.lo)) return;
+    const double magnitude = std::max(std::abs(r.lo), std::abs(r.hi));
+    for (double step : {major, minor})
+      if (step > 0 && step < kMinTickStepRelative * magnitude) {
+        add(true, "E026", &g,
+            fmt::format("gauge '{}': tick step {} is too fine for the range {}..{}, limit {:g} of its largest end",
+                        g.name, shown(g, step), shown(g, r.lo), shown(g, r.hi), kMinTickStepRelative));
+        return;
+      }
     if (major > 0 && (r.hi - r.lo) / major > 200)
       add(true, "W111", &g, fmt::format("gauge '{}': {:.0f} major ticks are too many to read", g.name, (r.hi - r.lo) / major));
     else if (major > 0 && !divides(r.hi - r.lo, major))
@@ -250,6 +261,13 @@ struct Linter {
     if (cb.cue == CriticalCue::blink || cb.cue == CriticalCue::blink_and_outline) blink(g, cb.blink, "its critical cue");
   }
   void format(const GaugeDesc& g, const std::string& f) {
+    std::string excess = number_format_excess(f);
+    if (!excess.empty()) {
+      add(true, "E026", &g,
+          fmt::format("gauge '{}': number format \"{}\": {} is above the limit of {} characters", g.name, f, excess,
+                      kMaxFormatWidth));
+      return;
+    }
     try {
       (void)fmt::format(fmt::runtime(f), 1.0);
     } catch (const fmt::format_error& e) {
@@ -407,6 +425,34 @@ struct Linter {
 };
 
 }  // namespace
+
+std::string number_format_excess(std::string_view f) {
+  for (size_t i = 0; i < f.size(); ++i) {
+    if (f[i] != '{') continue;
+    if (i + 1 < f.size() && f[i + 1] == '{') {
+      ++i;  // "{{" is a literal brace
+      continue;
+    }
+    size_t close = f.find('}', i);
+    size_t colon = f.find(':', i);
+    if (close == std::string_view::npos || colon == std::string_view::npos || colon > close) continue;
+    // Each run of digits of the spec is a width or (after '.') a precision.
+    for (size_t k = colon + 1; k < close;) {
+      if (!std::isdigit(static_cast<unsigned char>(f[k]))) {
+        ++k;
+        continue;
+      }
+      bool precision = f[k - 1] == '.';
+      size_t b = k;
+      while (k < close && std::isdigit(static_cast<unsigned char>(f[k]))) ++k;
+      std::string_view run = f.substr(b, k - b);
+      if (run.size() > 3 || std::stoi(std::string(run)) > kMaxFormatWidth)
+        return fmt::format("{} {}", precision ? "precision" : "width", run);
+    }
+    i = close;
+  }
+  return {};
+}
 
 std::vector<HudFinding> lint_hud(const HudLayout& layout, const HudLintLimits& limits) {
   Linter l{layout, limits, {}};

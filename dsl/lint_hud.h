@@ -50,6 +50,14 @@ struct HudFinding {
   int line = 0, column = 0;
 };
 
+// Limits of what a gauge may ask the renderer for (errors E026, documented in the reference): the width
+// and the precision of a number format ("{:8.2f}": 8 and 2), and how fine a tick step may be against
+// the magnitude of its range's ends (finer, the ticks cannot be told apart in double precision).
+inline constexpr int kMaxFormatWidth = 64;
+inline constexpr double kMinTickStepRelative = 1e-9;
+// Empty when `format` keeps within kMaxFormatWidth, else what exceeds it ("width 1000000000").
+std::string number_format_excess(std::string_view format);
+
 struct HudLintLimits {
   double min_char_arcmin = 16.0;
   double min_contrast = 4.5;

@@ -31,7 +31,11 @@ std::vector<double> tick_values(double lo, double hi, double step) {
   if (!(step > 0) || !(hi > lo)) return v;
   if ((hi - lo) / step > 400) return v;  // the lint reports absurd tick counts; never draw thousands
   const double k0 = std::ceil(lo / step - 1e-9), k1 = std::floor(hi / step + 1e-9);
-  for (double k = k0; k <= k1; k += 1.0) v.push_back(k * step);
+  // Counted, not stepped: past 2^53 `k += 1` no longer moves k (a step tiny against the range's
+  // magnitude looped until memory ran out).
+  if (!(k1 - k0 <= 400)) return v;
+  const int n = static_cast<int>(k1 - k0);
+  for (int i = 0; i <= n; ++i) v.push_back((k0 + i) * step);
   return v;
 }
 bool on_step(double v, double step) {
@@ -745,6 +749,7 @@ void NeedleFilter::update(std::span<const double> values, double dt) {
 
 std::string format_value(const std::string& format, double value) {
   if (!std::isfinite(value)) return "--";
+  if (!dsl::number_format_excess(format).empty()) return "?";  // hudlint: E026 (a width of 1e9 is 1 GB of text)
   std::string s;
   try {
     s = fmt::format(fmt::runtime(format), value);

@@ -320,5 +320,29 @@ TEST(Determinism, SameInputSameDrawList) {
   }
 }
 
+
+// Issue 19: a number format of a huge width and a tick step tiny against its range's magnitude
+// are errors in hudlint (E026); the renderer draws them bounded all the same (no 1 GB string, no
+// endless tick loop).
+TEST(RenderLimits, HugeFormatWidthIsNotFormatted) {
+  EXPECT_EQ(format_value("{:1000000000.0f}", 1.0), "?");
+  EXPECT_EQ(format_value("{:.999f}", 1.0), "?");
+  EXPECT_EQ(format_value("{:8.2f}", 1.0), "    1.00");
+  EXPECT_EQ(format_value("{{:99}} {:.0f}", 2.0), "{:99} 2");
+}
+
+TEST(RenderLimits, TinyTickStepAgainstTheRangeIsBounded) {
+  dsl::GaugeDesc g = tachometer({}, 0);
+  auto& d = std::get<dsl::AnalogDialDesc>(g.body);
+  d.range = {1e17, 1e17 + 256};
+  d.major_step = 1;
+  d.minor_step = 0.5;
+  d.critical.clear();
+  d.recommended.clear();
+  HudModel m(one(g));
+  DrawList l = frame(m, {{"engine.speed", 1e17}});
+  EXPECT_LT(l.prims.size(), 2000u);
+}
+
 }  // namespace
 }  // namespace hudsim::hud::testing
