@@ -61,6 +61,15 @@ class Compiler {
     return static_cast<int>(out_.signals.size()) - 1;
   }
 
+  // One level deeper for the life of the guard (numeric() and boolean() recurse through both).
+  struct DepthGuard {
+    int& d;
+    explicit DepthGuard(int& depth) : d(depth) { ++d; }
+    ~DepthGuard() { --d; }
+    DepthGuard(const DepthGuard&) = delete;
+    DepthGuard& operator=(const DepthGuard&) = delete;
+  };
+
   const Expr* named(std::string_view name) const {
     for (const auto& [n, x] : scope_.named)
       if (n == name) return x;
@@ -68,11 +77,7 @@ class Compiler {
   }
 
   int numeric(const Expr& x, NumInfo& info) {
-    ++depth_;
-    struct Leave {
-      int& d;
-      ~Leave() { --d; }
-    } leave{depth_};
+    const DepthGuard guard(depth_);
     if (too_much(x)) return -1;
     switch (x.kind) {
       case ExprKind::Number: {
@@ -419,11 +424,7 @@ class Compiler {
   }
 
   int boolean(const Expr& x) {
-    ++depth_;
-    struct Leave {
-      int& d;
-      ~Leave() { --d; }
-    } leave{depth_};
+    const DepthGuard guard(depth_);
     if (too_much(x)) return -1;
     switch (x.kind) {
       case ExprKind::Inside: return inside(x);

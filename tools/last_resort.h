@@ -29,6 +29,19 @@ inline void report_last_resort(const char* program, const char* what, const char
                program);
 }
 
+// Reports the exception being handled (call it inside a catch block or with a current exception).
+inline void report_current_exception(const char* program) {
+  try {
+    throw;
+  } catch (const std::bad_alloc&) {
+    report_last_resort(program, "out of memory: the input asks for more than this machine has", "std::bad_alloc");
+  } catch (const std::exception& x) {
+    report_last_resort(program, x.what(), typeid(x).name());
+  } catch (...) {
+    report_last_resort(program, "an unknown exception", "unknown");
+  }
+}
+
 // Runs body() (returning the exit code); anything escaping it is reported and gives exit 2.
 template <class F>
 int run_guarded(const char* program, F&& body) {
@@ -36,27 +49,14 @@ int run_guarded(const char* program, F&& body) {
   // Exceptions that cannot reach this frame (thrown from a noexcept function or another thread).
   std::set_terminate([] {
     const char* p = last_resort_program();
-    try {
-      std::exception_ptr e = std::current_exception();
-      if (e) std::rethrow_exception(e);
-      report_last_resort(p, "terminated without an exception", "std::terminate");
-    } catch (const std::bad_alloc&) {
-      report_last_resort(p, "out of memory: the input asks for more than this machine has", "std::bad_alloc");
-    } catch (const std::exception& x) {
-      report_last_resort(p, x.what(), typeid(x).name());
-    } catch (...) {
-      report_last_resort(p, "an unknown exception", "unknown");
-    }
+    if (std::current_exception()) report_current_exception(p);
+    else report_last_resort(p, "terminated without an exception", "std::terminate");
     std::_Exit(2);
   });
   try {
     return body();
-  } catch (const std::bad_alloc&) {
-    report_last_resort(program, "out of memory: the input asks for more than this machine has", "std::bad_alloc");
-  } catch (const std::exception& x) {
-    report_last_resort(program, x.what(), typeid(x).name());
   } catch (...) {
-    report_last_resort(program, "an unknown exception", "unknown");
+    report_current_exception(program);
   }
   return 2;
 }
