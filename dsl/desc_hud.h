@@ -143,7 +143,7 @@ struct AnalogDialDesc {
   std::string label_format = "{:.0f}";
   std::vector<ValueMark> labels;      // explicit labels; replace the per-major-tick labels if set
   std::vector<CriticalBand> critical;
-  std::vector<ValueBand> warning;     // amber arcs (no live state change)
+  std::vector<ValueBand> warning;     // amber arcs; inside one the live parts turn amber
   std::vector<ValueMark> recommended;
   std::vector<ValueBand> recommended_bands;
   std::string caption;                // small text inside ("RPM x100", "km/h", "FUEL")
@@ -158,6 +158,7 @@ struct InclinometerDesc {
   double major_step = 0.1745329252;  // 10 deg
   double minor_step = 0.0872664626;  // 5 deg
   CriticalBand critical{{0.2617993878, 1e9}, CriticalCue::blink_and_outline, {2.0, 0.5}};  // |roll| >= 15 deg
+  std::vector<ValueBand> warning;  // amber bands of |roll|; inside one the live parts turn amber
   bool digital = true;
   std::string digital_format = "{:.0f}\u00b0";
 };
@@ -172,6 +173,7 @@ struct BarDesc {
   std::vector<ValueBand> recommended_bands;
   std::vector<ValueMark> recommended;
   std::vector<CriticalBand> critical;
+  std::vector<ValueBand> warning;  // amber bands; inside one the live parts turn amber
   std::string caption;
   bool digital = true;
   std::string digital_format = "{:.2f}";
@@ -188,6 +190,7 @@ struct ArcDesc {
   std::vector<ValueMark> recommended;
   std::vector<ValueBand> recommended_bands;
   std::vector<CriticalBand> critical;
+  std::vector<ValueBand> warning;  // amber bands; inside one the live parts turn amber
   std::string caption;
   bool digital = true;
   std::string digital_format = "{:.0f}\u00b0";
@@ -201,6 +204,7 @@ struct DigitalDesc {
   TextAnchor anchor = TextAnchor::center;
   std::string caption;            // small label above ("LOAD")
   std::vector<CriticalBand> critical;
+  std::vector<ValueBand> warning;  // amber bands; inside one the value turns amber
 };
 
 struct ImageDesc {

@@ -303,11 +303,13 @@ struct Linter {
               add(true, "W110", &g,
                   fmt::format("gauge '{}': critical roll {} lies outside the scale", g.name, shown(g, d.critical.band.lo)));
             critical(g, d.critical);
+            for (const auto& w : d.warning) band(g, {0.0, d.range}, w, "warning");
             if (d.digital) format(g, d.digital_format);
           } else if constexpr (std::is_same_v<T, BarDesc> || std::is_same_v<T, ArcDesc>) {
             range(g, d.range);
             ticks(g, d.range, d.major_step, d.minor_step);
             for (const auto& cb : d.critical) band(g, d.range, cb.band, "critical"), critical(g, cb);
+            for (const auto& w : d.warning) band(g, d.range, w, "warning");
             for (const auto& b : d.recommended_bands) band(g, d.range, b, "recommended");
             for (const auto& m : d.recommended) mark(g, d.range, m.value, "recommended mark");
             format(g, d.label_format);

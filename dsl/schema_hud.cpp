@@ -109,7 +109,9 @@ const Section gauge_section{
             .defaults("blink_outline"),
         prop("cue_blink", number(dims::frequency).at_least(0.0), "blink frequency of the cue").defaults("2 Hz"),
         prop("cue_duty", number().between(0.0, 1.0), "on-fraction of a cue blink period").defaults("0.5"),
-        entry("warning", {label("band", any_range())}, "an amber band").many(),
+        entry("warning", {label("band", any_range())},
+              "a warning band: drawn in amber; inside it the gauge's live parts turn amber (inclinometer: of |roll|)")
+            .many(),
         entry("mark", {label("value", any_quantity()), optional_label("text", text())}, "a recommended value").many(),
         entry("band", {label("values", any_range())}, "a recommended band").many(),
         prop("caption", text(), "small text on the gauge"),
@@ -279,6 +281,7 @@ struct GaugeReader {
       auto c = critical();
       if (c.size() > 1) b.error(b.where("critical"), "an inclinometer takes one critical band (of |roll|)", "E029");
       if (!c.empty()) d.critical = c[0];
+      d.warning = bands("warning");
       d.digital = bool_or("digital", true);
       d.digital_format = text_or("format", d.digital_format);
       g.body = d;
@@ -290,6 +293,7 @@ struct GaugeReader {
       d.minor_step = step("minor");
       d.label_format = b.text("label_format");
       d.critical = critical();
+      d.warning = bands("warning");
       d.recommended = marks("mark");
       d.recommended_bands = bands("band");
       d.caption = b.text("caption");
@@ -305,6 +309,7 @@ struct GaugeReader {
       d.minor_step = step("minor");
       d.label_format = b.text("label_format");
       d.critical = critical();
+      d.warning = bands("warning");
       d.recommended = marks("mark");
       d.recommended_bands = bands("band");
       d.caption = b.text("caption");
@@ -318,6 +323,7 @@ struct GaugeReader {
       d.anchor = anchor();
       d.caption = b.text("caption");
       d.critical = critical();
+      d.warning = bands("warning");
       g.body = d;
     } else if (kind == "image") {
       ImageDesc d;
@@ -358,20 +364,26 @@ const char* kind_keys(const std::string& kind) {
   if (kind == "analog")
     return "range, start, sweep, ticks, minor, label_scale, label_format, label, critical, cue, cue_blink, cue_duty, "
            "warning, mark, band, caption, digital, format";
-  if (kind == "inclinometer") return "range, limit, ticks, minor, critical, cue, cue_blink, cue_duty, digital, format";
+  if (kind == "inclinometer")
+    return "range, limit, ticks, minor, critical, cue, cue_blink, cue_duty, warning, digital, format";
   if (kind == "bar")
-    return "range, aspect, ticks, minor, label_format, critical, cue, cue_blink, cue_duty, mark, band, caption, "
-           "digital, format";
+    return "range, aspect, ticks, minor, label_format, critical, cue, cue_blink, cue_duty, warning, mark, band, "
+           "caption, digital, format";
   if (kind == "arc")
-    return "range, start, sweep, ticks, minor, label_format, critical, cue, cue_blink, cue_duty, mark, band, caption, "
-           "digital, format";
-  if (kind == "digital") return "range, format, anchor, caption, critical, cue, cue_blink, cue_duty";
+    return "range, start, sweep, ticks, minor, label_format, critical, cue, cue_blink, cue_duty, warning, mark, "
+           "band, caption, digital, format";
+  if (kind == "digital") return "range, format, anchor, caption, critical, cue, cue_blink, cue_duty, warning";
   if (kind == "image") return "image";
   if (kind == "text") return "text, anchor";
   if (kind == "gear") return "gear";
   if (kind == "brake") return "threshold, letter";
   if (kind == "banner") return "text, detail, priority, image";
   return "";
+}
+
+// "a bar", "an inclinometer".
+std::string with_article(const std::string& word) {
+  return (std::string("aeiou").find(word.empty() ? 'x' : word[0]) != std::string::npos ? "an " : "a ") + word;
 }
 
 // Entries of a gauge its kind did not read: reported here, with the keys the kind takes.
@@ -383,14 +395,12 @@ void report_inapplicable(Block& b, const std::string& kind) {
     bool cue = c.key == "cue" || c.key == "cue_blink" || c.key == "cue_duty";
     Diagnostic& d = b.error(c.key_range,
                             cue ? fmt::format("'{}' has no effect: this {} gauge has no `critical` band", c.key, kind)
-                                : fmt::format("'{}' does not apply to a{} {} gauge", c.key,
-                                              std::string("aeiou").find(kind[0]) != std::string::npos ? "n" : "",
-                                              kind),
+                                : fmt::format("'{}' does not apply to {} gauge", c.key, with_article(kind)),
                             "E012");
     if (!cue)
-      d.note(fmt::format("a {} gauge takes: {}; every gauge takes: source, unit, at, size, color, visible, blink, "
+      d.note(fmt::format("{} gauge takes: {}; every gauge takes: source, unit, at, size, color, visible, blink, "
                          "duty, damping",
-                         kind, kind_keys(kind)));
+                         with_article(kind), kind_keys(kind)));
   }
 }
 
