@@ -18,6 +18,8 @@
 #include <variant>
 #include <vector>
 
+#include "dsl/dsl_condition.h"
+
 namespace hudsim::dsl {
 
 // sRGB colour, 8 bits per channel.
@@ -109,14 +111,6 @@ struct HudViewing {
   HudRect area_in_view{0.0, 0.0, 1.0, 1.0};  // the HUD area inside the view image (fractions)
   // Worst-case backgrounds the HUD must stay legible over (bright sky, dark soil, ...).
   std::vector<HudColor> worst_backgrounds{{214, 230, 245}, {58, 46, 36}};
-};
-
-// Shows a gauge only while a signal lies in a band (gear and brake signs, breakdown banners).
-struct ValueCondition {
-  std::string signal;
-  ValueBand band;
-  bool negate = false;  // shown while the value is OUTSIDE the band
-  bool abs = false;     // test |value|
 };
 
 enum class GaugeKind {
@@ -250,7 +244,9 @@ struct GaugeDesc {
   std::optional<HudColor> color;  // overrides palette.primary for this gauge's live parts
   double damping = 0.0;  // needle time constant (s), first order; 0 = none
   bool visible = true;   // initial visibility; the scenario may show/hide by name
-  std::optional<ValueCondition> shown_when;  // in addition to the scenario's visibility
+  // `when <condition>`: shown only while it holds (any condition: and, or, not, for, deadband), in
+  // addition to the scenario's visibility. Empty: always.
+  ConditionProgram shown_when;
   Blink blink;           // whole-gauge blinking (banners, messages)
   GaugeBody body;
   // The kind follows the body (GaugeBody lists the kinds in GaugeKind's order).

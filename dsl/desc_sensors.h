@@ -76,7 +76,8 @@ struct ProcessingDesc {
 struct SensorDesc {
   std::string name;          // "engine.speed"
   std::string unit;          // display unit as written ("rpm", "km/h", "%"); empty: dimensionless
-  double unit_factor = 1.0;  // SI value = factor * display value
+  double unit_factor = 1.0;  // SI value = factor * display value + offset
+  double unit_offset = 0.0;  // degC: 273.15
   Dim dim;                   // dimension of the SI value
   double lo = 0.0, hi = 0.0; // declared range, SI
   std::string doc;

@@ -99,8 +99,7 @@ class Compiler {
           s = scope_.signal(x.text);
           if (!s.known) {
             Diagnostic& d = diags_.error("E023", x.range, fmt::format("unknown signal '{}'", x.text));
-            auto near = nearest(x.text, scope_.signal_names);
-            if (!near.empty()) d.help(fmt::format("did you mean '{}'?", near));
+            suggest(d, x.text, scope_.signal_names, "signals");
             d.note("signals come from the machine's sensor catalogue (`sensors { sensor ... }`)");
             return fail();
           }
@@ -264,15 +263,34 @@ class Compiler {
       probe.numeric(value, ci);
     }
     if (!compatible(ci, vi, width)) return fail();
-    if (width.number < 0) {
+    const double band = width.number - width.offset;  // a difference: 2 degC is 2 K
+    if (band < 0) {
       diags_.error("E034", width.range, fmt::format("inverted hysteresis: negative deadband {}", number_text(width)))
           .help("the deadband is how far the value must come back before the condition turns false; it is >= 0");
       return fail();
     }
+    // A deadband as wide as the signal's declared range never lets the condition go (W122).
+    int slot = -1;
+    double rlo = 0, rhi = 0;
+    if (scope_.signal && region(a, slot, rlo, rhi)) {
+      const std::string& name = out_.signals[static_cast<size_t>(slot)];
+      SignalInfo s = scope_.signal(name);
+      if (s.known && std::isfinite(s.lo) && std::isfinite(s.hi) && band >= s.hi - s.lo) {
+        auto u = parse_unit(s.unit);
+        double f = u ? u->factor : 1.0, o = u ? u->offset : 0.0;
+        diags_.warning("W122", width.range,
+                       fmt::format("the deadband {} is as wide as '{}''s whole declared range {:.6g}..{:.6g}{}: once "
+                                   "true, the condition never turns false",
+                                   number_text(width), name, (s.lo - o) / f, (s.hi - o) / f,
+                                   s.unit.empty() ? "" : " " + s.unit))
+            .help("a deadband is how far the value must come back before the condition turns false; make it a "
+                  "small part of the range");
+      }
+    }
     CondNode n;
     n.op = CondOp::Band;
     n.a = a;
-    n.k = width.number;
+    n.k = band;
     n.cmp = out_.nodes[static_cast<size_t>(a)].op;
     return emit(n);
   }
@@ -699,7 +717,235 @@ Tri analyze_condition(const ConditionProgram& p, const std::function<SignalInfo(
       case CondOp::Hold: tri[i] = tri[a]; break;
     }
   }
+  if (tri[n - 1] == Tri::Sometimes && condition_region(p, signal).never) return Tri::Never;
   return tri[n - 1];
+}
+
+// ---- regions ------------------------------------------------------------------------------------
+
+namespace {
+
+using Intervals = ConditionRegion::Intervals;
+
+Intervals normalized(Intervals v) {
+  std::sort(v.begin(), v.end());
+  Intervals out;
+  for (const auto& [lo, hi] : v) {
+    if (!(lo <= hi)) continue;
+    if (!out.empty() && lo <= out.back().second) out.back().second = std::max(out.back().second, hi);
+    else out.emplace_back(lo, hi);
+  }
+  return out;
+}
+Intervals intersected(const Intervals& a, const Intervals& b) {
+  Intervals out;
+  for (const auto& [alo, ahi] : a)
+    for (const auto& [blo, bhi] : b) {
+      double lo = std::max(alo, blo), hi = std::min(ahi, bhi);
+      if (lo <= hi) out.emplace_back(lo, hi);
+    }
+  return normalized(out);
+}
+Intervals united(Intervals a, const Intervals& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return normalized(a);
+}
+// The complement over the doubles (strict bounds are the neighbouring double).
+Intervals complemented(const Intervals& a) {
+  Intervals out;
+  double from = -kInf;
+  bool open = true;  // `from` itself is outside a
+  for (const auto& [lo, hi] : a) {
+    double upto = std::nextafter(lo, -kInf);
+    if (lo > -kInf && (open ? from <= upto : from < lo)) out.emplace_back(open ? from : std::nextafter(from, kInf), upto);
+    from = hi;
+    open = false;
+  }
+  if (open) out.emplace_back(-kInf, kInf);
+  else if (from < kInf) out.emplace_back(std::nextafter(from, kInf), kInf);
+  return normalized(out);
+}
+
+struct NodeRegion {
+  std::map<int, Intervals> m;  // slot -> where it must lie
+  bool never = false;
+  bool exact = false;
+  bool known = false;  // a boolean node analysed (else: unconstrained)
+};
+
+}  // namespace
+
+const ConditionRegion::Intervals* ConditionRegion::find(std::string_view signal) const {
+  for (const auto& [name, v] : signals)
+    if (name == signal) return &v;
+  return nullptr;
+}
+
+ConditionRegion condition_region(const ConditionProgram& p, const std::function<SignalInfo(std::string_view)>& signal) {
+  ConditionRegion out;
+  const size_t n = p.nodes.size();
+  if (n == 0) return out;
+  // Numeric nodes: a signal (kind 1), |signal| (2) or a constant (3).
+  std::vector<int> kind(n, 0), slot(n, -1);
+  std::vector<NodeRegion> r(n);
+  auto atom = [&](int s, bool abs, CondOp op, double k, double k2) {
+    NodeRegion x;
+    x.known = x.exact = true;
+    Intervals v;
+    const double below = std::nextafter(k, -kInf), above = std::nextafter(k, kInf);  // strict bounds
+    if (!abs) {
+      switch (op) {
+        case CondOp::Lt: v = {{-kInf, below}}; break;
+        case CondOp::Le: v = {{-kInf, k}}; break;
+        case CondOp::Gt: v = {{above, kInf}}; break;
+        case CondOp::Ge: v = {{k, kInf}}; break;
+        case CondOp::Eq: v = {{k, k}}; break;
+        case CondOp::In: v = {{k, k2}}; break;
+        default: v = {{-kInf, kInf}}; x.exact = false; break;
+      }
+    } else {
+      switch (op) {
+        case CondOp::Lt: v = {{-below, below}}; break;
+        case CondOp::Le: v = {{-k, k}}; break;
+        case CondOp::Gt: v = k < 0 ? Intervals{{-kInf, kInf}} : Intervals{{-kInf, -above}, {above, kInf}}; break;
+        case CondOp::Ge: v = k <= 0 ? Intervals{{-kInf, kInf}} : Intervals{{-kInf, -k}, {k, kInf}}; break;
+        case CondOp::Eq: v = {{-k, -k}, {k, k}}; break;
+        case CondOp::In: v = {{-k2, -k}, {k, k2}}; break;
+        default: v = {{-kInf, kInf}}; x.exact = false; break;
+      }
+    }
+    x.m[s] = normalized(v);
+    x.never = x.m[s].empty();
+    return x;
+  };
+  auto flip = [](CondOp op) {
+    switch (op) {
+      case CondOp::Lt: return CondOp::Gt;
+      case CondOp::Le: return CondOp::Ge;
+      case CondOp::Gt: return CondOp::Lt;
+      case CondOp::Ge: return CondOp::Le;
+      default: return op;
+    }
+  };
+  for (size_t i = 0; i < n; ++i) {
+    const CondNode& c = p.nodes[i];
+    const auto a = static_cast<size_t>(std::max(c.a, 0)), b = static_cast<size_t>(std::max(c.b, 0));
+    switch (c.op) {
+      case CondOp::Signal: kind[i] = 1; slot[i] = c.slot; break;
+      case CondOp::Abs: if (kind[a] == 1) { kind[i] = 2; slot[i] = slot[a]; } break;
+      case CondOp::Const:
+        kind[i] = 3;
+        r[i].known = true;
+        r[i].never = c.k == 0.0;
+        r[i].exact = true;
+        break;
+      case CondOp::Lt: case CondOp::Le: case CondOp::Gt: case CondOp::Ge: case CondOp::Eq: case CondOp::Ne:
+        if ((kind[a] == 1 || kind[a] == 2) && kind[b] == 3) r[i] = atom(slot[a], kind[a] == 2, c.op, p.nodes[b].k, 0);
+        else if ((kind[b] == 1 || kind[b] == 2) && kind[a] == 3) r[i] = atom(slot[b], kind[b] == 2, flip(c.op), p.nodes[a].k, 0);
+        break;
+      case CondOp::In:
+        if (kind[a] == 1 || kind[a] == 2) r[i] = atom(slot[a], kind[a] == 2, CondOp::In, c.k, c.k2);
+        break;
+      case CondOp::Not:
+        if (r[a].known && r[a].exact && r[a].m.size() == 1) {
+          r[i].known = true;
+          r[i].exact = true;
+          for (const auto& [s, v] : r[a].m) r[i].m[s] = complemented(v);
+        } else if (r[a].known && r[a].exact && r[a].m.empty()) {
+          r[i].known = true;
+          r[i].exact = true;
+          r[i].never = !r[a].never;
+        }
+        break;
+      case CondOp::And:
+        r[i].known = true;
+        r[i].exact = r[a].known && r[b].known && r[a].exact && r[b].exact;
+        r[i].never = r[a].never || r[b].never;
+        r[i].m = r[a].m;
+        for (const auto& [s, v] : r[b].m) {
+          auto it = r[i].m.find(s);
+          r[i].m[s] = it == r[i].m.end() ? v : intersected(it->second, v);
+        }
+        break;
+      case CondOp::Or:
+        if (r[a].never) { r[i] = r[b]; break; }
+        if (r[b].never) { r[i] = r[a]; break; }
+        r[i].known = true;
+        for (const auto& [s, v] : r[a].m)
+          if (auto it = r[b].m.find(s); it != r[b].m.end()) r[i].m[s] = united(v, it->second);
+        r[i].exact = r[a].exact && r[b].exact && r[a].m.size() == 1 && r[b].m.size() == 1 && r[i].m.size() == 1;
+        break;
+      case CondOp::Hold:
+        r[i] = r[a];
+        r[i].exact = false;
+        break;
+      case CondOp::Neg: case CondOp::Band: case CondOp::Latch: break;
+    }
+  }
+  const NodeRegion& root = r[n - 1];
+  out.never = root.never;
+  out.exact = root.known && root.exact;
+  for (const auto& [s, v] : root.m) {
+    const std::string& name = p.signals[static_cast<size_t>(s)];
+    Intervals within = v;
+    if (SignalInfo info = signal ? signal(name) : SignalInfo{}; info.known) within = intersected(v, {{info.lo, info.hi}});
+    if (within.empty()) out.never = true;
+    out.signals.emplace_back(name, std::move(within));
+  }
+  return out;
+}
+
+bool can_hold_together(const std::vector<const ConditionProgram*>& all,
+                       const std::function<SignalInfo(std::string_view)>& signal) {
+  std::map<std::string, Intervals, std::less<>> where;
+  for (const ConditionProgram* p : all) {
+    if (!p || p->empty()) continue;
+    ConditionRegion r = condition_region(*p, signal);
+    if (r.never) return false;
+    for (auto& [name, v] : r.signals) {
+      auto it = where.find(name);
+      if (it == where.end()) {
+        where.emplace(name, std::move(v));
+        continue;
+      }
+      it->second = intersected(it->second, v);
+      if (it->second.empty()) return false;
+    }
+  }
+  return true;
+}
+
+bool can_hold_together(const ConditionProgram& a, const ConditionProgram& b,
+                       const std::function<SignalInfo(std::string_view)>& signal) {
+  return can_hold_together(std::vector<const ConditionProgram*>{&a, &b}, signal);
+}
+
+ConditionProgram comparison_condition(std::string signal, CondOp op, double k, bool abs) {
+  ConditionProgram p;
+  p.signals.push_back(signal);
+  CondNode s;
+  s.op = CondOp::Signal;
+  s.slot = 0;
+  p.nodes.push_back(s);
+  if (abs) {
+    CondNode a;
+    a.op = CondOp::Abs;
+    a.a = 0;
+    p.nodes.push_back(a);
+  }
+  CondNode c;
+  c.op = CondOp::Const;
+  c.k = k;
+  p.nodes.push_back(c);
+  CondNode cmp;
+  cmp.op = op;
+  cmp.a = static_cast<int32_t>(p.nodes.size()) - 2;
+  cmp.b = static_cast<int32_t>(p.nodes.size()) - 1;
+  p.nodes.push_back(cmp);
+  const char* ops[] = {"<", "<=", ">", ">=", "==", "!="};
+  int oi = static_cast<int>(op) - static_cast<int>(CondOp::Lt);
+  p.text = fmt::format("{}{}{} {} {:g}", abs ? "abs(" : "", signal, abs ? ")" : "", oi >= 0 && oi < 6 ? ops[oi] : "?", k);
+  return p;
 }
 
 }  // namespace hudsim::dsl

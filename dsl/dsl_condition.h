@@ -132,4 +132,28 @@ class ConditionEvaluator {
 enum class Tri : uint8_t { Never, Sometimes, Always };
 Tri analyze_condition(const ConditionProgram& program, const std::function<SignalInfo(std::string_view)>& signal);
 
+// Where a condition's signals must lie while it holds (hudlint): per signal, a union of closed
+// intervals (SI, within the declared range); a signal not listed may take any value. Derived from the
+// comparisons of one signal (or its abs) with constants, through and, or, not, in and for; a
+// hysteresis or a latch constrains nothing. `never`: no value of the signals makes it hold.
+// `exact`: the condition holds exactly in this region (comparisons joined by and; strictness aside).
+struct ConditionRegion {
+  using Intervals = std::vector<std::pair<double, double>>;
+  std::vector<std::pair<std::string, Intervals>> signals;
+  bool never = false;
+  bool exact = false;
+  const Intervals* find(std::string_view signal) const;
+};
+ConditionRegion condition_region(const ConditionProgram& program,
+                                 const std::function<SignalInfo(std::string_view)>& signal);
+// Can both conditions hold at one moment? Sound: false only when their regions provably exclude each
+// other (an empty program holds always).
+bool can_hold_together(const ConditionProgram& a, const ConditionProgram& b,
+                       const std::function<SignalInfo(std::string_view)>& signal);
+// The same for any number of conditions (all at once; none: true).
+bool can_hold_together(const std::vector<const ConditionProgram*>& all,
+                       const std::function<SignalInfo(std::string_view)>& signal);
+// A program of one comparison `signal op k` (of |signal| with `abs`), for descriptions built in code.
+ConditionProgram comparison_condition(std::string signal, CondOp op, double k, bool abs = false);
+
 }  // namespace hudsim::dsl

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
+
 #include <algorithm>
 
 namespace hudsim::dsl {
@@ -134,6 +136,57 @@ void Diagnostics::promote_warnings() {
       --warnings_;
       ++errors_;
     }
+}
+
+namespace {
+// The codes a `hudlint: allow` comment on this line names (empty: none).
+std::vector<std::string> allowed_codes(std::string_view line, bool alone) {
+  std::vector<std::string> codes;
+  size_t c = line.find("//");
+  if (c == std::string_view::npos) return codes;
+  if (alone && line.substr(0, c).find_first_not_of(" \t") != std::string_view::npos) return codes;
+  std::string_view comment = line.substr(c + 2);
+  size_t k = comment.find("hudlint: allow");
+  if (k == std::string_view::npos) return codes;
+  comment.remove_prefix(k + 14);
+  size_t i = 0;
+  while (i < comment.size()) {
+    while (i < comment.size() && (comment[i] == ' ' || comment[i] == ',' || comment[i] == '\t')) ++i;
+    size_t b = i;
+    while (i < comment.size() && std::isalnum(static_cast<unsigned char>(comment[i]))) ++i;
+    if (i == b) break;
+    codes.emplace_back(comment.substr(b, i - b));
+  }
+  return codes;
+}
+}  // namespace
+
+int Diagnostics::apply_suppressions() {
+  std::deque<Diagnostic> kept;
+  int dropped = 0;
+  for (auto& d : list_) {
+    bool silenced = false;
+    if (d.severity == Severity::Warning && d.range.valid()) {
+      const SourceFile& f = sources_->file(d.range.file);
+      int line = 0, col = 0;
+      f.line_col(d.range.begin, line, col);
+      auto names = [&](int l, bool alone) {
+        if (l < 1) return false;
+        for (const auto& c : allowed_codes(f.line_text(l), alone))
+          if (c == d.code) return true;
+        return false;
+      };
+      silenced = names(line, false) || names(line - 1, true);
+    }
+    if (silenced) {
+      ++dropped;
+      --warnings_;
+    } else {
+      kept.push_back(std::move(d));
+    }
+  }
+  list_ = std::move(kept);
+  return dropped;
 }
 
 std::vector<const Diagnostic*> Diagnostics::sorted() const {
@@ -354,4 +407,19 @@ std::string_view nearest(std::string_view word, const std::vector<std::string_vi
   return best_distance <= limit ? best : std::string_view{};
 }
 
+}  // namespace hudsim::dsl
+
+namespace hudsim::dsl {
+void suggest(Diagnostic& d, std::string_view word, std::vector<std::string_view> candidates, std::string_view what) {
+  if (candidates.empty()) return;
+  auto near = nearest(word, candidates);
+  if (!near.empty()) d.help(fmt::format("did you mean '{}'?", near));
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  constexpr size_t kMax = 40;
+  std::string list;
+  for (size_t i = 0; i < std::min(kMax, candidates.size()); ++i) list += (i ? ", " : "") + std::string(candidates[i]);
+  if (candidates.size() > kMax) list += fmt::format(" and {} more", candidates.size() - kMax);
+  d.note(fmt::format("the {} are: {}", what, list));
+}
 }  // namespace hudsim::dsl

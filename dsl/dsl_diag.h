@@ -92,6 +92,10 @@ class Diagnostics {
   std::vector<const Diagnostic*> sorted() const;
   // Warnings become errors (hudlint --strict).
   void promote_warnings();
+  // Drops the warnings an author silenced where they occur: a comment `// hudlint: allow W108`
+  // (several codes: `allow W108, W119`) at the end of the warning's line or alone on the line above.
+  // Errors cannot be silenced. Returns how many warnings were dropped.
+  int apply_suppressions();
 
   // Renderings. `text`: compiler style; `json`: an array with one object per diagnostic;
   // `sarif`: a SARIF 2.1.0 log with one run.
@@ -115,5 +119,8 @@ class Diagnostics {
 int edit_distance(std::string_view a, std::string_view b);
 // The nearest candidate within a small distance, or empty.
 std::string_view nearest(std::string_view word, const std::vector<std::string_view>& candidates);
+// Adds "did you mean" (when one is near) and a note listing the candidates ("the signals are: ...",
+// sorted, at most 40 then "and N more") to a diagnostic about an unknown `word`.
+void suggest(Diagnostic& d, std::string_view word, std::vector<std::string_view> candidates, std::string_view what);
 
 }  // namespace hudsim::dsl

@@ -1,6 +1,7 @@
 #include "dsl/dsl_lint.h"
 
 #include <fmt/format.h>
+#include <fnmatch.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -32,6 +33,14 @@ bool is_content(const fs::path& p) {
   auto e = p.extension().string();
   return e == ".machine" || e == ".world" || e == ".hud" || e == ".scenario";
 }
+// A folder run's exclusion patterns, against the path below the folder and the file name.
+bool excluded(const fs::path& file, const fs::path& folder, const std::vector<std::string>& patterns) {
+  const std::string below = file.lexically_relative(folder).generic_string();
+  const std::string name = file.filename().string();
+  for (const auto& p : patterns)
+    if (fnmatch(p.c_str(), below.c_str(), 0) == 0 || fnmatch(p.c_str(), name.c_str(), 0) == 0) return true;
+  return false;
+}
 }  // namespace
 
 bool register_lint(std::string_view name, LintCheck check) {
@@ -62,7 +71,8 @@ int run_hudlint(const std::vector<std::string>& paths, const LintOptions& option
     if (fs::is_directory(p, ec)) {
       std::vector<std::string> found;
       for (auto it = fs::recursive_directory_iterator(p, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
-        if (it->is_regular_file() && is_content(it->path())) found.push_back(it->path().string());
+        if (it->is_regular_file() && is_content(it->path()) && !excluded(it->path(), p, options.exclude))
+          found.push_back(it->path().string());
       std::sort(found.begin(), found.end());
       files.insert(files.end(), found.begin(), found.end());
     } else if (fs::is_regular_file(p, ec)) {
@@ -92,6 +102,7 @@ int run_hudlint(const std::vector<std::string>& paths, const LintOptions& option
     }
     trees.push_back(std::move(tree));
   }
+  const int silenced = session.diags.apply_suppressions();
   if (options.strict) session.diags.promote_warnings();
   if (options.format == "json") out = session.diags.render_json();
   else if (options.format == "sarif") out = session.diags.render_sarif("hudlint", "0.1");
@@ -99,6 +110,7 @@ int run_hudlint(const std::vector<std::string>& paths, const LintOptions& option
   int errors = session.diags.error_count(), warnings = session.diags.warning_count();
   summary = fmt::format("hudlint: {} error{}, {} warning{} in {} file{}", errors, errors == 1 ? "" : "s", warnings,
                         warnings == 1 ? "" : "s", session.loaded_count(), session.loaded_count() == 1 ? "" : "s");
+  if (silenced > 0) summary += fmt::format(" ({} silenced by `hudlint: allow`)", silenced);
   if (unreadable) return 2;
   if (errors > 0) return 1;
   if (options.max_warnings >= 0 && warnings > options.max_warnings) {

@@ -33,6 +33,9 @@ struct LintOptions {
   bool strict = false;      // warnings count as errors
   int max_warnings = -1;    // more warnings than this: exit code 1 (-1: no limit)
   std::string format = "text";  // text | json | sarif
+  // Files a folder run leaves out: glob patterns (fnmatch) matched against the path below the
+  // folder and against the file name ("drafts/*", "*_old.hud").
+  std::vector<std::string> exclude;
 };
 
 // Lints files and folders (folders: every *.machine, *.world, *.hud, *.scenario inside).

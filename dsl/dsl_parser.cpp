@@ -140,7 +140,11 @@ class Lexer {
         return out;
       }
       char c = text_[i];
-      if (ident_start(c)) {
+      if (text_.compare(i, 3, "\xc2\xb0" "C") == 0 && !(i + 3 < n && ident_char(text_[i + 3]))) {
+        t.kind = Tok::Ident;  // the unit °C (degC)
+        t.text = text_.substr(i, 3);
+        i += 3;
+      } else if (ident_start(c)) {
         size_t s = i;
         while (i < n) {
           if (ident_char(text_[i])) ++i;
@@ -588,6 +592,17 @@ class Parser {
     if (at_ident("for") && !cur().newline_before) {
       ++pos_;
       Expr d = parse_range(depth);
+      // `x > 10 km/h for 2 s deadband 1 km/h` means `x > 10 km/h deadband 1 km/h for 2 s`: the
+      // deadband belongs to the comparison, whichever side of `for` it is written.
+      if (at_ident("deadband") && !cur().newline_before) {
+        if (x.kind != ExprKind::Compare && x.kind != ExprKind::In) {
+          error("E031", cur_range(), "a deadband applies to one comparison or range test")
+              .help("write it right after the comparison: `x > 10 km/h deadband 1 km/h for 2 s`");
+          throw SyntaxError{};
+        }
+        ++pos_;
+        x = binary(ExprKind::Deadband, std::move(x), parse_range(depth));
+      }
       x = binary(ExprKind::For, std::move(x), std::move(d));
     }
     return x;
@@ -712,8 +727,9 @@ class Parser {
     return binary(ExprKind::Range, std::move(lo), std::move(hi));
   }
   static void apply_unit(Expr& bare, const Expr& with) {
-    double factor = with.written != 0.0 ? with.number / with.written : unit_factor(with);
-    bare.number = bare.written * factor;
+    double factor = with.written != 0.0 ? (with.number - with.offset) / with.written : unit_factor(with);
+    bare.number = bare.written * factor + with.offset;
+    bare.offset = with.offset;
     bare.dim = with.dim;
     bare.has_unit = true;
     bare.text = with.text;
@@ -729,7 +745,7 @@ class Parser {
       enter(depth);
       Expr a = parse_unary(depth);
       if (a.kind == ExprKind::Number) {
-        a.number = -a.number;
+        a.number = 2.0 * a.offset - a.number;  // -(w f) + offset
         a.written = -a.written;
         a.range = r.to(a.range);
         return a;
@@ -767,11 +783,33 @@ class Parser {
         Diagnostic& d = error("E010", cur_range(), fmt::format("unknown unit '{}'", name));
         auto near = nearest(name, names);
         if (!near.empty()) d.help(fmt::format("did you mean '{}'?", near));
-        d.note("units: m cm mm km kg t s ms min h Hz rad deg arcmin rpm N kN Pa kPa bar MPa L mL W kW J %, "
-               "and products/quotients such as km/h, N m, L/min, m^3");
+        d.note("units: m cm mm km kg t s ms min h Hz rad deg arcmin rpm N kN Pa kPa bar MPa L mL W kW J K degC (\u00b0C) "
+               "%, and products/quotients such as km/h, N m, L/min, m^3");
+        throw SyntaxError{};
+      }
+      const bool offset_unit = u->offset != 0.0;
+      if (offset_unit != false && (!text.empty() || divide)) {
+        error("E010", prev_range().to(cur_range()),
+              fmt::format("'{}' is a temperature reading and stands alone: write a rate or a product in K (K/s)", name));
         throw SyntaxError{};
       }
       ++pos_;
+      if (offset_unit) {
+        if ((at(Tok::Caret) || at(Tok::Slash) || at(Tok::Star) || (unit_name_ahead() && find_unit(cur().text))) &&
+            !cur().newline_before) {
+          error("E010", cur_range(),
+                fmt::format("'{}' is a temperature reading and stands alone: write a rate or a product in K (K/s)",
+                            name));
+          throw SyntaxError{};
+        }
+        x.has_unit = true;
+        x.dim = u->dim;
+        x.number = x.written * u->factor + u->offset;
+        x.offset = u->offset;
+        x.text = name;
+        x.range = x.range.to(prev_range());
+        return;
+      }
       int power = 1;
       std::string power_text;
       if (at(Tok::Caret) && !cur().newline_before) {

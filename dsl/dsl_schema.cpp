@@ -186,8 +186,12 @@ const Section& file_section(Kind kind) {
   if (!slot) {
     slot = std::make_unique<Section>();
     slot->name = "file";
-    Key imp = entry("import", {label("file", text(), "the imported file, relative to this one")},
-                    "imports another content file (a scenario imports its machine, world and HUD)");
+    // What a kind may import (dsl_session.cpp, may_import): said per kind, so the reference is exact.
+    const char* doc = kind == Kind::Scenario ? "imports the scenario's machine, world and HUD (one file of each kind)"
+                      : kind == Kind::Hud    ? "imports the machine whose sensors the HUD shows (at most one)"
+                                             : "not allowed: this kind imports nothing (E020); a file of it is "
+                                               "complete on its own";
+    Key imp = entry("import", {label("file", text(), "the imported file, relative to this one")}, doc);
     imp.many();
     slot->keys.push_back(imp);
     Key root = block(kind_name(kind), {label("name", text(), "a title shown to people")}, kind_section(kind),

@@ -140,7 +140,9 @@ int Session::load(const std::string& path, SourceRange from) {
       diags.error("E020", where, fmt::format("a {} file cannot import a {} file", importer.ast.kind, kind))
           .note(importer.ast.kind == "scenario" ? "a scenario imports one machine, one world and one hud"
                 : importer.ast.kind == "hud"    ? "a hud may import the machine whose sensors it shows"
-                                                : fmt::format("a {} file imports nothing", importer.ast.kind));
+                                                : fmt::format("a {} file imports nothing: it is complete on its own "
+                                                              "(to make a variant, copy the file)",
+                                                              importer.ast.kind));
       continue;
     }
     bool twice = false;

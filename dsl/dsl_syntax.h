@@ -61,6 +61,7 @@ struct Expr {
   SourceRange range;
   double number = 0.0;   // SI value for numbers
   double written = 0.0;  // numbers: the value as written (before the unit's factor)
+  double offset = 0.0;   // numbers in degC: the unit's offset inside `number` (a difference is number - offset)
   Dim dim;
   bool has_unit = false;
   std::string text;  // name, string content, function name, or a number's unit as written

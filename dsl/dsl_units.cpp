@@ -118,17 +118,32 @@ const std::vector<UnitEntry>& unit_table() {
       {"MJ", 1e6, dims::torque, "megajoule"},
       {"K", 1.0, dims::temperature, "kelvin (absolute temperature: 95 C is 368.15 K)"},
       {"%", 0.01, dims::none, "percent"},
+      {"degC", 1.0, dims::temperature,
+       "degree Celsius, a temperature reading: 90 degC is 363.15 K; alone only (rates in K/s); as a step or "
+       "deadband 1 degC is 1 K. Also written \u00b0C",
+       273.15},
+      {"\u00b0C", 1.0, dims::temperature, "degree Celsius (the same as degC)", 273.15},
   };
   return table;
 }
 
 std::optional<Unit> find_unit(std::string_view name) {
   for (const auto& u : unit_table())
-    if (u.name == name) return Unit{u.factor, u.dim};
+    if (u.name == name) return Unit{u.factor, u.dim, u.offset};
   return std::nullopt;
 }
 
+bool is_offset_unit(std::string_view name) {
+  auto u = find_unit(name);
+  return u && u->offset != 0.0;
+}
+
 std::optional<Unit> parse_unit(std::string_view text) {
+  {
+    size_t b = text.find_first_not_of(' '), e = text.find_last_not_of(' ');
+    std::string_view whole = b == std::string_view::npos ? std::string_view{} : text.substr(b, e - b + 1);
+    if (is_offset_unit(whole)) return find_unit(whole);
+  }
   Unit result;
   size_t i = 0;
   bool divide = false;
@@ -153,7 +168,7 @@ std::optional<Unit> parse_unit(std::string_view text) {
     }
     if (i == start) return std::nullopt;
     auto unit = find_unit(text.substr(start, i - start));
-    if (!unit) return std::nullopt;
+    if (!unit || unit->offset != 0.0) return std::nullopt;  // degC stands alone
     int power = 1;
     if (i < text.size() && text[i] == '^') {
       ++i;

@@ -1,8 +1,9 @@
 // Units and dimensions. A dimension is an exponent vector over the base quantities
 // length, mass, time, angle and temperature (angle is kept as a base so that `deg` never silently
 // passes for a ratio); values are converted to SI (m, kg, s, rad, K) when they are read.
-// Units are factors only: temperatures are written in kelvin (an offset unit such as degC would
-// make a temperature and a temperature difference convert differently).
+// Units are factors, with one exception: degC (also written °C) is a temperature READING,
+// SI = written + 273.15 K. It stands alone (no products, quotients or powers: a rate is K/s), and
+// where the language reads a difference (tick steps, deadbands) 1 degC counts as 1 K.
 #pragma once
 
 #include <array>
@@ -66,6 +67,7 @@ inline constexpr Dim specific_energy = Dim::of(2, 0, -2, 0);         // J/kg
 struct Unit {
   double factor = 1.0;
   Dim dim;
+  double offset = 0.0;  // SI = factor * written + offset (degC only)
 };
 
 // One named unit of the table (m, km/h is written as km/h = km / h, ...).
@@ -74,11 +76,15 @@ struct UnitEntry {
   double factor;
   Dim dim;
   std::string_view doc;
+  double offset = 0.0;  // degC: 273.15
 };
 const std::vector<UnitEntry>& unit_table();
 std::optional<Unit> find_unit(std::string_view name);
 
-// Parses a whole unit expression such as "km/h", "N m", "L/min", "m^3", "kg m/s^2".
+// Is this unit name an offset unit (degC, °C)? Such a unit cannot be combined with others.
+bool is_offset_unit(std::string_view name);
+
+// Parses a whole unit expression such as "km/h", "N m", "L/min", "m^3", "kg m/s^2" (or "°C" alone).
 // Used by the tests and tools; the parser builds units token by token with the same rules.
 std::optional<Unit> parse_unit(std::string_view text);
 

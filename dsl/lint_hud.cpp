@@ -166,6 +166,7 @@ double smallest_text_em(const GaugeDesc& g) {
 struct Linter {
   const HudLayout& L;
   const HudLintLimits& lim;
+  const std::function<SignalInfo(std::string_view)>& signal;
   std::vector<HudFinding> out;
 
   // Severity follows the code: E... errors, W... warnings (hudlint --strict promotes them).
@@ -396,17 +397,30 @@ struct Linter {
                         "(area fractions)",
                         g.name, b.x0 / aspect, b.x1 / aspect, b.y0, b.y1));
     }
+    auto priority_name = [](BannerPriority p) {
+      return p == BannerPriority::danger ? "danger" : p == BannerPriority::info ? "info" : "warning";
+    };
     for (std::size_t i = 0; i < L.gauges.size(); ++i)
       for (std::size_t j = i + 1; j < L.gauges.size(); ++j) {
         const auto &a = L.gauges[i], &b = L.gauges[j];
-        // Banners are alternatives in the same slot: they may share it.
-        if (a.kind() == GaugeKind::banner && b.kind() == GaugeKind::banner) continue;
-        double overlap = intersect(boxes[i], boxes[j]).area();
-        double smaller = std::min(boxes[i].area(), boxes[j].area());
-        if (smaller > 0 && overlap > lim.max_overlap * smaller)
-          add(true, "W108", &b,
-              fmt::format("gauges '{}' and '{}' overlap ({:.0f}% of the smaller)", a.name, b.name,
-                          100.0 * overlap / smaller));
+        // Hidden at the start: shown by a scenario, whose lint checks what each task shows.
+        if (!a.visible || !b.visible) continue;
+        ConditionProgram sa, sb;
+        std::vector<const ConditionProgram*> both = drawn_when(a, sa), wb = drawn_when(b, sb);
+        both.insert(both.end(), wb.begin(), wb.end());
+        if (!can_hold_together(both, signal)) continue;  // never drawn at the same time
+        // Banners in one slot queue by priority; at the same priority only the order decides.
+        if (a.kind() == GaugeKind::banner && b.kind() == GaugeKind::banner) {
+          const auto &da = std::get<BannerDesc>(a.body), &db = std::get<BannerDesc>(b.body);
+          if (same_banner_slot(boxes[i], boxes[j]) && da.priority == db.priority)
+            add(false, "W118", &b,
+                fmt::format("banners '{}' and '{}' share a slot and can hold at once, both at priority {}: '{}' is "
+                            "drawn and '{}' waits until it clears",
+                            a.name, b.name, priority_name(da.priority), a.name, b.name));
+          continue;
+        }
+        std::string m = overlap_message(a, b, aspect, lim);
+        if (!m.empty()) add(false, "W108", &b, m);
       }
     double covered = 0;
     int count = 0;
@@ -456,8 +470,33 @@ std::string number_format_excess(std::string_view f) {
   return {};
 }
 
-std::vector<HudFinding> lint_hud(const HudLayout& layout, const HudLintLimits& limits) {
-  Linter l{layout, limits, {}};
+std::vector<const ConditionProgram*> drawn_when(const GaugeDesc& g, ConditionProgram& scratch) {
+  std::vector<const ConditionProgram*> out;
+  if (!g.shown_when.empty()) out.push_back(&g.shown_when);
+  if (const auto* brake = std::get_if<BrakeSignDesc>(&g.body); brake && !g.source.empty()) {
+    scratch = comparison_condition(g.source, CondOp::Gt, brake->threshold);
+    out.push_back(&scratch);
+  }
+  return out;
+}
+
+bool same_banner_slot(const HudBox& a, const HudBox& b) { return intersect(a, b).area() > 0; }
+
+std::string overlap_message(const GaugeDesc& a, const GaugeDesc& b, double aspect, const HudLintLimits& lim) {
+  HudBox ba = gauge_box(a, aspect), bb = gauge_box(b, aspect);
+  double overlap = intersect(ba, bb).area();
+  double smaller = std::min(ba.area(), bb.area());
+  if (!(smaller > 0) || overlap <= lim.max_overlap * smaller) return {};
+  auto box = [&](const HudBox& x) {
+    return fmt::format("x {:.3f}..{:.3f}, y {:.3f}..{:.3f}", x.x0 / aspect, x.x1 / aspect, x.y0, x.y1);
+  };
+  return fmt::format("gauges '{}' ({}) and '{}' ({}) overlap ({:.0f}% of the smaller; area fractions)", a.name, box(ba),
+                     b.name, box(bb), 100.0 * overlap / smaller);
+}
+
+std::vector<HudFinding> lint_hud(const HudLayout& layout, const HudLintLimits& limits,
+                                 const std::function<SignalInfo(std::string_view)>& signal) {
+  Linter l{layout, limits, signal, {}};
   std::set<std::string> names;
   for (const auto& g : layout.gauges) {
     if (!names.insert(g.name).second)

@@ -2,7 +2,9 @@
 // plus the geometry they share with hud/: the box each gauge occupies.
 #pragma once
 
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dsl/desc_hud.h"
@@ -41,6 +43,7 @@ HudColor blend(HudColor fg, HudColor bg, double alpha);
 //  W116 blink rate outside 0.8..5 Hz or more than 3 flashes/s
 //  W117 red without a second cue         E027 duplicate gauge name
 //  E029 bad format string                E013 missing source signal
+//  W118 banners in one slot that can hold at once at the same priority
 struct HudFinding {
   bool error = true;  // the code's letter: E error, W warning
   std::string code;
@@ -68,6 +71,22 @@ struct HudLintLimits {
   double max_overlap = 0.02;    // overlap area allowed, as a fraction of the smaller box
 };
 
-std::vector<HudFinding> lint_hud(const HudLayout& layout, const HudLintLimits& limits = {});
+// `signal` (optional) gives the signals' declared ranges, so that gauges whose `when`s exclude each
+// other are not reported as overlapping. Gauges hidden at the start (visible = off) are shown by a
+// scenario: their overlaps are checked per task by the scenario's lint (hud_overlaps below).
+std::vector<HudFinding> lint_hud(const HudLayout& layout, const HudLintLimits& limits = {},
+                                 const std::function<SignalInfo(std::string_view)>& signal = {});
+
+// The conditions under which gauge g is drawn besides the scenario's visibility: its `when`, and
+// for a brake sign `source > threshold` (built into `scratch`). Pointers into g and scratch.
+std::vector<const ConditionProgram*> drawn_when(const GaugeDesc& g, ConditionProgram& scratch);
+
+// Banners share a slot when their boxes overlap: in one slot only the highest priority banner that
+// holds is drawn (ties: the runtime's banner, then the order of declaration); the others wait.
+bool same_banner_slot(const HudBox& a, const HudBox& b);
+
+// W108 for two gauges that may be shown together: empty when their boxes do not overlap beyond
+// limits.max_overlap of the smaller, else the message naming both boxes (area fractions).
+std::string overlap_message(const GaugeDesc& a, const GaugeDesc& b, double aspect, const HudLintLimits& limits);
 
 }  // namespace hudsim::dsl

@@ -22,8 +22,8 @@ Tri check_condition(LintContext& c, const ConditionProgram& p, std::string_view 
       SignalInfo s = c.signal(name);
       if (!s.known) continue;
       auto u = parse_unit(s.unit);
-      double f = u ? u->factor : 1.0;
-      out += fmt::format("{}'{}' is declared {:.6g}..{:.6g}{}", out.empty() ? "" : ", ", name, s.lo / f, s.hi / f,
+      double f = u ? u->factor : 1.0, o = u ? u->offset : 0.0;
+      out += fmt::format("{}'{}' is declared {:.6g}..{:.6g}{}", out.empty() ? "" : ", ", name, (s.lo - o) / f, (s.hi - o) / f,
                          s.unit.empty() ? "" : " " + s.unit);
     }
     return out;

@@ -28,8 +28,7 @@ void lint_signals(LintContext& c) {
       Diagnostic& d = c.session.diags.error(
           "E023", where, fmt::format("gauge '{}' shows '{}', which is not a sensor of {}", g.name, g.source,
                                      c.tree.machine.source_file));
-      auto near = nearest(g.source, names);
-      if (!near.empty()) d.help(fmt::format("did you mean '{}'?", near));
+      suggest(d, g.source, names, "sensors");
       continue;
     }
     if (g.unit.name.empty()) continue;

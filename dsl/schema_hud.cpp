@@ -12,7 +12,7 @@
 //       mark 1800 rpm "PTO"
 //       caption = "RPM x100"  digital = on  damping = 0.08 s
 //     }
-//     gauge out_of_fuel banner when (fuel.level <= 1 %) { text = "OUT OF FUEL"  priority = danger  blink = 1 Hz }
+//     gauge out_of_fuel banner when fuel.level <= 1 % for 2 s { text = "OUT OF FUEL"  priority = danger  blink = 1 Hz }
 //   }
 #include <fmt/format.h>
 
@@ -159,7 +159,7 @@ struct GaugeReader {
     if (b.has("unit")) {
       std::string u = b.text("unit");
       if (auto unit = parse_unit(u)) {
-        if (!have_dim || unit->dim == dim) g.unit = {u, 1.0 / unit->factor, 0.0};
+        if (!have_dim || unit->dim == dim) g.unit = {u, 1.0 / unit->factor, -unit->offset / unit->factor};
         if (have_dim && unit->dim != dim)
           b.error(b.where("unit"),
                   fmt::format("dimension mismatch: unit \"{}\" is {}, the range is {}", u, unit->dim.name(), dim.name()),
@@ -172,7 +172,7 @@ struct GaugeReader {
     const Expr* r = b.has("range") ? b.expr("range") : nullptr;
     if (r && r->kind == ExprKind::Range && r->args.size() == 2 && r->args[1].has_unit) {
       const std::string& u = r->args[1].text;
-      if (auto unit = parse_unit(u)) g.unit = {u, 1.0 / unit->factor, 0.0};
+      if (auto unit = parse_unit(u)) g.unit = {u, 1.0 / unit->factor, -unit->offset / unit->factor};
     }
   }
 
@@ -188,10 +188,12 @@ struct GaugeReader {
     have_dim = true;
     return r;
   }
+  // A step is a difference: 20 degC is a step of 20 K.
   double step(const char* key) {
     if (!b.has(key)) return 0.0;
-    check_dim(b.expr(key), key);
-    return b.number(key);
+    const Expr* x = b.expr(key);
+    check_dim(x, key);
+    return b.number(key) - (x ? x->offset : 0.0);
   }
   std::vector<CriticalBand> critical() {
     std::vector<CriticalBand> out;
@@ -404,44 +406,6 @@ void report_inapplicable(Block& b, const std::string& kind) {
   }
 }
 
-// `when` of a gauge: one comparison of one signal (optionally abs()) or `signal in a..b`, maybe negated.
-bool lower_condition(const Expr& x, ValueCondition& c) {
-  if (x.kind == ExprKind::Not && x.args.size() == 1) {
-    if (!lower_condition(x.args[0], c)) return false;
-    c.negate = !c.negate;
-    return true;
-  }
-  auto subject = [&](const Expr& s) {
-    if (s.kind == ExprKind::Name) {
-      c.signal = s.text;
-      return true;
-    }
-    if (s.kind == ExprKind::Call && s.text == "abs" && s.args.size() == 1 && s.args[0].kind == ExprKind::Name) {
-      c.signal = s.args[0].text;
-      c.abs = true;
-      return true;
-    }
-    return false;
-  };
-  const double inf = std::numeric_limits<double>::infinity();
-  if (x.kind == ExprKind::In && x.args.size() == 2) {
-    return subject(x.args[0]) && range_of(&x.args[1], c.band);
-  }
-  if (x.kind == ExprKind::Compare && x.args.size() == 2 && x.args[1].kind == ExprKind::Number) {
-    if (!subject(x.args[0])) return false;
-    double v = x.args[1].number;
-    switch (x.op) {
-      case CmpOp::Le:
-      case CmpOp::Lt: c.band = {-inf, v}; return true;
-      case CmpOp::Ge:
-      case CmpOp::Gt: c.band = {v, inf}; return true;
-      case CmpOp::Eq: c.band = {v, v}; return true;
-      case CmpOp::Ne: c.band = {v, v}; c.negate = !c.negate; return true;
-    }
-  }
-  return false;
-}
-
 void lower_hud(Block& root, HudLayout& L) {
   // One gauge section serves every kind; each kind reads its own keys (the others are reported
   // per entry by report_inapplicable), so every key counts as read by this loader.
@@ -481,6 +445,7 @@ void lower_hud(Block& root, HudLayout& L) {
     L.palette.face_alpha = p.number("face_alpha");
   }
   std::vector<SourceRange> where;
+  const ConditionScope scope = root.session().condition_scope();
   const int errors_before = root.session().diags.error_count();
   for (Block b : root.all("gauge")) {
     GaugeDesc g;
@@ -496,14 +461,7 @@ void lower_hud(Block& root, HudLayout& L) {
     g.visible = b.boolean("visible");
     g.blink = {b.number("blink"), b.number("duty")};
     g.damping = b.number("damping");
-    if (const Expr* w = b.when()) {
-      ValueCondition c;
-      if (lower_condition(*w, c))
-        g.shown_when = c;
-      else
-        b.error(w->range, "a gauge's `when` compares one signal with a value (x <= v, abs(x) >= v, x in a..b)",
-                "E029");
-    }
+    if (const Expr* w = b.when()) compile_condition(*w, scope, root.session().diags, g.shown_when);
     GaugeReader r{b, g, {}, false};
     r.body(kind);
     r.display_unit();
@@ -523,7 +481,7 @@ void lower_hud(Block& root, HudLayout& L) {
   HudLintLimits limits;
   limits.max_coverage = L.viewing.clutter_limit;
   limits.max_visible_gauges = L.viewing.max_visible_gauges;
-  for (const HudFinding& f : lint_hud(L, limits)) {
+  for (const HudFinding& f : lint_hud(L, limits, scope.signal)) {
     if (f.code == "E013" || f.code == "E027") continue;
     SourceRange at = root.range();
     int i = f.gauge.empty() ? -1 : L.index_of(f.gauge);

@@ -297,8 +297,7 @@ class ScenarioLowering {
     SignalInfo info = scope_.signal ? scope_.signal(t.signal) : SignalInfo{};
     if (scope_.signal && !info.known) {
       Diagnostic& d = session_.diags.error("E023", sig->range, fmt::format("unknown signal '{}'", t.signal));
-      auto near = nearest(t.signal, scope_.signal_names);
-      if (!near.empty()) d.help(fmt::format("did you mean '{}'?", near));
+      suggest(d, t.signal, scope_.signal_names, "signals");
       return;
     }
     if (info.known && every->kind == ExprKind::Number && (every->has_unit || !info.dim.dimensionless()) &&

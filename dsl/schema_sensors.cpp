@@ -349,6 +349,7 @@ void lower_sensors(Block& root, MachineDesc& m) {
         s.error(s.where("unit"), fmt::format("unknown unit \"{}\"", d.unit), "E010");
       } else {
         d.unit_factor = unit->factor;
+        d.unit_offset = unit->offset;
         if (unit->dim != d.dim)
           s.error(s.where("unit"),
                   fmt::format("dimension mismatch: unit \"{}\" is {}, the range is {}", d.unit,

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "dsl/lint_hud.h"
 
@@ -500,7 +501,8 @@ void brake_dynamic(Builder& b, const dsl::GaugeDesc& g, const dsl::BrakeSignDesc
 }
 
 // Banner -------------------------------------------------------------------------------------------
-void banner_dynamic(Builder& b, const dsl::GaugeDesc& g, const dsl::BannerDesc& d, double aspect) {
+// `waiting`: banners of the same slot queued behind this one (drawn as "+N" at its right end).
+void banner_dynamic(Builder& b, const dsl::GaugeDesc& g, const dsl::BannerDesc& d, double aspect, int waiting = 0) {
   const HudColor col = d.priority == dsl::BannerPriority::danger    ? b.pal.danger
                        : d.priority == dsl::BannerPriority::warning ? b.pal.warning
                                                                     : b.pal.primary;
@@ -520,6 +522,9 @@ void banner_dynamic(Builder& b, const dsl::GaugeDesc& g, const dsl::BannerDesc& 
     b.text(d.text, {x_text, cy - 0.12 * s}, 0.40 * s, col);
     b.text(d.detail, {x_text, cy + 0.25 * s}, 0.18 * s, b.pal.primary, HAnchor::center, VAnchor::middle, 0.9);
   }
+  if (waiting > 0)
+    b.text(fmt::format("+{}", waiting), {box.x1 - 0.14 * s, box.y0 + 0.22 * s}, 0.20 * s, b.pal.primary, HAnchor::right,
+           VAnchor::middle, 0.9);
 }
 
 // Highlight requested by the scenario: a ring or frame in the role's colour.
@@ -548,7 +553,8 @@ void highlight(Builder& b, const dsl::GaugeDesc& g, Highlight h, double aspect) 
 
 enum class Part { statics, dynamics, both };
 
-void build_gauge(const HudModel& m, std::size_t i, double aspect, const FrameInput* in, Part part, DrawList& out) {
+void build_gauge(const HudModel& m, std::size_t i, double aspect, const FrameInput* in, Part part, DrawList& out,
+                 int banners_waiting = 0) {
   const dsl::HudLayout& L = m.layout();
   const dsl::GaugeDesc& g = L.gauges[i];
   Builder b{out, L.palette, static_cast<int>(i)};
@@ -588,7 +594,7 @@ void build_gauge(const HudModel& m, std::size_t i, double aspect, const FrameInp
         } else if constexpr (std::is_same_v<T, dsl::BrakeSignDesc>) {
           if (D) brake_dynamic(b, g, body, c);
         } else if constexpr (std::is_same_v<T, dsl::BannerDesc>) {
-          if (D) banner_dynamic(b, g, body, aspect);
+          if (D) banner_dynamic(b, g, body, aspect, banners_waiting);
         }
       },
       g.body);
@@ -614,10 +620,12 @@ HudModel::HudModel(dsl::HudLayout layout) : layout_(std::move(layout)) {
   };
   for (const auto& g : layout_.gauges) {
     source_slot_.push_back(bind(g.source));
-    condition_slot_.push_back(g.shown_when ? bind(g.shown_when->signal) : -1);
+    std::vector<int> slots;
+    for (const auto& name : g.shown_when.signals) slots.push_back(bind(name));
+    condition_slots_.push_back(std::move(slots));
     bool sign = g.kind() == dsl::GaugeKind::gear_sign || g.kind() == dsl::GaugeKind::brake_sign ||
                 g.kind() == dsl::GaugeKind::banner;
-    cacheable_.push_back(!g.shown_when && !g.blink.enabled() && !sign);
+    cacheable_.push_back(g.shown_when.empty() && !g.blink.enabled() && !sign);
   }
 }
 
@@ -637,21 +645,74 @@ double gauge_value(const HudModel& m, std::size_t i, const FrameInput& in) {
   return std::isfinite(v) ? v : 0.0;
 }
 
+// Gauge i's `when` on one frame's values, without memory. A condition on a missing or non-finite
+// value never holds.
+static bool condition_now(const HudModel& m, std::size_t i, std::span<const double> values, double t) {
+  const dsl::ConditionProgram& p = m.layout().gauges[i].shown_when;
+  const std::vector<int>& slots = m.condition_slots(i);
+  std::vector<double> v(slots.size(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t k = 0; k < slots.size(); ++k)
+    if (slots[k] >= 0 && static_cast<std::size_t>(slots[k]) < values.size()) v[k] = values[slots[k]];
+  for (double x : v)
+    if (!std::isfinite(x)) return false;
+  dsl::ConditionEvaluator e(p);
+  return e.update(v.data(), t);
+}
+
+GaugeConditions::GaugeConditions(const HudModel& model) : model_(&model), holds_(model.gauge_count(), 1) {
+  for (std::size_t i = 0; i < model.gauge_count(); ++i) {
+    eval_.emplace_back(model.layout().gauges[i].shown_when);
+    const std::vector<int>& slots = model.condition_slots(i);
+    eval_.back().bind([&](std::string_view name) {
+      const auto& names = model.layout().gauges[i].shown_when.signals;
+      for (std::size_t k = 0; k < names.size(); ++k)
+        if (names[k] == name) return slots[k];
+      return -1;
+    });
+  }
+}
+
+void GaugeConditions::reset() {
+  for (auto& e : eval_) e.reset();
+  std::fill(holds_.begin(), holds_.end(), 1);
+}
+
+void GaugeConditions::update(std::span<const double> values, double time) {
+  // Every slot the layout reads is present (values has one per HudModel::signals()); a short span
+  // (a caller without those signals) reads as NaN, so the conditions on them do not hold.
+  const double* data = values.data();
+  std::vector<double> padded;
+  if (values.size() < model_->signals().size()) {
+    padded.assign(model_->signals().size(), std::numeric_limits<double>::quiet_NaN());
+    std::copy(values.begin(), values.end(), padded.begin());
+    data = padded.data();
+  }
+  for (std::size_t i = 0; i < eval_.size(); ++i) {
+    if (model_->layout().gauges[i].shown_when.empty()) continue;
+    bool finite = true;
+    for (int slot : model_->condition_slots(i)) finite = finite && slot >= 0 && std::isfinite(data[slot]);
+    holds_[i] = finite && eval_[i].update(data, time) ? 1 : 0;
+  }
+}
+
 bool gauge_shown(const HudModel& m, std::size_t i, const FrameInput& in) {
+  return gauge_holds(m, i, in) && blink_on(m.layout().gauges[i].blink, in.time);
+}
+
+bool gauge_holds(const HudModel& m, std::size_t i, const FrameInput& in) {
   const dsl::GaugeDesc& g = m.layout().gauges[i];
   if (!visible_in(m, i, in.visible)) return false;
-  if (g.shown_when) {
-    int s = m.condition_slot(i);
-    double v = (s >= 0 && static_cast<std::size_t>(s) < in.values.size()) ? in.values[s] : 0.0;
-    if (!std::isfinite(v)) return false;  // a condition on a missing or broken value never shows
-    if (g.shown_when->abs) v = std::abs(v);
-    bool inside = g.shown_when->band.contains(v);
-    if (inside == g.shown_when->negate) return false;
+  if (!g.shown_when.empty()) {
+    if (in.when.size() == m.gauge_count()) {
+      if (!in.when[i]) return false;
+    } else if (!condition_now(m, i, in.values, in.time)) {
+      return false;
+    }
   }
   if (const auto* brake = std::get_if<dsl::BrakeSignDesc>(&g.body)) {
     if (!(gauge_value(m, i, in) > brake->threshold)) return false;
   }
-  return blink_on(g.blink, in.time);
+  return true;
 }
 
 bool gauge_critical(const HudModel& m, std::size_t i, const FrameInput& in) {
@@ -676,9 +737,76 @@ void build_static(const HudModel& m, double aspect, std::span<const std::uint8_t
     if (m.cacheable(i) && visible_in(m, i, visible)) build_gauge(m, i, aspect, nullptr, Part::statics, out);
 }
 
+// Banners that share a slot (dsl::same_banner_slot) queue: only the highest priority one that holds
+// is drawn (ties: the scenario's runtime banner, then the order of declaration), with "+N" for the
+// N waiting behind it. Per gauge: -1 waits (not drawn), else how many wait behind it; `runtime`
+// the same for the scenario's banner in the layout's banner slot.
+struct BannerQueue {
+  std::vector<int> gauge;
+  int runtime = 0;
+};
+
+static dsl::GaugeDesc runtime_banner_gauge(const dsl::HudLayout& L, const RuntimeBanner& rb) {
+  dsl::GaugeDesc g;
+  g.name = "alarms";
+  g.at = L.alarms.at;
+  g.size = L.alarms.size;
+  dsl::BannerDesc d;
+  d.text = std::string(rb.text);
+  d.detail = std::string(rb.detail);
+  d.image = std::string(rb.image);
+  d.priority = rb.priority;
+  g.body = d;
+  return g;
+}
+
+static BannerQueue queue_banners(const HudModel& m, double aspect, const FrameInput& in) {
+  const dsl::HudLayout& L = m.layout();
+  const int n = static_cast<int>(m.gauge_count());
+  BannerQueue q;
+  q.gauge.assign(static_cast<std::size_t>(n), 0);
+  struct Candidate {
+    int index;  // gauge index; n: the runtime banner
+    dsl::HudBox box;
+    int priority;
+  };
+  std::vector<Candidate> c;
+  for (int i = 0; i < n; ++i) {
+    const dsl::GaugeDesc& g = L.gauges[static_cast<std::size_t>(i)];
+    // In the queue while it holds, whatever its blink phase (a blinking banner keeps its place).
+    if (const auto* d = std::get_if<dsl::BannerDesc>(&g.body); d && gauge_holds(m, static_cast<std::size_t>(i), in))
+      c.push_back({i, dsl::gauge_box(g, aspect), static_cast<int>(d->priority)});
+  }
+  if (in.banner.active)
+    c.push_back({n, dsl::gauge_box(runtime_banner_gauge(L, in.banner), aspect), static_cast<int>(in.banner.priority)});
+  if (c.size() < 2) return q;
+  // Ahead in the queue: higher priority, then the runtime banner, then declared first.
+  auto ahead = [&](const Candidate& a, const Candidate& b) {
+    if (a.priority != b.priority) return a.priority > b.priority;
+    if ((a.index == n) != (b.index == n)) return a.index == n;
+    return a.index < b.index;
+  };
+  auto set = [&](int index, int v) {
+    if (index == n) q.runtime = v;
+    else q.gauge[static_cast<std::size_t>(index)] = v;
+  };
+  for (const Candidate& a : c) {
+    int behind = 0;
+    bool waits = false;
+    for (const Candidate& b : c) {
+      if (&a == &b || !dsl::same_banner_slot(a.box, b.box)) continue;
+      if (ahead(b, a)) waits = true;
+      else ++behind;
+    }
+    set(a.index, waits ? -1 : behind);
+  }
+  return q;
+}
+
 // The scenario's message area (title, message) and banner slot, drawn over the gauges. Their
 // primitives carry the gauge numbers gauge_count() (messages) and gauge_count() + 1 (banner).
-static void build_runtime(const HudModel& m, double aspect, const FrameInput& in, DrawList& out) {
+static void build_runtime(const HudModel& m, double aspect, const FrameInput& in, int banner_waiting,
+                          DrawList& out) {
   const dsl::HudLayout& L = m.layout();
   const int n = static_cast<int>(m.gauge_count());
   if (!in.title.empty() || !in.message.empty()) {
@@ -690,29 +818,21 @@ static void build_runtime(const HudModel& m, double aspect, const FrameInput& in
     b.text(std::string(in.message), {c.x, c.y + 0.30 * s}, 0.50 * s, L.palette.warning, HAnchor::center,
            VAnchor::middle);
   }
-  if (in.banner.active && (!in.banner.blink || std::fmod(std::max(0.0, in.time), 1.0) < 0.7)) {
+  if (in.banner.active && banner_waiting >= 0 && (!in.banner.blink || std::fmod(std::max(0.0, in.time), 1.0) < 0.7)) {
     Builder b{out, L.palette, n + 1};
-    dsl::GaugeDesc g;
-    g.name = "alarms";
-    g.at = L.alarms.at;
-    g.size = L.alarms.size;
-    dsl::BannerDesc d;
-    d.text = std::string(in.banner.text);
-    d.detail = std::string(in.banner.detail);
-    d.image = std::string(in.banner.image);
-    d.priority = in.banner.priority;
-    g.body = d;
-    banner_dynamic(b, g, d, aspect);
+    dsl::GaugeDesc g = runtime_banner_gauge(L, in.banner);
+    banner_dynamic(b, g, std::get<dsl::BannerDesc>(g.body), aspect, banner_waiting);
   }
 }
 
 void build_dynamic(const HudModel& m, double aspect, const FrameInput& in, DrawList& out) {
   out.aspect = aspect;
+  const BannerQueue queue = queue_banners(m, aspect, in);
   for (std::size_t i = 0; i < m.gauge_count(); ++i) {
-    if (!gauge_shown(m, i, in)) continue;
-    build_gauge(m, i, aspect, &in, m.cacheable(i) ? Part::dynamics : Part::both, out);
+    if (queue.gauge[i] < 0 || !gauge_shown(m, i, in)) continue;
+    build_gauge(m, i, aspect, &in, m.cacheable(i) ? Part::dynamics : Part::both, out, queue.gauge[i]);
   }
-  build_runtime(m, aspect, in, out);
+  build_runtime(m, aspect, in, queue.runtime, out);
 }
 
 void build_frame(const HudModel& m, double aspect, const FrameInput& in, DrawList& out) {

@@ -56,7 +56,7 @@ struct DrawList {
 };
 
 // A layout compiled for drawing: the signals it reads, one slot per distinct name, in order of
-// first use; per gauge the slot of its source (and of its shown_when signal), -1 when none.
+// first use; per gauge the slot of its source, -1 when none (and the slots of its `when`'s signals).
 class HudModel {
  public:
   explicit HudModel(dsl::HudLayout layout);
@@ -64,7 +64,8 @@ class HudModel {
   const std::vector<std::string>& signals() const { return signals_; }
   int slot(std::string_view signal) const;  // -1 if the layout does not read it
   int source_slot(std::size_t gauge) const { return source_slot_[gauge]; }
-  int condition_slot(std::size_t gauge) const { return condition_slot_[gauge]; }
+  // Slot of each signal of gauge i's `when` program (ConditionProgram::signals order).
+  const std::vector<int>& condition_slots(std::size_t gauge) const { return condition_slots_[gauge]; }
   std::size_t gauge_count() const { return layout_.gauges.size(); }
   // A gauge whose static parts may be cached (no shown_when, no whole-gauge blinking).
   bool cacheable(std::size_t gauge) const { return cacheable_[gauge]; }
@@ -72,7 +73,8 @@ class HudModel {
  private:
   dsl::HudLayout layout_;
   std::vector<std::string> signals_;
-  std::vector<int> source_slot_, condition_slot_;
+  std::vector<int> source_slot_;
+  std::vector<std::vector<int>> condition_slots_;
   std::vector<bool> cacheable_;
 };
 
@@ -94,12 +96,32 @@ struct FrameInput {
   std::span<const std::uint8_t> visible;   // one per gauge (0/1) from the scenario; empty: layout's
   std::span<const Highlight> highlight;    // one per gauge; empty: none
   std::span<const double> displayed;   // one per gauge: damped value shown (NeedleFilter); empty: raw
+  std::span<const std::uint8_t> when;  // one per gauge: its `when` holds (GaugeConditions); empty: this frame's
   std::string_view title, message;     // the scenario's message area (empty: not drawn)
   RuntimeBanner banner;                // the scenario's banner slot
 };
 
-// Is gauge i shown in this frame (scenario visibility AND its shown_when condition)?
+// The truth of every gauge's `when` over time: the HUD's second piece of state (a `for` or a
+// deadband remembers), kept, like NeedleFilter, outside the pure render function. Gauges without a
+// `when` hold always. Update once per frame, pass holds() as FrameInput::when.
+class GaugeConditions {
+ public:
+  explicit GaugeConditions(const HudModel& model);
+  void update(std::span<const double> values, double time);
+  void reset();
+  std::span<const std::uint8_t> holds() const { return holds_; }
+
+ private:
+  const HudModel* model_;
+  std::vector<dsl::ConditionEvaluator> eval_;  // one per gauge (empty program: none)
+  std::vector<std::uint8_t> holds_;
+};
+
+// Is gauge i shown in this frame (scenario visibility AND its `when`)? Without FrameInput::when the
+// `when` is evaluated on this frame's values alone (a `for` has then not held yet).
 bool gauge_shown(const HudModel& model, std::size_t gauge, const FrameInput& in);
+// The same, whatever the phase of the gauge's own blinking (a blinking banner holds its slot).
+bool gauge_holds(const HudModel& model, std::size_t gauge, const FrameInput& in);
 // The value gauge i shows (damped if `displayed` is given).
 double gauge_value(const HudModel& model, std::size_t gauge, const FrameInput& in);
 // Is gauge i's value inside one of its critical bands?

@@ -19,6 +19,7 @@ namespace {
 struct Column {
   int slot = -1;  // -1: time
   double factor = 1.0;
+  double offset = 0.0;  // degC
 };
 
 std::string trim(std::string s) {
@@ -60,6 +61,7 @@ Column column_for(const HudModel& model, std::string header, const std::string& 
     auto u = dsl::parse_unit(unit);
     if (!u) throw SignalsFileError(fmt::format("{}: error: unknown unit '{}'", where, unit));
     c.factor = u->factor;
+    c.offset = u->offset;
   }
   return c;
 }
@@ -104,7 +106,7 @@ std::vector<SignalsRow> read_csv(const HudModel& model, const std::string& path,
       double v = std::strtod(cell.c_str(), &end);
       if (cell.empty() || *end != '\0' || !std::isfinite(v))
         throw SignalsFileError(fmt::format("{}:{}:{}: error: '{}' is not a number", path, line_no, cells[i].second, cell));
-      v *= cols[i].factor;
+      v = v * cols[i].factor + cols[i].offset;
       if (cols[i].slot < 0) r.time = v;
       else r.values[static_cast<std::size_t>(cols[i].slot)] = v;
     }
@@ -182,7 +184,7 @@ std::vector<SignalsRow> read_json(const HudModel& model, const std::string& path
         j.expect(':');
         double v = j.number();
         Column c = column_for(model, key, at);
-        v *= c.factor;
+        v = v * c.factor + c.offset;
         if (c.slot < 0) r.time = v, have_time = true;
         else r.values[static_cast<std::size_t>(c.slot)] = v;
         if (j.peek(',')) {

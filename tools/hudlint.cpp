@@ -18,6 +18,9 @@ int run(int argc, char** argv) {
   app.add_option("--max-warnings", options.max_warnings, "fail (exit 1) when there are more warnings than N");
   app.add_option("--format", options.format, "output format: text, json or sarif (SARIF 2.1.0)")
       ->check(CLI::IsMember({"text", "json", "sarif"}));
+  app.add_option("--exclude", options.exclude,
+                 "leave files out of a folder run: a glob against the path below the folder or the file name "
+                 "(repeatable, e.g. --exclude 'drafts/*')");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -144,7 +144,8 @@ int task_index(const dsl::ScenarioDesc& sc, const std::string& name, const std::
 std::pair<double, double> slider_range(const hud::HudModel& m, int slot) {
   for (std::size_t i = 0; i < m.gauge_count(); ++i) {
     const auto& g = m.layout().gauges[i];
-    if (m.source_slot(i) != slot && m.condition_slot(i) != slot) continue;
+    const auto& cs = m.condition_slots(i);
+    if (m.source_slot(i) != slot && std::find(cs.begin(), cs.end(), slot) == cs.end()) continue;
     if (auto* d = std::get_if<dsl::AnalogDialDesc>(&g.body)) return {d->range.lo, d->range.hi};
     if (auto* d = std::get_if<dsl::BarDesc>(&g.body)) return {d->range.lo, d->range.hi};
     if (auto* d = std::get_if<dsl::ArcDesc>(&g.body)) return {d->range.lo, d->range.hi};
@@ -188,6 +189,7 @@ int preview(const hud::HudModel& model, cv::Size size, int max_frames, TaskView*
     for (const auto& b : sc->breakdowns)
       if (!b.image.empty()) renderer.preload_image(b.image);
   hud::NeedleFilter filter(model);
+  hud::GaugeConditions conditions(model);
   std::vector<double> values(model.signals().size());
   cv::Mat bg = background("sky", size), frame;
   const double t0 = cv::getTickCount() / cv::getTickFrequency();
@@ -203,6 +205,8 @@ int preview(const hud::HudModel& model, cv::Size size, int max_frames, TaskView*
     in.values = values;
     in.displayed = filter.displayed();
     in.time = now - t0;
+    conditions.update(values, in.time);
+    in.when = conditions.holds();
     if (view && sc && !sc->tasks.empty()) view->show(cv::getTrackbarPos("task", win), values, in.time, model.gauge_count(), in);
     bg.copyTo(frame);
     hud::composite_over(renderer.render(in, size), frame, {0, 0, size.width, size.height});
@@ -278,10 +282,13 @@ int run(int argc, char** argv) {
       scene = std::make_unique<tools::SceneRecorder>(*content, *plugin, o);
       area = scene->hud_area();
     }
+    hud::GaugeConditions conditions(model);  // the rows are a time series: a `for` holds across them
     for (std::size_t k = 0; k < rows.size(); ++k) {
       hud::FrameInput in;
       in.values = rows[k].values;
       in.time = rows[k].time;
+      conditions.update(rows[k].values, rows[k].time);
+      in.when = conditions.holds();
       if (view) view->show(task_no, rows[k].values, rows[k].time, model.gauge_count(), in);
       std::string name = (std::filesystem::path(out_dir) / fmt::format("frame_{:04d}.png", k)).string();
       bool ok;

@@ -57,7 +57,7 @@ class HudSystem final : public engine::System {
  public:
   HudSystem(const dsl::HudLayout& layout, const engine::SignalBus& bus, const engine::ScenarioRuntime& rt,
             cv::Size size, double* ms, std::int64_t* count)
-      : model_(layout), renderer_(model_), rt_(rt), size_(size), ms_(ms), count_(count) {
+      : model_(layout), renderer_(model_), conditions_(model_), rt_(rt), size_(size), ms_(ms), count_(count) {
     for (const auto& name : model_.signals()) {
       auto id = bus.find(name);
       ids_.push_back(id ? *id : engine::SignalId{});
@@ -76,6 +76,8 @@ class HudSystem final : public engine::System {
     hud::FrameInput in;
     in.values = values_;
     in.time = t;
+    conditions_.update(values_, t);
+    in.when = conditions_.holds();
     fill_frame(rt_, model_.gauge_count(), t, highlight_, in);
     layer_ = &renderer_.render(in, size_);
     *ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
@@ -87,6 +89,7 @@ class HudSystem final : public engine::System {
  private:
   hud::HudModel model_;
   hud::HudRenderer renderer_;
+  hud::GaugeConditions conditions_;
   const engine::ScenarioRuntime& rt_;
   cv::Size size_;
   const cv::Mat* layer_ = nullptr;

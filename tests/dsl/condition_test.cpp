@@ -372,3 +372,42 @@ TEST(ConditionLimits, SizeIsLimited) {
       << out.substr(0, 2000);
   EXPECT_TRUE(c->program.nodes.empty());
 }
+
+// Regions (issue 20): where a condition's signals must lie while it holds, and whether two
+// conditions can hold at once -- what hudlint uses to tell which gauges and messages compete.
+TEST(ConditionRegion, ExclusiveConditionsAreFound) {
+  auto together = [](const std::string& a, const std::string& b) {
+    auto ca = compile(a), cb = compile(b);
+    EXPECT_TRUE(ca->ok && cb->ok) << a << " / " << b;
+    return can_hold_together(ca->program, cb->program, test_signal);
+  };
+  EXPECT_FALSE(together("x > 0 m", "x < 0 m"));
+  EXPECT_TRUE(together("x >= 0 m", "x <= 0 m"));  // both hold at 0 (closed bounds)
+  EXPECT_FALSE(together("abs(roll) > 12 deg", "roll in -5..5 deg"));
+  EXPECT_TRUE(together("abs(roll) > 12 deg", "roll > 20 deg"));
+  EXPECT_FALSE(together("abs(roll) > 12 deg", "roll in 0..10 deg"));
+  EXPECT_FALSE(together("x > 1 m and speed < 100 rpm", "x < -1 m"));
+  EXPECT_TRUE(together("x > 1 m or speed < 100 rpm", "x < -1 m"));
+  EXPECT_FALSE(together("x > 1 m or x < -5 m", "x in -2..0 m"));
+  EXPECT_FALSE(together("not (x > 1 m)", "x > 2 m"));
+  EXPECT_FALSE(together("x > 5 m for 2 s", "x < 4 m"));
+  // A hysteresis remembers: it may still hold below its threshold, so nothing is claimed.
+  EXPECT_TRUE(together("x > 5 m deadband 1 m", "x < 4 m"));
+  // Outside the declared range (x: -10..10 m) a condition never holds.
+  EXPECT_FALSE(together("x > 11 m", "speed > 0 rpm"));
+}
+
+TEST(ConditionRegion, ContradictionsAreNeverTrue) {
+  auto c = compile("x < 1 m and x > 2 m");
+  ASSERT_TRUE(c->ok);
+  EXPECT_EQ(analyze_condition(c->program, test_signal), Tri::Never);
+  ConditionRegion r = condition_region(c->program, test_signal);
+  EXPECT_TRUE(r.never);
+  auto d = compile("x in 1..3 m and abs(roll) <= 5 deg");
+  ConditionRegion q = condition_region(d->program, test_signal);
+  EXPECT_TRUE(q.exact);
+  ASSERT_NE(q.find("x"), nullptr);
+  EXPECT_EQ(*q.find("x"), (ConditionRegion::Intervals{{1.0, 3.0}}));
+  ASSERT_NE(q.find("roll"), nullptr);
+  EXPECT_NEAR(q.find("roll")->front().second, 5 * kPi / 180, 1e-15);
+}

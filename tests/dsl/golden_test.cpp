@@ -84,6 +84,7 @@ std::string run_golden_case(const std::string& text) {
     LintContext context{session, tree, index};
     run_lints(context);
   }
+  session.diags.apply_suppressions();  // `// hudlint: allow W...` comments, as hudlint applies them
   return session.diags.render_text();
 }
 

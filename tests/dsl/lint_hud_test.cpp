@@ -51,7 +51,10 @@ TEST(LintHud, Overlap) {
   L.gauges.push_back(speedometer({0.55, 0.5}, 0.3));
   auto f = with_code(lint_hud(L), "W108");
   ASSERT_EQ(f.size(), 1u);
-  EXPECT_NE(f[0].message.find("'tach' and 'speed' overlap"), std::string::npos) << f[0].message;
+  // Both boxes are named (issue 20), in HUD area fractions.
+  EXPECT_EQ(f[0].message,
+            "gauges 'tach' (x 0.416..0.584, y 0.350..0.650) and 'speed' (x 0.466..0.634, y 0.350..0.650) overlap "
+            "(70% of the smaller; area fractions)");
   // Banners share their slot without complaint.
   HudLayout B = default_layout();
   EXPECT_TRUE(with_code(lint_hud(B), "W108").empty());

@@ -183,5 +183,9 @@ hud "Bad" {
   EXPECT_EQ(report, h + ":3:3: error[E023]: gauge 'speed' shows 'vehicle.sped', which is not a sensor of " + m + "\n"
                         " 3 |   gauge speed digital { source = vehicle.sped  at = (0.5, 0.5)  size = 0.1 }\n"
                         "   |   ^^^^^\n"
-                        "help: did you mean 'vehicle.speed'?\n");
+                        "help: did you mean 'vehicle.speed'?\n"
+                        "note: the sensors are: brake.parking, brake.pedal, bucket.height, bucket.mass, "
+                        "bucket.mass_estimate, bucket.tilt, bucket.tilt_link, cabin.pitch, cabin.roll, "
+                        "engine.coolant_temp, engine.speed, fuel.level, gear, hydraulics.pressure, sand.moved, "
+                        "sand.spilled, vehicle.heading, vehicle.speed, vehicle.x, vehicle.y\n");
 }

@@ -107,3 +107,24 @@ TEST(Units, UnknownUnitsAreRejected) {
   EXPECT_FALSE(parse_unit("m/").has_value());
   EXPECT_FALSE(parse_unit("").has_value());
 }
+
+// Degrees Celsius (issue 20): a temperature reading with an offset; it stands alone.
+TEST(Units, CelsiusIsATemperatureReading) {
+  for (const char* name : {"degC", "\u00b0C"}) {
+    auto u = parse_unit(name);
+    ASSERT_TRUE(u.has_value()) << name;
+    EXPECT_EQ(u->dim, dims::temperature);
+    EXPECT_DOUBLE_EQ(u->offset, 273.15);
+    EXPECT_FALSE(parse_unit(std::string(name) + "/s").has_value()) << "a rate is K/s";
+  }
+  Session s;
+  EXPECT_NEAR(parse_value("90 \u00b0C", s).number, 363.15, 1e-12);
+  EXPECT_NEAR(parse_value("-10 degC", s).number, 263.15, 1e-12);
+  Expr r = parse_value("-40..130 \u00b0C", s);
+  ASSERT_EQ(r.kind, ExprKind::Range);
+  EXPECT_NEAR(r.args[0].number, 233.15, 1e-12);
+  EXPECT_NEAR(r.args[1].number, 403.15, 1e-12);
+  // A difference (a tick step, a deadband) is the number less the offset: 20 degC steps 20 K.
+  Expr step = parse_value("20 degC", s);
+  EXPECT_NEAR(step.number - step.offset, 20.0, 1e-12);
+}

@@ -65,7 +65,7 @@ TEST(HudModel, BindsEachSignalOnceInOrderOfFirstUse) {
   EXPECT_EQ(m.slot("bucket.mass"), m.source_slot(static_cast<std::size_t>(m.layout().index_of("load"))));
   EXPECT_EQ(m.slot("no.such"), -1);
   // The rollover banner reads cabin.roll through its condition and shares the inclinometer's slot.
-  EXPECT_EQ(m.condition_slot(static_cast<std::size_t>(m.layout().index_of("rollover"))), m.slot("cabin.roll"));
+  EXPECT_EQ(m.condition_slots(static_cast<std::size_t>(m.layout().index_of("rollover"))), std::vector<int>{m.slot("cabin.roll")});
 }
 
 TEST(DialPrimitives, TicksAndLabelsFollowTheRange) {
@@ -342,6 +342,99 @@ TEST(RenderLimits, TinyTickStepAgainstTheRangeIsBounded) {
   HudModel m(one(g));
   DrawList l = frame(m, {{"engine.speed", 1e17}});
   EXPECT_LT(l.prims.size(), 2000u);
+}
+
+}  // namespace
+}  // namespace hudsim::hud::testing
+
+namespace hudsim::hud::testing {
+namespace {
+
+// The texts a frame draws.
+std::vector<std::string> texts(const HudModel& m, const FrameInput& in) {
+  DrawList out;
+  build_frame(m, 16.0 / 9.0, in, out);
+  std::vector<std::string> t;
+  for (const auto& p : out.prims)
+    if (p.kind == PrimKind::text) t.push_back(p.text);
+  return t;
+}
+bool has(const std::vector<std::string>& v, const std::string& s) { return std::find(v.begin(), v.end(), s) != v.end(); }
+
+// Banners in one slot queue (issue 20): the highest priority that holds is drawn, "+N" counts the
+// others; at the same priority the one declared first; a blinking banner keeps its place in its
+// off phase; the scenario's banner joins the queue of the layout's banner slot.
+TEST(BannerQueue, OneSlotDrawsOneBannerByPriority) {
+  dsl::HudLayout L = banner_layout();  // out_of_fuel then rollover, both danger, one slot
+  HudModel m(L);
+  std::vector<double> v(m.signals().size(), 0.0);
+  v[static_cast<std::size_t>(m.slot("fuel.level"))] = 0.005;
+  v[static_cast<std::size_t>(m.slot("cabin.roll"))] = 25 * kDeg;
+  FrameInput in;
+  in.values = v;
+  in.time = 0.1;
+  auto t = texts(m, in);
+  EXPECT_TRUE(has(t, "OUT OF FUEL"));
+  EXPECT_FALSE(has(t, "ROLLOVER")) << "never drawn over each other";
+  EXPECT_TRUE(has(t, "+1"));
+  in.time = 0.85;  // out_of_fuel blinks off: rollover still waits
+  t = texts(m, in);
+  EXPECT_FALSE(has(t, "ROLLOVER"));
+  EXPECT_FALSE(has(t, "OUT OF FUEL"));
+  // A higher priority wins whatever the order.
+  std::get<dsl::BannerDesc>(L.gauges[static_cast<std::size_t>(L.index_of("out_of_fuel"))].body).priority =
+      dsl::BannerPriority::warning;
+  HudModel w(L);
+  in.time = 0.1;
+  t = texts(w, in);
+  EXPECT_TRUE(has(t, "ROLLOVER"));
+  EXPECT_FALSE(has(t, "OUT OF FUEL"));
+  // Alone, a banner has no count.
+  v[static_cast<std::size_t>(m.slot("cabin.roll"))] = 0.0;
+  t = texts(m, in);
+  EXPECT_TRUE(has(t, "OUT OF FUEL"));
+  EXPECT_FALSE(has(t, "+1"));
+  // The scenario's banner (a breakdown) wins a tie with the layout's banners in its slot.
+  in.banner.active = true;
+  in.banner.text = "ENGINE STALLED";
+  in.banner.priority = dsl::BannerPriority::danger;
+  t = texts(m, in);
+  EXPECT_TRUE(has(t, "ENGINE STALLED"));
+  EXPECT_FALSE(has(t, "OUT OF FUEL"));
+  EXPECT_TRUE(has(t, "+1"));
+}
+
+// A gauge's `when` with a hold time needs memory across frames: GaugeConditions keeps it.
+TEST(GaugeConditions, AHoldTimeHoldsAcrossFrames) {
+  dsl::HudLayout L = banner_layout();
+  dsl::GaugeDesc& oof = L.gauges[static_cast<std::size_t>(L.index_of("out_of_fuel"))];
+  dsl::CondNode hold;
+  hold.op = dsl::CondOp::Hold;
+  hold.a = static_cast<int32_t>(oof.shown_when.nodes.size()) - 1;
+  hold.k = 2.0;  // fuel.level <= 1 % for 2 s
+  oof.shown_when.nodes.push_back(hold);
+  HudModel m(L);
+  const auto i = static_cast<std::size_t>(m.layout().index_of("out_of_fuel"));
+  GaugeConditions c(m);
+  std::vector<double> v(m.signals().size(), 0.0);
+  v[static_cast<std::size_t>(m.slot("fuel.level"))] = 0.005;
+  c.update(v, 0.0);
+  EXPECT_EQ(c.holds()[i], 0);
+  c.update(v, 1.9);
+  EXPECT_EQ(c.holds()[i], 0);
+  c.update(v, 2.0);
+  EXPECT_EQ(c.holds()[i], 1);
+  FrameInput in;
+  in.values = v;
+  in.time = 2.0;
+  in.when = c.holds();
+  EXPECT_TRUE(gauge_holds(m, i, in));
+  in.when = {};  // without the state, this frame alone: the hold has not begun
+  EXPECT_FALSE(gauge_holds(m, i, in));
+  // A non-finite value never holds.
+  v[static_cast<std::size_t>(m.slot("fuel.level"))] = std::nan("");
+  c.update(v, 2.1);
+  EXPECT_EQ(c.holds()[i], 0);
 }
 
 }  // namespace

@@ -178,14 +178,14 @@ inline dsl::HudLayout banner_layout() {
   {
     auto g = banner("out_of_fuel", "OUT OF FUEL", "Breakdown: the engine stopped", dsl::BannerPriority::danger,
                     {0.5, 0.42}, 0.12);
-    g.shown_when = dsl::ValueCondition{"fuel.level", {-1e9, 0.01}, false, false};
+    g.shown_when = dsl::comparison_condition("fuel.level", dsl::CondOp::Le, 0.01);
     std::get<dsl::BannerDesc>(g.body).image = fuel_pump_png();
     L.gauges.push_back(g);
   }
   {
     auto g = banner("rollover", "ROLLOVER", "Breakdown: roll limit 20\u00b0 exceeded", dsl::BannerPriority::danger,
                     {0.5, 0.42}, 0.12);
-    g.shown_when = dsl::ValueCondition{"cabin.roll", {20 * kDeg, 1e9}, false, true};
+    g.shown_when = dsl::comparison_condition("cabin.roll", dsl::CondOp::Ge, 20 * kDeg, true);
     L.gauges.push_back(g);
   }
   return L;
