@@ -116,6 +116,18 @@ TEST(Lint, ExitCodes) {
   // A folder: every content file inside, scenario trees included.
   EXPECT_EQ(lint({(dir / "machines").string(), (dir / "hud").string()}, plain), 0);
   EXPECT_EQ(lint({dir.string()}, plain), 1);
+  // --exclude leaves files out of a folder run (issue 20): by the path below the folder or by name.
+  LintOptions skip_broken;
+  skip_broken.exclude = {"broken.scenario"};
+  EXPECT_EQ(lint({dir.string()}, skip_broken), 0);
+  LintOptions skip_folder;
+  skip_folder.exclude = {"scenarios/b*"};
+  EXPECT_EQ(lint({dir.string()}, skip_folder), 0);
+  LintOptions skip_other;
+  skip_other.exclude = {"drafts/*"};
+  EXPECT_EQ(lint({dir.string()}, skip_other), 1);
+  // A file named on the command line is checked even when a pattern matches it.
+  EXPECT_EQ(lint({broken}, skip_broken), 1);
 }
 
 TEST(Lint, JsonAndSarif) {
