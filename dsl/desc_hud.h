@@ -202,9 +202,10 @@ enum class TextAnchor { left, center, right };
 struct DigitalDesc {
   std::string format = "{:.0f}";  // fmt-style, applied to the display value
   TextAnchor anchor = TextAnchor::center;
-  std::string caption;            // small label above ("LOAD")
+  std::string caption;            // small label above ("LOAD"); naming the unit, it replaces the unit after the value
   std::vector<CriticalBand> critical;
   std::vector<ValueBand> warning;  // amber bands; inside one the value turns amber
+  ValueBand range;                 // the values expected, for the box's width (lo == hi: none, "888" is assumed)
 };
 
 struct ImageDesc {

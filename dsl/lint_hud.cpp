@@ -72,21 +72,47 @@ HudBox gauge_box(const GaugeDesc& g, double aspect) {
     case GaugeKind::arc:
       return around(r, r, r);
     case GaugeKind::bar: {
+      namespace k = bar_metrics;
       const auto& d = std::get<BarDesc>(g.body);
-      double wb = s * d.aspect;
-      std::string lab = fmt_or(d.label_format, widest_value(g), "888");
-      double wl = text_width_em(lab) * 0.075 * s;
-      return {cx - wb / 2 - 0.10 * s - wl, cy - 0.5 * s - 0.115 * s, cx + wb / 2 + 0.09 * s, cy + 0.5 * s + 0.135 * s};
+      const double wb = s * d.aspect, x0 = cx - wb / 2, x1 = cx + wb / 2;
+      double left = x0 - 0.035 * s, right = x1 + k::column * s + 0.02 * s;
+      if (d.major_step > 0) {
+        std::string lab = fmt_or(d.label_format, widest_value(g), "888");
+        left = x0 - k::label_gap * s - text_width_em(lab) * k::label_em * s;
+      }
+      for (const auto& m : d.recommended)
+        right = std::max(right, m.label.empty() ? x1 + k::mark_base * s
+                                                : x1 + k::mark_text * s + text_width_em(m.label) * k::mark_em * s);
+      double top = cy - 0.5 * s - 0.5 * k::label_em * s, bottom = cy + 0.5 * s + 0.5 * k::label_em * s;
+      if (!d.caption.empty()) {
+        top = cy - 0.5 * s - (k::caption_y + 0.5 * k::caption_em) * s;
+        double hw = text_width_em(d.caption) * k::caption_em * s / 2;
+        left = std::min(left, cx - hw), right = std::max(right, cx + hw);
+      }
+      if (d.digital) {
+        bottom = cy + 0.5 * s + (k::digital_y + 0.5 * k::digital_em) * s;
+        double hw = text_width_em(fmt_or(d.digital_format, widest_value(g), "8.88")) * k::digital_em * s / 2;
+        left = std::min(left, cx - hw), right = std::max(right, cx + hw);
+      }
+      return {left, top, right, bottom};
     }
     case GaugeKind::digital: {
+      // Width: the widest of the value the format prints at either end of the range ("888" without
+      // a range) plus the unit after it, and the caption; see digital_metrics.
+      namespace k = digital_metrics;
       const auto& d = std::get<DigitalDesc>(g.body);
-      double wv = text_width_em(fmt_or(d.format, widest_value(g), "888")) * s;
-      double wu = g.unit.name.empty() ? 0.0 : 0.12 * s + text_width_em(g.unit.name) * 0.45 * s;
-      double wc = text_width_em(d.caption) * 0.34 * s;
+      double wv = text_width_em(fmt_or(d.format, 888.0, "888"));
+      if (d.range.hi != d.range.lo)
+        wv = std::max(text_width_em(fmt_or(d.format, d.range.lo * g.unit.scale + g.unit.offset, "888")),
+                      text_width_em(fmt_or(d.format, d.range.hi * g.unit.scale + g.unit.offset, "888")));
+      wv *= s;
+      const bool unit_after = !g.unit.name.empty() && !caption_names_unit(d.caption, g.unit.name);
+      double wu = unit_after ? k::unit_gap * s + text_width_em(g.unit.name) * k::unit_em * s : 0.0;
+      double wc = text_width_em(d.caption) * k::caption_em * s;
       double w = std::max(wv + wu, wc);
-      double top = d.caption.empty() ? 0.42 * s : 0.72 * s + 0.20 * s;
+      double top = d.caption.empty() ? k::value_top * s : (k::caption_y + 0.5 * k::caption_em) * s;
       double x0 = d.anchor == TextAnchor::left ? cx : d.anchor == TextAnchor::right ? cx - w : cx - w / 2;
-      return {x0, cy - top, x0 + w, cy + 0.42 * s};
+      return {x0, cy - top, x0 + w, cy + k::value_bottom * s};
     }
     case GaugeKind::image:
       return around(r, r, r);
@@ -111,6 +137,21 @@ HudBox gauge_box(const GaugeDesc& g, double aspect) {
     }
   }
   return around(r, r, r);
+}
+
+bool caption_names_unit(const std::string& caption, const std::string& unit) {
+  if (unit.empty() || caption.size() < unit.size()) return false;
+  auto lower = [](unsigned char c) { return static_cast<char>(std::tolower(c)); };
+  auto word_char = [](unsigned char c) { return std::isalnum(c) != 0 || c >= 0x80; };
+  for (std::size_t i = 0; i + unit.size() <= caption.size(); ++i) {
+    bool same = true;
+    for (std::size_t j = 0; j < unit.size() && same; ++j) same = lower(caption[i + j]) == lower(unit[j]);
+    if (!same) continue;
+    bool starts = i == 0 || !word_char(caption[i - 1]) || !word_char(unit.front());
+    bool ends = i + unit.size() == caption.size() || !word_char(caption[i + unit.size()]) || !word_char(unit.back());
+    if (starts && ends) return true;
+  }
+  return false;
 }
 
 // sRGB -> linear, WCAG 2.

@@ -26,6 +26,36 @@ inline constexpr double kCapHeightPerEm = 0.729;
 // The box a gauge occupies (scale, labels, captions, digital value) at the given area aspect (w/h).
 HudBox gauge_box(const GaugeDesc& g, double aspect);
 
+// Where a bar gauge draws its parts, in units of its size (shared by gauge_box and hud/): tick labels
+// left of the tape, the band column (warning, critical, recommended bands) right of it, then the
+// recommended marks' wedges and texts; the caption above, the digital value below. The critical
+// outline surrounds the whole box at outline_pad, so it never crosses a label or the caption.
+namespace bar_metrics {
+inline constexpr double label_gap = 0.10, label_em = 0.075;     // tick labels: right edge left of the tape
+inline constexpr double column = 0.035;                          // band column: centre right of the tape
+inline constexpr double mark_tip = 0.06, mark_base = 0.105, mark_half_height = 0.028;  // mark wedge
+inline constexpr double mark_text = 0.12, mark_em = 0.065;      // mark text: left edge right of the tape
+inline constexpr double caption_y = 0.10, caption_em = 0.07;    // caption centre above the tape
+inline constexpr double digital_y = 0.085, digital_em = 0.09;   // value centre below the tape
+inline constexpr double outline_pad = 0.03;                     // critical outline outside the box
+}  // namespace bar_metrics
+
+// Where a digital readout draws, in units of its size: the value's baseline below the centre, the
+// unit (smaller) after the value, the caption above. Its box is as wide as the widest of: the value the
+// format prints at either end of the gauge's `range` ("888" without one) followed by the unit, and the
+// caption. The critical outline hugs the value actually drawn (and its unit), at outline_pad.
+namespace digital_metrics {
+inline constexpr double baseline = 0.36;                        // value baseline below the centre
+inline constexpr double unit_em = 0.45, unit_gap = 0.12;        // the unit after the value
+inline constexpr double caption_y = 0.72, caption_em = 0.34;    // caption centre above the centre
+inline constexpr double value_top = 0.42, value_bottom = 0.42;  // the value's extent about the centre
+inline constexpr double outline_pad = 0.10;
+}  // namespace digital_metrics
+
+// Does a caption already name the unit ("RPM x100" names rpm, "LOAD kg" names kg)? Compared case-
+// insensitively as a whole word. Such a caption is not followed by the unit a second time.
+bool caption_names_unit(const std::string& caption, const std::string& unit);
+
 // WCAG 2 relative luminance of an sRGB colour and the contrast ratio of two colours (1..21).
 double relative_luminance(HudColor c);
 double contrast_ratio(HudColor a, HudColor b);

@@ -318,7 +318,7 @@ struct GaugeReader {
       g.body = d;
     } else if (kind == "digital") {
       DigitalDesc d;
-      range(false);  // optional: only gives the display unit
+      d.range = range(false);  // optional: the display unit and the widest value (the box's width)
       d.format = text_or("format", d.format);
       d.anchor = anchor();
       d.caption = b.text("caption");

@@ -239,7 +239,18 @@ struct Live {
   bool cue_outline;
   bool cue_on;  // blink phase of the cue (true when steady)
   HudColor color;
+  bool warning = false;  // inside a warning band and no critical one (the live parts are amber)
 };
+
+// The warning bands of a scale gauge (inclinometer: of |roll|); null for the kinds without.
+const std::vector<dsl::ValueBand>* warning_bands(const dsl::GaugeDesc& g) {
+  if (auto* d = std::get_if<dsl::AnalogDialDesc>(&g.body)) return &d->warning;
+  if (auto* d = std::get_if<dsl::InclinometerDesc>(&g.body)) return &d->warning;
+  if (auto* d = std::get_if<dsl::BarDesc>(&g.body)) return &d->warning;
+  if (auto* d = std::get_if<dsl::ArcDesc>(&g.body)) return &d->warning;
+  if (auto* d = std::get_if<dsl::DigitalDesc>(&g.body)) return &d->warning;
+  return nullptr;
+}
 
 Live live_state(const dsl::GaugeDesc& g, const dsl::HudPalette& pal, const std::vector<dsl::CriticalBand>& bands,
                 double value, double time, bool use_abs = false) {
@@ -254,6 +265,14 @@ Live live_state(const dsl::GaugeDesc& g, const dsl::HudPalette& pal, const std::
     // Blink without outline: the live parts alternate red / normal. Otherwise they stay red.
     l.color = (blink && !l.cue_outline && !l.cue_on) ? g.color.value_or(pal.primary) : pal.danger;
     break;
+  }
+  // Inside a warning band (and no critical one): the live parts turn amber. Critical wins.
+  if (!l.critical) {
+    const std::vector<dsl::ValueBand>* warning = warning_bands(g);
+    if (warning && std::any_of(warning->begin(), warning->end(), [&](const auto& w) { return w.contains(v); })) {
+      l.warning = true;
+      l.color = pal.warning;
+    }
   }
   return l;
 }
@@ -279,15 +298,23 @@ void dial_static(Builder& b, const dsl::GaugeDesc& g, const dsl::AnalogDialDesc&
                 d.major_step, d.minor_step, d.label_scale, &d.label_format};
   circular_scale_static(b, g, o, sc, sp);
   const HudColor prim = g.color.value_or(b.pal.primary);
-  double cap_y = d.digital ? -0.34 : 0.52;
+  // Caption (and digital value) below the hub, where a dial's needle does not go (the gap of a
+  // 270-degree dial is the bottom quarter): the digits first, the caption under them.
+  double cap_y = d.digital ? 0.76 : 0.52;
   b.text(d.caption, {o.c.x, o.c.y + cap_y * o.r}, 0.14 * o.r, prim, HAnchor::center, VAnchor::middle, 0.85);
-  if (d.digital && !g.unit.name.empty() && d.caption.find(g.unit.name) == std::string::npos)
+  if (d.digital && !g.unit.name.empty() && !dsl::caption_names_unit(d.caption, g.unit.name))
     b.text(g.unit.name, {o.c.x, o.c.y + 0.86 * o.r}, 0.12 * o.r, prim, HAnchor::center, VAnchor::middle, 0.85);
 }
 void dial_dynamic(Builder& b, const dsl::GaugeDesc& g, const dsl::AnalogDialDesc& d, Round o, const Live& l) {
   Scale sc{d.range.lo, d.range.hi, d.start_angle, d.sweep};
-  needle(b, o, sc.angle(l.value), 0.84 * o.r, l.color);
-  if (d.digital) b.text(value_text(g, d.digital_format, l.value), {o.c.x, o.c.y + 0.60 * o.r}, 0.27 * o.r, l.color);
+  const double a = sc.angle(l.value);
+  // The needle stops short of the label ring (0.64 r) and resumes as a pointer on the tick band: the
+  // label it points at stays readable.
+  needle(b, o, a, 0.48 * o.r, l.color);
+  Vec2 tip = at_radius(o.c, 0.90 * o.r, a), base = at_radius(o.c, 0.76 * o.r, a), side = dir(a + kPi / 2);
+  const double hw = 0.022 * o.r;
+  b.polygon({tip, {base.x + hw * side.x, base.y + hw * side.y}, {base.x - hw * side.x, base.y - hw * side.y}}, l.color);
+  if (d.digital) b.text(value_text(g, d.digital_format, l.value), {o.c.x, o.c.y + 0.52 * o.r}, 0.22 * o.r, l.color);
   critical_ring(b, o, l);
 }
 
@@ -303,6 +330,13 @@ void incl_static(Builder& b, const dsl::GaugeDesc& g, const dsl::InclinometerDes
   }
   for (double v : tick_values(-d.range, d.range, d.major_step)) {
     b.line(at_radius(o.c, rs, v), at_radius(o.c, rs - 0.14 * r, v), prim, b.stroke());
+  }
+  // Warning bands of |roll|: amber arcs on both sides, on the ring of the red zone.
+  for (const auto& w : d.warning) {
+    double lo = std::max(0.0, w.lo), hi = std::min(w.hi, d.range);
+    if (hi <= lo) continue;
+    b.arc(o.c, rs + 0.035 * r, lo, hi, b.pal.warning, 0.045 * r);
+    b.arc(o.c, rs + 0.035 * r, -hi, -lo, b.pal.warning, 0.045 * r);
   }
   // Rollover limits: long, heavy red marks with their value, and the zone beyond them.
   b.arc(o.c, rs + 0.035 * r, d.limit, d.range, b.pal.danger, 0.045 * r);
@@ -357,6 +391,7 @@ BarGeo bar_geo(const dsl::GaugeDesc& g, const dsl::BarDesc& d, Vec2 c) {
   return {c.x - wb / 2, c.x + wb / 2, c.y - s / 2, c.y + s / 2, s};
 }
 void bar_static(Builder& b, const dsl::GaugeDesc& g, const dsl::BarDesc& d, const BarGeo& q) {
+  namespace k = dsl::bar_metrics;
   const HudColor prim = g.color.value_or(b.pal.primary);
   const double s = q.s;
   b.backdrop_polygon(rounded_rect(q.x0 - 0.01 * s, q.y0 - 0.01 * s, q.x1 + 0.01 * s, q.y1 + 0.01 * s, 0.02 * s),
@@ -370,25 +405,33 @@ void bar_static(Builder& b, const dsl::GaugeDesc& g, const dsl::BarDesc& d, cons
   for (double v : tick_values(d.range.lo, d.range.hi, d.major_step)) {
     double y = q.y_of(v, d.range);
     b.line({q.x0, y}, {q.x0 - 0.07 * s, y}, prim, b.stroke());
-    b.text(value_text(g, d.label_format, v), {q.x0 - 0.10 * s, y}, 0.075 * s, prim, HAnchor::right);
+    b.text(value_text(g, d.label_format, v), {q.x0 - k::label_gap * s, y}, k::label_em * s, prim, HAnchor::right);
   }
-  double xb = q.x1 + 0.045 * s;
-  for (const auto& cb : d.critical) {
-    double lo = std::max(cb.band.lo, d.range.lo), hi = std::min(cb.band.hi, d.range.hi);
-    if (hi > lo) b.line({xb, q.y_of(lo, d.range)}, {xb, q.y_of(hi, d.range)}, b.pal.danger, 2.2 * b.stroke());
-  }
-  for (const auto& rb : d.recommended_bands) {
-    double lo = std::max(rb.lo, d.range.lo), hi = std::min(rb.hi, d.range.hi);
-    if (hi > lo) b.line({xb, q.y_of(lo, d.range)}, {xb, q.y_of(hi, d.range)}, b.pal.recommended, 2.2 * b.stroke());
-  }
+  // The band column right of the tape: warning (amber), critical (red), recommended (green).
+  const double xb = q.x1 + k::column * s;
+  auto segment = [&](double lo, double hi, HudColor col) {
+    lo = std::max(lo, d.range.lo), hi = std::min(hi, d.range.hi);
+    if (hi > lo) b.line({xb, q.y_of(lo, d.range)}, {xb, q.y_of(hi, d.range)}, col, 2.2 * b.stroke());
+  };
+  for (const auto& w : d.warning) segment(w.lo, w.hi, b.pal.warning);
+  for (const auto& cb : d.critical) segment(cb.band.lo, cb.band.hi, b.pal.danger);
+  for (const auto& rb : d.recommended_bands) segment(rb.lo, rb.hi, b.pal.recommended);
+  // Recommended marks: a green tick across the tape, a wedge beyond the band column pointing at it,
+  // and the mark's text after the wedge.
   for (const auto& m : d.recommended) {
+    if (m.value < d.range.lo || m.value > d.range.hi) continue;
     double y = q.y_of(m.value, d.range);
-    b.polygon({{q.x1 + 0.012 * s, y}, {q.x1 + 0.085 * s, y - 0.035 * s}, {q.x1 + 0.085 * s, y + 0.035 * s}},
+    b.line({q.x0, y}, {q.x1, y}, b.pal.recommended, b.fine());
+    const double hh = k::mark_half_height * s;
+    b.polygon({{q.x1 + k::mark_tip * s, y}, {q.x1 + k::mark_base * s, y - hh}, {q.x1 + k::mark_base * s, y + hh}},
               b.pal.recommended);
+    b.text(m.label, {q.x1 + k::mark_text * s, y}, k::mark_em * s, b.pal.recommended, HAnchor::left);
   }
-  b.text(d.caption, {(q.x0 + q.x1) / 2, q.y0 - 0.085 * s}, 0.07 * s, prim, HAnchor::center, VAnchor::middle, 0.85);
+  b.text(d.caption, {(q.x0 + q.x1) / 2, q.y0 - k::caption_y * s}, k::caption_em * s, prim, HAnchor::center,
+         VAnchor::middle, 0.85);
 }
 void bar_dynamic(Builder& b, const dsl::GaugeDesc& g, const dsl::BarDesc& d, const BarGeo& q, const Live& l) {
+  namespace k = dsl::bar_metrics;
   const double s = q.s, xm = (q.x0 + q.x1) / 2, hw = (q.x1 - q.x0) * 0.20;
   double base = std::clamp(0.0, d.range.lo, d.range.hi);
   double yb = q.y_of(base, d.range), yv = q.y_of(l.value, d.range);
@@ -397,17 +440,18 @@ void bar_dynamic(Builder& b, const dsl::GaugeDesc& g, const dsl::BarDesc& d, con
                {xm - hw, std::max(yb, yv)}},
               l.color);
   b.line({q.x0 + 0.01 * s, yv}, {q.x1 - 0.01 * s, yv}, l.color, 1.5 * b.stroke());
-  if (d.digital) b.text(value_text(g, d.digital_format, l.value), {xm, q.y1 + 0.085 * s}, 0.09 * s, l.color);
-  critical_rect(b, dsl::gauge_box(g, b.out.aspect), 0.0, l);
+  if (d.digital)
+    b.text(value_text(g, d.digital_format, l.value), {xm, q.y1 + k::digital_y * s}, k::digital_em * s, l.color);
+  // The outline encloses the whole box (labels, caption, marks, value) with room to spare.
+  critical_rect(b, dsl::gauge_box(g, b.out.aspect), k::outline_pad * s, l);
 }
 
 // Arc gauge (bucket tilt) ---------------------------------------------------------------------------
 void arc_static(Builder& b, const dsl::GaugeDesc& g, const dsl::ArcDesc& d, Round o) {
   b.backdrop_circle(o.c, o.r, b.pal.face_alpha);
   Scale sc{d.range.lo, d.range.hi, d.start_angle, d.sweep};
-  static const std::vector<dsl::ValueBand> none;
   static const std::vector<dsl::ValueMark> no_labels;
-  ScaleParts sp{&d.critical, &none, &d.recommended_bands, &d.recommended, &no_labels,
+  ScaleParts sp{&d.critical, &d.warning, &d.recommended_bands, &d.recommended, &no_labels,
                 d.major_step, d.minor_step, 1.0, &d.label_format};
   circular_scale_static(b, g, o, sc, sp);
   const HudColor prim = g.color.value_or(b.pal.primary);
@@ -437,6 +481,7 @@ void arc_dynamic(Builder& b, const dsl::GaugeDesc& g, const dsl::ArcDesc& d, Rou
 
 // Digital readout ----------------------------------------------------------------------------------
 void digital_static(Builder& b, const dsl::GaugeDesc& g, const dsl::DigitalDesc& d, Vec2 c) {
+  namespace k = dsl::digital_metrics;
   const HudColor prim = g.color.value_or(b.pal.primary);
   double s = g.size;
   double x = d.anchor == dsl::TextAnchor::left ? dsl::gauge_box(g, b.out.aspect).x0
@@ -445,22 +490,29 @@ void digital_static(Builder& b, const dsl::GaugeDesc& g, const dsl::DigitalDesc&
   HAnchor h = d.anchor == dsl::TextAnchor::left ? HAnchor::left
               : d.anchor == dsl::TextAnchor::right ? HAnchor::right
                                                     : HAnchor::center;
-  b.text(d.caption, {x, c.y - 0.72 * s}, 0.34 * s, prim, h, VAnchor::middle, 0.85);
+  b.text(d.caption, {x, c.y - k::caption_y * s}, k::caption_em * s, prim, h, VAnchor::middle, 0.85);
 }
 void digital_dynamic(Builder& b, const dsl::GaugeDesc& g, const dsl::DigitalDesc& d, Vec2 c, const Live& l) {
+  namespace k = dsl::digital_metrics;
   double s = g.size;
   std::string value = value_text(g, d.format, l.value);
-  const std::string& unit = g.unit.name;
-  double unit_em = 0.45 * s, gap = 0.12 * s;
+  // A caption that names the unit ("LOAD kg") stands for it: the unit is not printed again.
+  const std::string unit = dsl::caption_names_unit(d.caption, g.unit.name) ? std::string() : g.unit.name;
+  double unit_em = k::unit_em * s, gap = k::unit_gap * s;
   double w_val = dsl::text_width_em(value) * s;
   double w_unit = unit.empty() ? 0.0 : gap + dsl::text_width_em(unit) * unit_em;
   // The value is right-aligned at `split`, the unit left-aligned after it.
   double split = d.anchor == dsl::TextAnchor::left    ? c.x + w_val
                  : d.anchor == dsl::TextAnchor::right ? c.x - w_unit
                                                       : c.x + (w_val - w_unit) / 2;
-  b.text(value, {split, c.y + 0.36 * s}, s, l.color, HAnchor::right, VAnchor::baseline);
-  if (!unit.empty()) b.text(unit, {split + gap, c.y + 0.36 * s}, unit_em, l.color, HAnchor::left, VAnchor::baseline);
-  critical_rect(b, dsl::gauge_box(g, b.out.aspect), 0.08 * g.size, l);
+  const double yb = c.y + k::baseline * s;
+  b.text(value, {split, yb}, s, l.color, HAnchor::right, VAnchor::baseline);
+  if (!unit.empty()) b.text(unit, {split + gap, yb}, unit_em, l.color, HAnchor::left, VAnchor::baseline);
+  // The critical outline hugs what is drawn: the value's digits (cap height) and the unit (with its
+  // descenders), not the widest value the box leaves room for.
+  const double pad = k::outline_pad * s;
+  dsl::HudBox drawn{split - w_val, yb - dsl::kCapHeightPerEm * s, split + w_unit, yb + (unit.empty() ? 0.0 : 0.22 * unit_em)};
+  critical_rect(b, drawn, pad, l);
 }
 
 // Gear sign ----------------------------------------------------------------------------------------

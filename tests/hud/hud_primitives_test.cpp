@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dsl/lint_hud.h"
 #include "hud_test_layouts.h"
 
 namespace hudsim::hud::testing {
@@ -85,20 +86,57 @@ TEST(DialPrimitives, TicksAndLabelsFollowTheRange) {
   EXPECT_TRUE(has_text(l, "0")) << "digital value at 0 rpm";
 }
 
+// The live pointer's tip on the tick band: the first point of the 3-point polygon that lies 0.90 r
+// from the centre and is not a (green) recommended wedge.
+Vec2 pointer_tip(const DrawList& l, Vec2 c, double r) {
+  for (const auto* p : of_kind(l, PrimKind::polygon))
+    if (p->points.size() == 3 && std::abs(std::hypot(p->points[0].x - c.x, p->points[0].y - c.y) - 0.90 * r) < 1e-9 &&
+        p->style.color != dsl::HudPalette{}.recommended)
+      return p->points[0];
+  return {};
+}
+
 TEST(DialPrimitives, NeedleAngleIsLinearInTheValue) {
   HudModel m(one(tachometer({}, 0)));
   const Vec2 c{0.5, 0.5};
-  const double len = 0.84 * 0.4;
+  const double r = 0.4, len = 0.48 * r, tip_r = 0.90 * r;
   // Mid-range (1250 rpm) is straight up; the low end is at -135 deg, the high end at +135 deg.
   for (auto [rpm, deg] : {std::pair{1250.0, 0.0}, {0.0, -135.0}, {2500.0, 135.0}, {625.0, -67.5}}) {
-    Vec2 tip = needle_tip(frame(m, {{"engine.speed", rpm * kRpm}}));
+    DrawList l = frame(m, {{"engine.speed", rpm * kRpm}});
+    Vec2 tip = needle_tip(l), pointer = pointer_tip(l, c, r);
     double a = deg * kDeg;
     EXPECT_NEAR(tip.x, c.x + len * std::sin(a), 1e-9) << rpm;
     EXPECT_NEAR(tip.y, c.y - len * std::cos(a), 1e-9) << rpm;
+    EXPECT_NEAR(pointer.x, c.x + tip_r * std::sin(a), 1e-9) << rpm;
+    EXPECT_NEAR(pointer.y, c.y - tip_r * std::cos(a), 1e-9) << rpm;
   }
   // Out of range values pin at the ends.
   Vec2 over = needle_tip(frame(m, {{"engine.speed", 9000 * kRpm}}));
   EXPECT_NEAR(over.x, c.x + len * std::sin(135 * kDeg), 1e-9);
+}
+
+// Nothing the needle sweeps over is hidden: the needle ends inside the label ring (labels at 0.64 r,
+// 0.19 r high), the pointer starts outside it; the caption and the digits sit below the hub, in the
+// quarter a 270-degree dial's needle never enters.
+TEST(DialPrimitives, NeedleLeavesLabelsCaptionAndDigitsFree) {
+  HudModel m(one(tachometer({}, 0)));
+  const Vec2 c{0.5, 0.5};
+  const double r = 0.4;
+  DrawList l = frame(m, {{"engine.speed", 1500 * kRpm}});
+  for (const auto* p : of_kind(l, PrimKind::polygon)) {
+    if (p->points.size() == 6) {
+      for (const auto& q : p->points) EXPECT_LE(std::hypot(q.x - c.x, q.y - c.y), 0.64 * r - 0.5 * 0.19 * r);
+    }
+    if (p->points.size() == 3 && p->style.color == dsl::HudPalette{}.primary) {
+      for (const auto& q : p->points) EXPECT_GE(std::hypot(q.x - c.x, q.y - c.y), 0.64 * r + 0.5 * 0.19 * r);
+    }
+  }
+  for (const auto* p : of_kind(l, PrimKind::text))
+    if (p->text == "RPM x100" || p->text == "1500") {
+      EXPECT_GT(p->center.y, c.y + 0.3 * r) << p->text << " below the hub";
+      EXPECT_NEAR(p->center.x, c.x, 1e-12) << p->text;
+    }
+  EXPECT_FALSE(has_text(l, "rpm")) << "the caption RPM x100 names the unit: not printed again";
 }
 
 TEST(DialPrimitives, DigitalValueInDisplayUnits) {
@@ -159,6 +197,156 @@ TEST(CriticalState, InclinometerUsesTheMagnitude) {
   v[0] = 10 * kDeg;
   EXPECT_FALSE(gauge_critical(m, 0, in));
   EXPECT_TRUE(has_text(frame(m, {{"cabin.roll", -17 * kDeg}}), "-17\u00b0"));
+}
+
+// Every scale gauge with its warning band drawn in amber, and a value inside it.
+struct WarningCase {
+  dsl::GaugeDesc g;
+  std::string signal;
+  double inside, outside, critical;  // values: in the warning band, in neither, in a critical band too
+};
+std::vector<WarningCase> warning_cases() {
+  std::vector<WarningCase> c;
+  {
+    auto g = tachometer({}, 0);
+    std::get<dsl::AnalogDialDesc>(g.body).warning = {{1900 * kRpm, 2300 * kRpm}};
+    c.push_back({g, "engine.speed", 2000 * kRpm, 1500 * kRpm, 2250 * kRpm});
+  }
+  {
+    auto g = roll_inclinometer({}, 0);
+    std::get<dsl::InclinometerDesc>(g.body).warning = {{8 * kDeg, 16 * kDeg}};
+    c.push_back({g, "cabin.roll", -11 * kDeg, 3 * kDeg, 15.5 * kDeg});
+  }
+  {
+    auto g = height_bar({}, 0);
+    std::get<dsl::BarDesc>(g.body).warning = {{2.5, 3.2}};
+    std::get<dsl::BarDesc>(g.body).critical = {{{3.0, 3.5}, dsl::CriticalCue::outline, {}}};
+    c.push_back({g, "bucket.height", 2.7, 1.0, 3.1});
+  }
+  {
+    auto g = tilt_arc({}, 0);
+    std::get<dsl::ArcDesc>(g.body).warning = {{25 * kDeg, 40 * kDeg}};
+    std::get<dsl::ArcDesc>(g.body).critical = {{{35 * kDeg, 45 * kDeg}, dsl::CriticalCue::outline, {}}};
+    c.push_back({g, "bucket.tilt", 30 * kDeg, 0.0, 38 * kDeg});
+  }
+  {
+    auto g = weight_digital({}, 0);
+    std::get<dsl::DigitalDesc>(g.body).warning = {{400, 700}};
+    std::get<dsl::DigitalDesc>(g.body).critical = {{{600, 1e9}, dsl::CriticalCue::outline, {}}};
+    c.push_back({g, "bucket.mass", 450, 200, 650});
+  }
+  return c;
+}
+
+TEST(WarningState, EveryScaleGaugeDrawsItsBandInAmber) {
+  for (const auto& k : warning_cases()) {
+    if (k.g.kind() == dsl::GaugeKind::digital) continue;  // no scale: only the value turns amber
+    HudModel m(one(k.g));
+    const auto& pal = m.layout().palette;
+    int amber = 0;
+    for (const auto& p : frame(m, {{k.signal, k.outside}}).prims)
+      if ((p.kind == PrimKind::arc || p.kind == PrimKind::line) && same(p.style.color, pal.warning)) ++amber;
+    // The inclinometer draws its band of |roll| on both sides.
+    EXPECT_EQ(amber, k.g.kind() == dsl::GaugeKind::inclinometer ? 2 : 1) << k.g.name;
+  }
+}
+
+TEST(WarningState, LivePartsTurnAmberInsideAndCriticalWins) {
+  for (const auto& k : warning_cases()) {
+    HudModel m(one(k.g));
+    const auto& pal = m.layout().palette;
+    // The colour of the live parts: every primitive that is not static (values change it).
+    auto live = [&](double v) {
+      DrawList stat;
+      build_static(m, 1.0, {}, stat);
+      DrawList l = frame(m, {{k.signal, v}});
+      std::vector<dsl::HudColor> out;
+      for (std::size_t i = stat.prims.size(); i < l.prims.size(); ++i)
+        if (l.prims[i].kind != PrimKind::text || l.prims[i].style.alpha == 1.0) out.push_back(l.prims[i].style.color);
+      return out;
+    };
+    auto all = [&](const std::vector<dsl::HudColor>& cs, dsl::HudColor c) {
+      return !cs.empty() && std::all_of(cs.begin(), cs.end(), [&](auto x) { return same(x, c); });
+    };
+    EXPECT_TRUE(all(live(k.inside), pal.warning)) << k.g.name;
+    EXPECT_TRUE(all(live(k.outside), pal.primary)) << k.g.name;
+    EXPECT_TRUE(all(live(k.critical), pal.danger)) << k.g.name << ": critical wins over warning";
+  }
+}
+
+// A bar's recommended band sits in the column beside the tape, its mark is a tick across the tape
+// and a wedge beyond the band, with the mark's text after it.
+TEST(BarPrimitives, BandAndMarkWithItsText) {
+  HudModel m(one(height_bar({}, 0)));
+  const auto& pal = m.layout().palette;
+  DrawList l = frame(m, {{"bucket.height", 1.0}});
+  const double s = 0.8, x1 = 0.5 + 0.5 * 0.16 * s;
+  int band = 0, tick = 0;
+  for (const auto* p : of_kind(l, PrimKind::line)) {
+    if (!same(p->style.color, pal.recommended)) continue;
+    if (std::abs(p->points[0].x - (x1 + dsl::bar_metrics::column * s)) < 1e-9) ++band;
+    if (std::abs(p->points[0].y - p->points[1].y) < 1e-12 && p->points[1].x <= x1 + 1e-12) ++tick;
+  }
+  EXPECT_EQ(band, 1);
+  EXPECT_EQ(tick, 1);
+  const Primitive* dig = nullptr;
+  for (const auto* p : of_kind(l, PrimKind::text))
+    if (p->text == "dig") dig = p;
+  ASSERT_NE(dig, nullptr) << "the mark's text is drawn";
+  EXPECT_GT(dig->center.x, x1 + dsl::bar_metrics::mark_base * s);
+  for (const auto* p : of_kind(l, PrimKind::polygon))
+    if (same(p->style.color, pal.recommended)) {
+      for (const auto& q : p->points) EXPECT_GE(q.x, x1 + dsl::bar_metrics::column * s) << "the wedge leaves the band free";
+    }
+}
+
+// The bar's critical outline encloses its caption and labels with room to spare.
+TEST(BarPrimitives, CriticalOutlineClearsCaptionAndLabels) {
+  auto g = height_bar({}, 0);
+  std::get<dsl::BarDesc>(g.body).critical = {{{3.0, 3.5}, dsl::CriticalCue::outline, {}}};
+  HudModel m(one(g));
+  DrawList l = frame(m, {{"bucket.height", 3.2}});
+  double ox0 = 1e9, oy0 = 1e9;
+  for (const auto* p : of_kind(l, PrimKind::polyline))
+    if (same(p->style.color, m.layout().palette.danger))
+      for (const auto& q : p->points) ox0 = std::min(ox0, q.x), oy0 = std::min(oy0, q.y);
+  ASSERT_LT(ox0, 1e9) << "an outline is drawn";
+  for (const auto* p : of_kind(l, PrimKind::text)) {
+    double half = 0.5 * p->em, left = p->h == HAnchor::right ? p->center.x - dsl::text_width_em(p->text) * p->em
+                                : p->h == HAnchor::center ? p->center.x - 0.5 * dsl::text_width_em(p->text) * p->em
+                                                          : p->center.x;
+    EXPECT_GT(p->center.y - half, oy0) << p->text << " below the outline's top";
+    EXPECT_GT(left, ox0) << p->text << " right of the outline's left side";
+  }
+}
+
+// A digital readout: the unit is printed once, after the value, unless the caption names it; the
+// critical outline hugs the value drawn, not the widest value the box leaves room for.
+TEST(DigitalPrimitives, UnitOnceAndOutlineHugsTheValue) {
+  auto g = weight_digital({}, 0);
+  HudModel plain(one(g));
+  EXPECT_TRUE(has_text(frame(plain, {{"bucket.mass", 450}}), "kg"));
+  std::get<dsl::DigitalDesc>(g.body).caption = "LOAD kg";
+  HudModel named(one(g));
+  DrawList l = frame(named, {{"bucket.mass", 450}});
+  EXPECT_TRUE(has_text(l, "LOAD kg"));
+  EXPECT_FALSE(has_text(l, "kg")) << "the caption names the unit";
+  g = weight_digital({}, 0);
+  std::get<dsl::DigitalDesc>(g.body).range = {0, 20000};
+  std::get<dsl::DigitalDesc>(g.body).critical = {{{600, 1e9}, dsl::CriticalCue::outline, {}}};
+  HudModel m(one(g));
+  auto outline_width = [&](double v) {
+    double x0 = 1e9, x1 = -1e9;
+    for (const auto* p : of_kind(frame(m, {{"bucket.mass", v}}), PrimKind::polyline))
+      if (same(p->style.color, m.layout().palette.danger))
+        for (const auto& q : p->points) x0 = std::min(x0, q.x), x1 = std::max(x1, q.x);
+    return x1 - x0;
+  };
+  const double s = 0.8, pad = 2 * dsl::digital_metrics::outline_pad * s;
+  const double unit = dsl::digital_metrics::unit_gap * s + dsl::text_width_em("kg") * dsl::digital_metrics::unit_em * s;
+  EXPECT_NEAR(outline_width(650), dsl::text_width_em("650") * s + unit + pad, 1e-9);
+  EXPECT_NEAR(outline_width(15000), dsl::text_width_em("15000") * s + unit + pad, 1e-9);
+  EXPECT_LT(outline_width(650), dsl::gauge_box(m.layout().gauges[0], 1.0).width());
 }
 
 TEST(RecommendedMarks, AreGreenWedgesAtTheirValue) {

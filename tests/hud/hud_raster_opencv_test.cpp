@@ -167,6 +167,61 @@ TEST_P(GaugeSnapshot, MatchesGolden) {
 INSTANTIATE_TEST_SUITE_P(Hud, GaugeSnapshot, ::testing::ValuesIn(gauge_cases()),
                          [](const auto& info) { return info.param.name; });
 
+// The warning (amber) state of every scale gauge: its amber band on the scale (the digital readout has
+// none) and, with the value inside it, the live parts in amber; plus the digital readout whose caption
+// names the unit (printed once) and a wide readout's critical outline hugging the value drawn.
+std::vector<GaugeCase> warning_cases() {
+  std::vector<GaugeCase> c;
+  {
+    auto g = tachometer({}, 0);
+    std::get<dsl::AnalogDialDesc>(g.body).warning = {{1900 * kRpm, 2200 * kRpm}};
+    c.push_back({"dial_warning", alone(g), {{{"engine.speed", 2000 * kRpm}}}});
+  }
+  {
+    auto g = roll_inclinometer({}, 0);
+    std::get<dsl::InclinometerDesc>(g.body).warning = {{8 * kDeg, 15 * kDeg}};
+    c.push_back({"inclinometer_warning", alone(g), {{{"cabin.roll", -11 * kDeg}}}});
+  }
+  {
+    auto g = height_bar({}, 0);
+    std::get<dsl::BarDesc>(g.body).warning = {{2.5, 3.0}};
+    std::get<dsl::BarDesc>(g.body).critical = {{{3.0, 3.5}, dsl::CriticalCue::outline, {}}};
+    c.push_back({"bar_warning", alone(g, 0.62), {{{"bucket.height", 2.7}}}});
+  }
+  {
+    auto g = tilt_arc({}, 0);
+    std::get<dsl::ArcDesc>(g.body).warning = {{25 * kDeg, 35 * kDeg}};
+    c.push_back({"arc_warning", alone(g), {{{"bucket.tilt", 30 * kDeg}}}});
+  }
+  {
+    auto g = weight_digital({}, 0);
+    std::get<dsl::DigitalDesc>(g.body).warning = {{400, 600}};
+    c.push_back({"digital_warning", alone(g, 0.22), {{{"bucket.mass", 450}}}, {320, 160}});
+  }
+  {
+    auto g = weight_digital({}, 0);
+    std::get<dsl::DigitalDesc>(g.body).caption = "LOAD kg";
+    c.push_back({"digital_caption_names_unit", alone(g, 0.22), {{{"bucket.mass", 450}}}, {320, 160}});
+  }
+  {
+    auto g = weight_digital({}, 0);
+    std::get<dsl::DigitalDesc>(g.body).range = {0, 20000};
+    std::get<dsl::DigitalDesc>(g.body).critical = {{{600, 1e9}, dsl::CriticalCue::outline, {}}};
+    c.push_back({"digital_wide_critical", alone(g, 0.22), {{{"bucket.mass", 640}}}, {320, 160}});
+  }
+  return c;
+}
+
+class WarningSnapshot : public ::testing::TestWithParam<GaugeCase> {};
+
+TEST_P(WarningSnapshot, MatchesGolden) {
+  const GaugeCase& c = GetParam();
+  EXPECT_TRUE(matches_snapshot(c.name, render_pair(c.layout, c.frame, c.size)));
+}
+
+INSTANTIATE_TEST_SUITE_P(Hud, WarningSnapshot, ::testing::ValuesIn(warning_cases()),
+                         [](const auto& info) { return info.param.name; });
+
 // The full default HUD (content/hud/default.hud) in the states of the paper's Figs 8 and 12.
 struct HudCase {
   std::string name;

@@ -163,7 +163,7 @@ inline dsl::HudLayout default_layout() {
   L.gauges.push_back(roll_inclinometer({0.50, 0.15}, 0.26));
   L.gauges.push_back(gear_sign({0.50, 0.84}, 0.15));
   L.gauges.push_back(brake_sign({0.59, 0.85}, 0.10));
-  L.gauges.push_back(height_bar({0.80, 0.60}, 0.36));
+  L.gauges.push_back(height_bar({0.785, 0.60}, 0.36));
   L.gauges.push_back(tilt_arc({0.925, 0.52}, 0.22));
   L.gauges.push_back(weight_digital({0.925, 0.78}, 0.08));
   L.messages = {{0.5, 0.62}, 0.06};
