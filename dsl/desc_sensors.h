@@ -79,6 +79,7 @@ struct SensorDesc {
   double unit_factor = 1.0;  // SI value = factor * display value
   Dim dim;                   // dimension of the SI value
   double lo = 0.0, hi = 0.0; // declared range, SI
+  double nominal = 0.0;      // the value in ordinary operation, SI (default mid-range); hudsnap's preview starts there
   std::string doc;
   bool discrete = false;     // takes whole values only (gear)
   MeasureDesc measure;

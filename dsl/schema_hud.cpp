@@ -86,7 +86,10 @@ const Section gauge_section{
         prop("source", signal(), "the signal shown"),
         prop("unit", text(), "display unit of labels and values (default: the unit the range is written in)"),
         prop("at", vec(2), "centre in HUD area fractions: x left to right, y top to bottom").required(),
-        prop("size", number().between(0.001, 1.0), "height (dial diameter, bar height, text size) in area heights")
+        prop("size", number().between(0.001, 1.0),
+             "height in area heights: dial diameter, bar height, text size; digital: the digits' height, and the box is "
+             "as wide as the widest value (`format` applied to both ends of `range`, \"888\" without one) plus the "
+             "unit at 0.45 size, e.g. 3.2 x size for 0..2000 kg")
             .required(),
         prop("color", colour(), "colour of the live parts (default: the palette's primary)"),
         prop("visible", boolean(), "shown from the start (the scenario may show and hide gauges)").defaults("on"),
@@ -94,7 +97,8 @@ const Section gauge_section{
         prop("duty", number().between(0.0, 1.0), "on-fraction of a blink period").defaults("0.5"),
         prop("damping", number(dims::time).at_least(0.0), "needle time constant, first order").defaults("0 s"),
         // scales
-        prop("range", any_range(), "value range of the scale (analog, bar, arc; inclinometer: -a..a)"),
+        prop("range", any_range(),
+             "value range of the scale (analog, bar, arc; inclinometer: -a..a; digital: optional, sets the box's width)"),
         prop("start", number(dims::angle), "angle of the range's low end, clockwise from 12 o'clock"),
         prop("sweep", number(dims::angle), "angle from the low to the high end, clockwise"),
         prop("ticks", any_quantity(), "major tick step"),
@@ -112,9 +116,13 @@ const Section gauge_section{
         entry("warning", {label("band", any_range())},
               "a warning band: drawn in amber; inside it the gauge's live parts turn amber (inclinometer: of |roll|)")
             .many(),
-        entry("mark", {label("value", any_quantity()), optional_label("text", text())}, "a recommended value").many(),
-        entry("band", {label("values", any_range())}, "a recommended band").many(),
-        prop("caption", text(), "small text on the gauge"),
+        entry("mark", {label("value", any_quantity()), optional_label("text", text())},
+              "a recommended value: a green wedge (bar: a tick across the tape and a wedge with the text beside it)")
+            .many(),
+        entry("band", {label("values", any_range())}, "a recommended band, drawn green (bar: beside the tape)").many(),
+        prop("caption", text(),
+             "small text on the gauge (dial: under the digits, below the hub; digital: above the value); a caption "
+             "naming the unit (\"LOAD kg\", \"RPM x100\" for rpm) stands for it: the unit is not printed again"),
         prop("digital", boolean(), "show the value as digits too"),
         prop("format", text(), "number format of the digital value (fmt syntax, e.g. \"{:.0f}\")"),
         prop("limit", number(dims::angle), "inclinometer: the rollover limit"),

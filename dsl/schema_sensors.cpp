@@ -121,6 +121,9 @@ const Section sensor_section{
             .defaults("\"\""),
         prop("range", any_range(), "declared range of the value; conditions and gauges are checked against it")
             .required(),
+        prop("nominal", any_quantity(),
+             "the value in ordinary operation, in the range's dimension and inside it; hudsnap's preview starts "
+             "its slider there (default: mid-range)"),
         prop("doc", text(), "what the sensor measures, one line").required(),
         prop("discrete", boolean(), "the signal takes whole values only (gear number)").defaults("off"),
         block("measure", {label("kind", one_of(kind_names()), "what is measured")}, measure_section,
@@ -361,6 +364,29 @@ void lower_sensors(Block& root, MachineDesc& m) {
     }
     for (const auto& other : m.sensors.sensors)
       if (other.name == d.name) s.error(s.label(0)->range, fmt::format("sensor '{}' declared twice", d.name), "E027");
+    d.nominal = 0.5 * (d.lo + d.hi);
+    if (s.has("nominal")) {
+      const Expr* x = s.expr("nominal");
+      if (x && x->kind == ExprKind::Number) {
+        if (x->dim != d.dim)
+          s.error(x->range,
+                  fmt::format("dimension mismatch: the nominal value of sensor '{}' is {}, the range is {}", d.name,
+                              x->dim.dimensionless() ? "dimensionless" : x->dim.name(),
+                              d.dim.dimensionless() ? "dimensionless" : d.dim.name()),
+                  "E011")
+              .help(d.dim.dimensionless() ? std::string("write a plain number")
+                                          : fmt::format("write it in a unit of {} ({})", d.dim.name(), d.dim.si_unit()));
+        else if (x->number < std::min(d.lo, d.hi) || x->number > std::max(d.lo, d.hi))
+          s.error(x->range,
+                  fmt::format("the nominal value {:g}{} of sensor '{}' lies outside its range {:g}..{:g}{}", x->number / d.unit_factor,
+                              d.unit.empty() ? "" : " " + d.unit, d.name, d.lo / d.unit_factor, d.hi / d.unit_factor,
+                              d.unit.empty() ? "" : " " + d.unit),
+                  "E025")
+              .help("give a value inside `range` (the value in ordinary operation, where the preview starts)");
+        else
+          d.nominal = x->number;
+      }
+    }
     Block measure = s.child("measure");
     if (measure.present()) lower_measure(measure, d);
     lower_processing(s, d);

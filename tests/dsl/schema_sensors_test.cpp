@@ -165,3 +165,34 @@ help: say what it measures (`measure signal { source = ... }`) or leave out rate
 }
 
 }  // namespace
+
+// `nominal`: the value in ordinary operation (hudsnap's preview starts there), SI, default mid-range;
+// of the range's dimension and inside the range.
+TEST(SchemaSensors, NominalValueDefaultsToMidRange) {
+  MachineDesc m;
+  ASSERT_EQ(load(R"(    sensor cabin.roll { unit = "deg"  range = -45..45 deg  nominal = 2 deg  doc = "roll" }
+    sensor fuel.level { unit = "%"  range = 0..100 %  doc = "fuel" }
+)",
+                 m),
+            "");
+  ASSERT_EQ(m.sensors.sensors.size(), 2u);
+  EXPECT_NEAR(m.sensors.sensors[0].nominal, 2 * kDeg, 1e-12);
+  EXPECT_NEAR(m.sensors.sensors[1].nominal, 0.5, 1e-12);
+}
+
+TEST(SchemaSensors, NominalValueOfAnotherDimensionOrOutsideTheRangeIsAnError) {
+  MachineDesc m;
+  EXPECT_EQ(load(R"(    sensor a { unit = "deg"  range = -45..45 deg  nominal = 2 m  doc = "a" }
+    sensor b { unit = "m"  range = 0..3 m  nominal = 5 m  doc = "b" }
+)",
+                 m),
+            R"(t.machine:4:61: error[E011]: dimension mismatch: the nominal value of sensor 'a' is length, the range is angle
+ 4 |     sensor a { unit = "deg"  range = -45..45 deg  nominal = 2 m  doc = "a" }
+   |                                                             ^^^
+help: write it in a unit of angle (rad)
+t.machine:5:54: error[E025]: the nominal value 5 m of sensor 'b' lies outside its range 0..3 m
+ 5 |     sensor b { unit = "m"  range = 0..3 m  nominal = 5 m  doc = "b" }
+   |                                                      ^^^
+help: give a value inside `range` (the value in ordinary operation, where the preview starts)
+)");
+}
