@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -17,8 +18,17 @@ namespace {
 
 
 struct Column {
-  int slot = -1;  // -1: time
+  int slot = -1;  // -1: time, -2: a known signal the layout does not draw (ignored)
   double factor = 1.0;
+};
+
+constexpr int kIgnored = -2;
+
+// What a reader needs besides the text: the signals it may ignore, and where its notes go.
+struct Known {
+  const std::vector<std::string>& names;
+  std::vector<std::string>* notes;
+  bool contains(const std::string& n) const { return std::find(names.begin(), names.end(), n) != names.end(); }
 };
 
 std::string trim(std::string s) {
@@ -29,8 +39,9 @@ std::string trim(std::string s) {
   return s.substr(i);
 }
 
-std::string did_you_mean(const HudModel& model, const std::string& name) {
+std::string did_you_mean(const HudModel& model, const std::string& name, const std::vector<std::string>& known) {
   std::vector<std::string_view> names(model.signals().begin(), model.signals().end());
+  names.insert(names.end(), known.begin(), known.end());
   names.push_back("time");
   std::string_view near = dsl::nearest(name, names);
   std::string msg;
@@ -40,7 +51,7 @@ std::string did_you_mean(const HudModel& model, const std::string& name) {
   return msg + fmt::format(" (the layout reads: time, {})", all);
 }
 
-Column column_for(const HudModel& model, std::string header, const std::string& where) {
+Column column_for(const HudModel& model, std::string header, const std::string& where, const Known& known) {
   Column c;
   std::string unit;
   if (auto open = header.find('['); open != std::string::npos) {
@@ -53,8 +64,12 @@ Column column_for(const HudModel& model, std::string header, const std::string& 
     c.slot = -1;
   } else {
     c.slot = model.slot(header);
-    if (c.slot < 0)
-      throw SignalsFileError(fmt::format("{}: error: unknown signal '{}'{}", where, header, did_you_mean(model, header)));
+    if (c.slot < 0 && known.contains(header)) {
+      if (known.notes) known.notes->push_back(fmt::format("{}: note: '{}' is not drawn by this layout; ignored", where, header));
+      c.slot = kIgnored;
+    } else if (c.slot < 0) {
+      throw SignalsFileError(fmt::format("{}: error: unknown signal '{}'{}", where, header, did_you_mean(model, header, known.names)));
+    }
   }
   if (!unit.empty()) {
     auto u = dsl::parse_unit(unit);
@@ -64,7 +79,8 @@ Column column_for(const HudModel& model, std::string header, const std::string& 
   return c;
 }
 
-std::vector<SignalsRow> read_csv(const HudModel& model, const std::string& path, const std::string& text) {
+std::vector<SignalsRow> read_csv(const HudModel& model, const std::string& path, const std::string& text,
+                                 const Known& known) {
   std::vector<SignalsRow> rows;
   std::istringstream in(text);
   std::string line;
@@ -86,8 +102,8 @@ std::vector<SignalsRow> read_csv(const HudModel& model, const std::string& path,
     }
     if (cols.empty()) {
       for (auto& [cell, col] : cells) {
-        cols.push_back(column_for(model, trim(cell), fmt::format("{}:{}:{}", path, line_no, col)));
-        if (cols.back().slot < 0) have_time = true;
+        cols.push_back(column_for(model, trim(cell), fmt::format("{}:{}:{}", path, line_no, col), known));
+        if (cols.back().slot == -1) have_time = true;
       }
       if (!have_time) throw SignalsFileError(fmt::format("{}:{}:1: error: the header has no 'time' column", path, line_no));
       continue;
@@ -105,8 +121,8 @@ std::vector<SignalsRow> read_csv(const HudModel& model, const std::string& path,
       if (cell.empty() || *end != '\0' || !std::isfinite(v))
         throw SignalsFileError(fmt::format("{}:{}:{}: error: '{}' is not a number", path, line_no, cells[i].second, cell));
       v *= cols[i].factor;
-      if (cols[i].slot < 0) r.time = v;
-      else r.values[static_cast<std::size_t>(cols[i].slot)] = v;
+      if (cols[i].slot == -1) r.time = v;
+      else if (cols[i].slot >= 0) r.values[static_cast<std::size_t>(cols[i].slot)] = v;
     }
     rows.push_back(std::move(r));
   }
@@ -162,9 +178,11 @@ struct Json {
   }
 };
 
-std::vector<SignalsRow> read_json(const HudModel& model, const std::string& path, const std::string& text) {
+std::vector<SignalsRow> read_json(const HudModel& model, const std::string& path, const std::string& text,
+                                  const Known& known) {
   Json j{text, path};
   std::vector<SignalsRow> rows;
+  std::vector<std::string> ignored;
   j.expect('[');
   if (j.peek(']')) return rows;
   while (true) {
@@ -181,10 +199,14 @@ std::vector<SignalsRow> read_json(const HudModel& model, const std::string& path
         std::string key = j.string();
         j.expect(':');
         double v = j.number();
-        Column c = column_for(model, key, at);
+        // A key ignored once is noted once (its first frame), not in every frame.
+        std::vector<std::string>* notes = known.notes && std::find(ignored.begin(), ignored.end(), key) == ignored.end()
+                                              ? known.notes : nullptr;
+        Column c = column_for(model, key, at, Known{known.names, notes});
         v *= c.factor;
-        if (c.slot < 0) r.time = v, have_time = true;
-        else r.values[static_cast<std::size_t>(c.slot)] = v;
+        if (c.slot == -1) r.time = v, have_time = true;
+        else if (c.slot >= 0) r.values[static_cast<std::size_t>(c.slot)] = v;
+        else if (notes) ignored.push_back(key);
         if (j.peek(',')) {
           ++j.i;
           continue;
@@ -206,10 +228,19 @@ std::vector<SignalsRow> read_json(const HudModel& model, const std::string& path
 
 }  // namespace
 
-std::vector<SignalsRow> read_signals(const HudModel& model, const std::string& path, const std::string& text) {
+std::vector<SignalsRow> read_signals(const HudModel& model, const std::string& path, const std::string& text,
+                                     const std::vector<std::string>& known, std::vector<std::string>* notes) {
+  const Known k{known, notes};
   std::size_t first = text.find_first_not_of(" \t\r\n");
-  if (first != std::string::npos && text[first] == '[') return read_json(model, path, text);
-  return read_csv(model, path, text);
+  if (first != std::string::npos && text[first] == '[') return read_json(model, path, text, k);
+  return read_csv(model, path, text, k);
+}
+
+std::string frame_file_name(double time, int repeat) {
+  if (!std::isfinite(time)) time = 0.0;
+  std::string t = fmt::format("{:08.3f}", time);
+  if (t == "-000.000") t = "0000.000";  // no "-0"
+  return repeat > 0 ? fmt::format("frame_t{}s_{}.png", t, repeat + 1) : fmt::format("frame_t{}s.png", t);
 }
 
 }  // namespace hudsim::hud

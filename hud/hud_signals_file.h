@@ -3,7 +3,9 @@
 //   CSV:  a header row of names, e.g. `time, engine.speed [rpm], bucket.mass`; a name may give its
 //         unit in brackets (values are converted to SI); `#` starts a comment line.
 //   JSON: an array of flat objects: [{"time": 0.5, "engine.speed": 150.0}, ...] (SI values).
-// Names the layout does not read are errors, reported as file:line:col with a suggestion.
+// A name the layout does not read is ignored with a note when it is a known signal (a sensor of the
+// machine the input names: `known`), and otherwise an error, reported as file:line:col with a suggestion.
+// Frames are named by their time: frame_file_name().
 #pragma once
 
 #include <stdexcept>
@@ -26,7 +28,15 @@ struct SignalsRow {
 };
 
 // Parses `text` (CSV, or JSON when it starts with '['); `path` names the file in messages.
-// Throws SignalsFileError.
-std::vector<SignalsRow> read_signals(const HudModel& model, const std::string& path, const std::string& text);
+// Columns (keys) naming a signal of `known` that the layout does not read are ignored, each with one
+// "file:line:col: note: ..." line appended to `notes` (when given). Throws SignalsFileError.
+std::vector<SignalsRow> read_signals(const HudModel& model, const std::string& path, const std::string& text,
+                                     const std::vector<std::string>& known = {},
+                                     std::vector<std::string>* notes = nullptr);
+
+// The PNG name of a frame at `time` (s): "frame_t0012.500s.png", the time with 3 decimals and at least
+// 4 digits before the point, so names sort by time up to 9999.999 s (negative times: "frame_t-001.000s.png").
+// `repeat` > 0 marks the repeat-th further frame at the same time: "frame_t0012.500s_2.png" for the first.
+std::string frame_file_name(double time, int repeat = 0);
 
 }  // namespace hudsim::hud

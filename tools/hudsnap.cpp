@@ -12,10 +12,10 @@
 // With --camera, the background is the scenario's 3D scene (its machine at rest in its world, drawn
 // headless with OpenGL, tools/scene_view.h) from that camera, and the HUD sits on its windshield area.
 //
-// Signals files hold one frame per row: `time` plus signal values in SI units (rad/s, m, kg,
-// fraction). A CSV column may name its unit in brackets (`engine.speed [rpm]`); a JSON file is an
-// array of flat objects ({"time": 0.5, "engine.speed": 150}). Names the layout does not read are
-// errors reported as file:line:col. Exit codes: 0 success, 2 bad input.
+// Signals files hold one frame per row (kSignalsFormat below, also in --help). Frames are written as
+// frame_t<time>s.png (hud::frame_file_name: frame_t0012.500s.png), so they sort by time. The preview
+// starts each slider at its sensor's nominal value and labels it with the value in the sensor's unit
+// (hud/hud_sliders.h). Exit codes: 0 success, 2 bad input.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -36,6 +36,7 @@
 #include "dsl/dsl.h"
 #include "hud/hud.h"
 #include "hud/hud_signals_file.h"
+#include "hud/hud_sliders.h"
 #include "tools/last_resort.h"
 #include "tools/scenario_hud.h"
 #include "tools/scene_view.h"
@@ -43,6 +44,19 @@
 namespace {
 
 using namespace hudsim;
+
+constexpr const char* kSignalsFormat =
+    "Signals files (--signals): one frame per row.\n"
+    "  CSV:  a header row of column names, then one row of numbers per frame; '#' starts a comment line.\n"
+    "        A column is `time` (s, required) or a signal name, optionally with its unit in brackets:\n"
+    "          time, engine.speed [rpm], cabin.roll [deg], bucket.mass\n"
+    "          0.0,  1500,               2.5,              450\n"
+    "        A column without a unit is in SI (rad/s, rad, m, m/s, kg; levels as fractions 0..1).\n"
+    "  JSON: an array of flat objects of SI numbers: [{\"time\": 0.5, \"engine.speed\": 157.1}, ...]\n"
+    "  A signal the layout does not draw is ignored with a note when it is a sensor of the machine the\n"
+    "  input names (a scenario's, or the layout's import); any other name is an error (file:line:col).\n"
+    "  Frames are written as frame_t<time>s.png (frame_t0012.500s.png): they sort by time up to 9999.999 s;\n"
+    "  further frames at the same time get _2, _3, ...";
 
 struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -140,24 +154,19 @@ int task_index(const dsl::ScenarioDesc& sc, const std::string& name, const std::
   throw BadInput(fmt::format("{}: error: --task: the scenario has no task '{}' (its tasks: {})", file, name, names));
 }
 
-// The range a slider sweeps for a signal: that of the first gauge reading it.
-std::pair<double, double> slider_range(const hud::HudModel& m, int slot) {
-  for (std::size_t i = 0; i < m.gauge_count(); ++i) {
-    const auto& g = m.layout().gauges[i];
-    if (m.source_slot(i) != slot && m.condition_slot(i) != slot) continue;
-    if (auto* d = std::get_if<dsl::AnalogDialDesc>(&g.body)) return {d->range.lo, d->range.hi};
-    if (auto* d = std::get_if<dsl::BarDesc>(&g.body)) return {d->range.lo, d->range.hi};
-    if (auto* d = std::get_if<dsl::ArcDesc>(&g.body)) return {d->range.lo, d->range.hi};
-    if (auto* d = std::get_if<dsl::InclinometerDesc>(&g.body)) return {-d->range, d->range};
-    if (auto* d = std::get_if<dsl::GearSignDesc>(&g.body); d && !d->gears.empty())
-      return {d->gears.front().value, d->gears.back().value};
-    if (std::get_if<dsl::DigitalDesc>(&g.body)) return {0.0, 1000.0};
+// The slider labels under the HUD: "cabin.roll 2.3 deg", two columns.
+void draw_slider_panel(const std::vector<hud::Slider>& sliders, std::span<const double> values, cv::Mat& panel) {
+  panel.setTo(cv::Scalar(32, 30, 28));
+  const int rows = static_cast<int>((sliders.size() + 1) / 2), row_h = panel.rows / std::max(1, rows);
+  for (std::size_t k = 0; k < sliders.size(); ++k) {
+    const int col = static_cast<int>(k) / std::max(1, rows), row = static_cast<int>(k) % std::max(1, rows);
+    cv::putText(panel, sliders[k].label(values[k]), {12 + col * panel.cols / 2, row * row_h + row_h - 7},
+                cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(236, 244, 250), 1, cv::LINE_AA);
   }
-  return {0.0, 1.0};
 }
 
-int preview(const hud::HudModel& model, cv::Size size, int max_frames, TaskView* view, const dsl::ScenarioDesc* sc,
-            int first_task) {
+int preview(const hud::HudModel& model, const dsl::SensorCatalogue* sensors, cv::Size size, int max_frames,
+            TaskView* view, const dsl::ScenarioDesc* sc, int first_task) {
   const std::string win = "hudsnap: " + model.layout().name;
   if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") && !std::getenv("QT_QPA_PLATFORM")) {
     std::fprintf(stderr, "hudsnap: error: --preview needs a display (DISPLAY is not set)\n");
@@ -169,15 +178,12 @@ int preview(const hud::HudModel& model, cv::Size size, int max_frames, TaskView*
     std::fprintf(stderr, "hudsnap: error: cannot open a window (no display?): %s\n", e.what());
     return 2;
   }
-  const int steps = 1000;
-  std::vector<int> pos(model.signals().size(), 0);
-  std::vector<std::pair<double, double>> ranges;
-  for (std::size_t s = 0; s < model.signals().size(); ++s) {
-    ranges.push_back(slider_range(model, static_cast<int>(s)));
-    double lo = ranges[s].first, hi = ranges[s].second;
-    pos[s] = hi > lo ? static_cast<int>(std::lround(steps * (std::clamp(0.0, lo, hi) - lo) / (hi - lo))) : 0;
-    cv::createTrackbar(model.signals()[s], win, nullptr, steps);
-    cv::setTrackbarPos(model.signals()[s], win, pos[s]);
+  // Each slider sweeps its sensor's range and starts at its nominal value; the panel under the HUD
+  // shows every value in its sensor's unit.
+  const std::vector<hud::Slider> sliders = hud::preview_sliders(model, sensors);
+  for (const auto& sl : sliders) {
+    cv::createTrackbar(sl.signal, win, nullptr, sl.steps);
+    cv::setTrackbarPos(sl.signal, win, sl.position(sl.nominal));
   }
   if (view && sc && !sc->tasks.empty()) {
     cv::createTrackbar("task", win, nullptr, static_cast<int>(sc->tasks.size()) - 1);
@@ -189,13 +195,13 @@ int preview(const hud::HudModel& model, cv::Size size, int max_frames, TaskView*
       if (!b.image.empty()) renderer.preload_image(b.image);
   hud::NeedleFilter filter(model);
   std::vector<double> values(model.signals().size());
-  cv::Mat bg = background("sky", size), frame;
+  cv::Mat bg = background("sky", size), frame, shown;
+  const int panel_rows = static_cast<int>((sliders.size() + 1) / 2);
+  cv::Mat panel(std::max(1, panel_rows) * 24, size.width, CV_8UC3);
   const double t0 = cv::getTickCount() / cv::getTickFrequency();
   double last = t0;
   while (true) {
-    for (std::size_t s = 0; s < values.size(); ++s) pos[s] = cv::getTrackbarPos(model.signals()[s], win);
-    for (std::size_t s = 0; s < values.size(); ++s)
-      values[s] = ranges[s].first + (ranges[s].second - ranges[s].first) * pos[s] / double(steps);
+    for (std::size_t s = 0; s < values.size(); ++s) values[s] = sliders[s].value(cv::getTrackbarPos(sliders[s].signal, win));
     double now = cv::getTickCount() / cv::getTickFrequency();
     filter.update(values, now - last);
     last = now;
@@ -206,7 +212,9 @@ int preview(const hud::HudModel& model, cv::Size size, int max_frames, TaskView*
     if (view && sc && !sc->tasks.empty()) view->show(cv::getTrackbarPos("task", win), values, in.time, model.gauge_count(), in);
     bg.copyTo(frame);
     hud::composite_over(renderer.render(in, size), frame, {0, 0, size.width, size.height});
-    cv::imshow(win, frame);
+    draw_slider_panel(sliders, values, panel);
+    cv::vconcat(frame, panel, shown);
+    cv::imshow(win, shown);
     int key = cv::waitKey(30);
     if (key == 27 || key == 'q') break;
     if (max_frames > 0 && --max_frames == 0) break;
@@ -217,13 +225,14 @@ int preview(const hud::HudModel& model, cv::Size size, int max_frames, TaskView*
 
 int run(int argc, char** argv) {
   CLI::App app{"hudsnap: render a HUD layout to PNG frames from a signals file, or preview it"};
+  app.footer(kSignalsFormat);
   std::string input, signals, out_dir, size_text = "1280x720", bg_spec;
   bool show_preview = false;
   int preview_frames = 0;
   std::string task, camera;
   app.add_option("SCENARIO", input, "a scenario (its HUD) or a .hud layout file")->required();
   app.add_option("--camera", camera, "draw the scenario's 3D scene under the HUD from this camera: cabin, chase or top");
-  app.add_option("--signals", signals, "CSV or JSON file: time plus signal values, one frame per row");
+  app.add_option("--signals", signals, "CSV or JSON file: time plus signal values, one frame per row (format below)");
   app.add_option("--out", out_dir, "folder for the PNG frames");
   app.add_option("--size", size_text, "frame size WxH")->capture_default_str();
   app.add_option("--background", bg_spec, "image under the HUD, or sky, soil, horizon, transparent (default: plain)");
@@ -248,12 +257,18 @@ int run(int argc, char** argv) {
     }
     if (tree.scenario_file >= 0 && (task_no >= 0 || show_preview)) view = std::make_unique<TaskView>(tree, model);
     if (show_preview)
-      return preview(model, size, preview_frames, view.get(), tree.scenario_file >= 0 ? &tree.scenario : nullptr, task_no);
+      return preview(model, tree.machine_file >= 0 ? &tree.machine.sensors : nullptr, size, preview_frames, view.get(),
+                     tree.scenario_file >= 0 ? &tree.scenario : nullptr, task_no);
     if (signals.empty() || out_dir.empty()) throw BadInput("give --signals FILE and --out DIR (or --preview)");
     std::ifstream f(signals, std::ios::binary);
     if (!f) throw BadInput(fmt::format("{}: error: cannot read the signals file", signals));
     std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-    std::vector<hud::SignalsRow> rows = hud::read_signals(model, signals, text);
+    // Sensors of the input's machine that the layout does not draw are ignored with a note.
+    std::vector<std::string> known, notes;
+    if (tree.machine_file >= 0)
+      for (const auto& d : tree.machine.sensors.sensors) known.push_back(d.name);
+    std::vector<hud::SignalsRow> rows = hud::read_signals(model, signals, text, known, &notes);
+    for (const auto& n : notes) std::fprintf(stderr, "%s\n", n.c_str());
     std::filesystem::create_directories(out_dir);
     const bool transparent = bg_spec == "transparent";
     cv::Mat bg = transparent ? cv::Mat() : background(bg_spec, size);
@@ -278,12 +293,14 @@ int run(int argc, char** argv) {
       scene = std::make_unique<tools::SceneRecorder>(*content, *plugin, o);
       area = scene->hud_area();
     }
+    std::map<std::string, int> frames_at;  // frames written per time (their names)
     for (std::size_t k = 0; k < rows.size(); ++k) {
       hud::FrameInput in;
       in.values = rows[k].values;
       in.time = rows[k].time;
       if (view) view->show(task_no, rows[k].values, rows[k].time, model.gauge_count(), in);
-      std::string name = (std::filesystem::path(out_dir) / fmt::format("frame_{:04d}.png", k)).string();
+      const int repeat = frames_at[hud::frame_file_name(rows[k].time)]++;
+      std::string name = (std::filesystem::path(out_dir) / hud::frame_file_name(rows[k].time, repeat)).string();
       bool ok;
       if (scene) {
         scene->capture(rows[k].time, 0.0, renderer.render(in, area.size()));

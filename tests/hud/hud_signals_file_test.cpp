@@ -57,6 +57,45 @@ TEST(SignalsFile, UnknownSignalNamesFileLineColumnAndSuggestion) {
   }
 }
 
+// A known signal (a sensor of the input's machine) the layout does not draw: ignored, with a note at its
+// column; a name that is no signal at all stays an error, with a suggestion among both.
+TEST(SignalsFile, KnownSignalTheLayoutDoesNotDrawIsANote) {
+  HudModel m = model();
+  const std::vector<std::string> known{"engine.speed", "bucket.mass", "vehicle.speed", "cabin.roll"};
+  std::vector<std::string> notes;
+  auto rows = read_signals(m, "s.csv", "time, vehicle.speed [km/h], bucket.mass\n0, 12, 450\n1, 14, 460\n", known, &notes);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_DOUBLE_EQ(rows[1].values[static_cast<std::size_t>(m.slot("bucket.mass"))], 460.0);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_EQ(notes[0], "s.csv:1:7: note: 'vehicle.speed' is not drawn by this layout; ignored");
+  notes.clear();
+  rows = read_signals(m, "s.json", "[{\"time\": 0, \"cabin.roll\": 0.1},\n {\"time\": 1, \"cabin.roll\": 0.2}]", known, &notes);
+  ASSERT_EQ(rows.size(), 2u);
+  ASSERT_EQ(notes.size(), 1u) << "noted once, not per frame";
+  EXPECT_EQ(notes[0], "s.json:1:14: note: 'cabin.roll' is not drawn by this layout; ignored");
+  try {
+    read_signals(m, "s.csv", "time, cabin.rol\n0, 1\n", known, &notes);
+    FAIL();
+  } catch (const SignalsFileError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "s.csv:1:7: error: unknown signal 'cabin.rol'; did you mean 'cabin.roll'? (the layout reads: time, "
+              "engine.speed, bucket.mass)");
+  }
+}
+
+// Frames are named by their time: sortable up to 9999.999 s, repeats numbered.
+TEST(SignalsFile, FrameNamesFollowTheTime) {
+  EXPECT_EQ(frame_file_name(12.5), "frame_t0012.500s.png");
+  EXPECT_EQ(frame_file_name(0.0), "frame_t0000.000s.png");
+  EXPECT_EQ(frame_file_name(-0.0001), "frame_t0000.000s.png");
+  EXPECT_EQ(frame_file_name(1234.5678), "frame_t1234.568s.png");
+  EXPECT_EQ(frame_file_name(-1.0), "frame_t-001.000s.png");
+  EXPECT_EQ(frame_file_name(12.5, 1), "frame_t0012.500s_2.png");
+  EXPECT_LT(frame_file_name(9.5), frame_file_name(10.0));
+  EXPECT_LT(frame_file_name(999.999), frame_file_name(1000.0));
+  EXPECT_LT(frame_file_name(12.5), frame_file_name(12.5, 1));
+}
+
 TEST(SignalsFile, BadRowsAreErrors) {
   HudModel m = model();
   EXPECT_EQ(error_of(m, "engine.speed\n1\n"), "s.csv:1:1: error: the header has no 'time' column");
