@@ -31,6 +31,17 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hudsnap.cpp)
   add_test(NAME hudsnap.unknown_signal
            COMMAND hudsnap ${HUDSIM_SOURCE_DIR}/content/hud/default.hud --signals ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_bad.csv
                    --out ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_frames)
+  # The compact HUD's states: frames named by the CSV's time; a sensor the layout does not draw is a note.
+  add_test(NAME hudsnap.compact_states COMMAND sh -c
+    "rm -rf hudsnap_compact && $<TARGET_FILE:hudsnap> ${HUDSIM_SOURCE_DIR}/content/scenarios/compact.scenario --signals ${HUDSIM_SOURCE_DIR}/content/inputs/compact_states.csv --out hudsnap_compact --size 640x360 2>&1; echo exit=$?; ls hudsnap_compact"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(hudsnap.compact_states PROPERTIES PASS_REGULAR_EXPRESSION
+    "compact_states.csv:6:158: note: 'hydraulics.pressure' is not drawn by this layout; ignored\nhudsnap: 3 frames written to hudsnap_compact\nexit=0\nframe_t0000.000s.png\nframe_t0010.000s.png\nframe_t0020.100s.png\n$")
+  # The preview opens (Qt's offscreen platform: no display needed), draws a few frames and closes.
+  add_test(NAME hudsnap.preview_offscreen COMMAND sh -c
+    "$<TARGET_FILE:hudsnap> ${HUDSIM_SOURCE_DIR}/content/scenarios/compact.scenario --preview --preview-frames 3 --size 320x180 2>/dev/null; echo exit=$?")
+  set_tests_properties(hudsnap.preview_offscreen PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+                       PASS_REGULAR_EXPRESSION "exit=0")
   # The instructor's preview of a task: the task's gauges, highlights and messages.
   add_test(NAME hudsnap.task_preview
            COMMAND hudsnap ${HUDSIM_SOURCE_DIR}/content/scenarios/default.scenario --task approach

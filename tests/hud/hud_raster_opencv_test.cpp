@@ -4,10 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <opencv2/imgproc.hpp>
 
+#include "dsl/dsl.h"
 #include "hud/hud.h"
+#include "hud/hud_signals_file.h"
 #include "hud_snapshot.h"
 #include "hud_test_layouts.h"
 
@@ -296,6 +299,41 @@ TEST_P(DefaultHudSnapshot, MatchesGolden) {
 
 INSTANTIATE_TEST_SUITE_P(Hud, DefaultHudSnapshot, ::testing::ValuesIn(hud_cases()),
                          [](const auto& info) { return info.param.name; });
+
+// The second shipped layout (content/hud/compact.hud, with the machine it imports) in the three states of
+// content/inputs/compact_states.csv, read as hudsnap reads it: nominal, warning (every scale gauge in its
+// amber band, its live parts amber), critical (red, the outlines on: the row's time is in the cue's on phase).
+TEST(CompactHudSnapshot, NominalWarningCritical) {
+  dsl::Session session;
+  dsl::ContentTree tree;
+  const std::string dir = HUDSIM_CONTENT_DIR;
+  ASSERT_GE(dsl::load_any(session, dir + "/hud/compact.hud", tree), 0) << session.diags.render_text();
+  ASSERT_EQ(session.diags.error_count() + session.diags.warning_count(), 0) << session.diags.render_text();
+  ASSERT_GE(tree.machine_file, 0) << "the layout imports its machine";
+  HudModel model(tree.hud);
+  std::ifstream f(dir + "/inputs/compact_states.csv", std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  std::vector<std::string> known, notes;
+  for (const auto& d : tree.machine.sensors.sensors) known.push_back(d.name);
+  auto rows = read_signals(model, "compact_states.csv", text, known, &notes);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(notes, std::vector<std::string>{"compact_states.csv:6:158: note: 'hydraulics.pressure' is not drawn by "
+                                            "this layout; ignored"});
+  HudRenderer renderer(model);
+  const char* names[] = {"compact_nominal", "compact_warning", "compact_critical"};
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    FrameInput in;
+    in.values = rows[k].values;
+    in.time = rows[k].time;
+    const cv::Size area{640, 360};
+    const cv::Mat& layer = renderer.render(in, area);
+    cv::Mat a = sky(area), b = soil(area), out;
+    composite_over(layer, a, {0, 0, area.width, area.height});
+    composite_over(layer, b, {0, 0, area.width, area.height});
+    cv::hconcat(a, b, out);
+    EXPECT_TRUE(matches_snapshot(names[k], out));
+  }
+}
 
 // A missing golden fails and is not created (outside the explicit refresh).
 TEST(Snapshot, MissingGoldenFails) {
