@@ -4,10 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <opencv2/imgproc.hpp>
 
+#include "dsl/dsl.h"
 #include "hud/hud.h"
+#include "hud/hud_signals_file.h"
 #include "hud_snapshot.h"
 #include "hud_test_layouts.h"
 
@@ -167,6 +170,61 @@ TEST_P(GaugeSnapshot, MatchesGolden) {
 INSTANTIATE_TEST_SUITE_P(Hud, GaugeSnapshot, ::testing::ValuesIn(gauge_cases()),
                          [](const auto& info) { return info.param.name; });
 
+// The warning (amber) state of every scale gauge: its amber band on the scale (the digital readout has
+// none) and, with the value inside it, the live parts in amber; plus the digital readout whose caption
+// names the unit (printed once) and a wide readout's critical outline hugging the value drawn.
+std::vector<GaugeCase> warning_cases() {
+  std::vector<GaugeCase> c;
+  {
+    auto g = tachometer({}, 0);
+    std::get<dsl::AnalogDialDesc>(g.body).warning = {{1900 * kRpm, 2200 * kRpm}};
+    c.push_back({"dial_warning", alone(g), {{{"engine.speed", 2000 * kRpm}}}});
+  }
+  {
+    auto g = roll_inclinometer({}, 0);
+    std::get<dsl::InclinometerDesc>(g.body).warning = {{8 * kDeg, 15 * kDeg}};
+    c.push_back({"inclinometer_warning", alone(g), {{{"cabin.roll", -11 * kDeg}}}});
+  }
+  {
+    auto g = height_bar({}, 0);
+    std::get<dsl::BarDesc>(g.body).warning = {{2.5, 3.0}};
+    std::get<dsl::BarDesc>(g.body).critical = {{{3.0, 3.5}, dsl::CriticalCue::outline, {}}};
+    c.push_back({"bar_warning", alone(g, 0.62), {{{"bucket.height", 2.7}}}});
+  }
+  {
+    auto g = tilt_arc({}, 0);
+    std::get<dsl::ArcDesc>(g.body).warning = {{25 * kDeg, 35 * kDeg}};
+    c.push_back({"arc_warning", alone(g), {{{"bucket.tilt", 30 * kDeg}}}});
+  }
+  {
+    auto g = weight_digital({}, 0);
+    std::get<dsl::DigitalDesc>(g.body).warning = {{400, 600}};
+    c.push_back({"digital_warning", alone(g, 0.22), {{{"bucket.mass", 450}}}, {320, 160}});
+  }
+  {
+    auto g = weight_digital({}, 0);
+    std::get<dsl::DigitalDesc>(g.body).caption = "LOAD kg";
+    c.push_back({"digital_caption_names_unit", alone(g, 0.22), {{{"bucket.mass", 450}}}, {320, 160}});
+  }
+  {
+    auto g = weight_digital({}, 0);
+    std::get<dsl::DigitalDesc>(g.body).range = {0, 20000};
+    std::get<dsl::DigitalDesc>(g.body).critical = {{{600, 1e9}, dsl::CriticalCue::outline, {}}};
+    c.push_back({"digital_wide_critical", alone(g, 0.22), {{{"bucket.mass", 640}}}, {320, 160}});
+  }
+  return c;
+}
+
+class WarningSnapshot : public ::testing::TestWithParam<GaugeCase> {};
+
+TEST_P(WarningSnapshot, MatchesGolden) {
+  const GaugeCase& c = GetParam();
+  EXPECT_TRUE(matches_snapshot(c.name, render_pair(c.layout, c.frame, c.size)));
+}
+
+INSTANTIATE_TEST_SUITE_P(Hud, WarningSnapshot, ::testing::ValuesIn(warning_cases()),
+                         [](const auto& info) { return info.param.name; });
+
 // The full default HUD (content/hud/default.hud) in the states of the paper's Figs 8 and 12.
 struct HudCase {
   std::string name;
@@ -241,6 +299,41 @@ TEST_P(DefaultHudSnapshot, MatchesGolden) {
 
 INSTANTIATE_TEST_SUITE_P(Hud, DefaultHudSnapshot, ::testing::ValuesIn(hud_cases()),
                          [](const auto& info) { return info.param.name; });
+
+// The second shipped layout (content/hud/compact.hud, with the machine it imports) in the three states of
+// content/inputs/compact_states.csv, read as hudsnap reads it: nominal, warning (every scale gauge in its
+// amber band, its live parts amber), critical (red, the outlines on: the row's time is in the cue's on phase).
+TEST(CompactHudSnapshot, NominalWarningCritical) {
+  dsl::Session session;
+  dsl::ContentTree tree;
+  const std::string dir = HUDSIM_CONTENT_DIR;
+  ASSERT_GE(dsl::load_any(session, dir + "/hud/compact.hud", tree), 0) << session.diags.render_text();
+  ASSERT_EQ(session.diags.error_count() + session.diags.warning_count(), 0) << session.diags.render_text();
+  ASSERT_GE(tree.machine_file, 0) << "the layout imports its machine";
+  HudModel model(tree.hud);
+  std::ifstream f(dir + "/inputs/compact_states.csv", std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  std::vector<std::string> known, notes;
+  for (const auto& d : tree.machine.sensors.sensors) known.push_back(d.name);
+  auto rows = read_signals(model, "compact_states.csv", text, known, &notes);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(notes, std::vector<std::string>{"compact_states.csv:6:158: note: 'hydraulics.pressure' is not drawn by "
+                                            "this layout; ignored"});
+  HudRenderer renderer(model);
+  const char* names[] = {"compact_nominal", "compact_warning", "compact_critical"};
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    FrameInput in;
+    in.values = rows[k].values;
+    in.time = rows[k].time;
+    const cv::Size area{640, 360};
+    const cv::Mat& layer = renderer.render(in, area);
+    cv::Mat a = sky(area), b = soil(area), out;
+    composite_over(layer, a, {0, 0, area.width, area.height});
+    composite_over(layer, b, {0, 0, area.width, area.height});
+    cv::hconcat(a, b, out);
+    EXPECT_TRUE(matches_snapshot(names[k], out));
+  }
+}
 
 // A missing golden fails and is not created (outside the explicit refresh).
 TEST(Snapshot, MissingGoldenFails) {
