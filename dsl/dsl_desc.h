@@ -12,6 +12,7 @@
 #include "dsl/desc_sensors.h"
 #include "dsl/desc_vehicle.h"
 #include "dsl/desc_world.h"
+#include "dsl/desc_batch.h"
 
 namespace hudsim::dsl {
 

@@ -49,7 +49,7 @@ const char* cmp_op_text(CmpOp op) {
 }
 
 const std::vector<std::string_view>& content_kinds() {
-  static const std::vector<std::string_view> kinds = {"machine", "world", "hud", "scenario"};
+  static const std::vector<std::string_view> kinds = {"machine", "world", "hud", "scenario", "batch"};
   return kinds;
 }
 
@@ -380,7 +380,7 @@ class Parser {
     if (!(t.kind == Tok::Ident && t.text == "hudsim") || t.begin != 0 || text.empty()) {
       error("E002", t.kind == Tok::End ? line : cur_range(),
             "the first line must declare the language version and the content kind")
-          .help("start the file with e.g. `hudsim 1 scenario` (kinds: machine, world, hud, scenario)");
+          .help("start the file with e.g. `hudsim 1 scenario` (kinds: machine, world, hud, scenario, batch)");
       // Without a header the first line is content: parse everything for as many errors as possible.
       return;
     }
@@ -408,7 +408,7 @@ class Parser {
     if (!at(Tok::Ident) || cur().newline_before) {
       error("E002", at(Tok::End) || cur().newline_before ? range_of(v) : cur_range(),
             "expected the content kind after the version")
-          .help("the kinds are: machine, world, hud, scenario");
+          .help("the kinds are: machine, world, hud, scenario, batch");
       while (!at(Tok::End) && !cur().newline_before) ++pos_;
       return;
     }
@@ -420,7 +420,7 @@ class Parser {
       Diagnostic& d = error("E004", range_of(k), fmt::format("unknown content kind '{}'", k.text));
       auto near = nearest(k.text, content_kinds());
       if (!near.empty()) d.help(fmt::format("did you mean '{}'?", near));
-      d.note("the kinds are: machine, world, hud, scenario");
+      d.note("the kinds are: machine, world, hud, scenario, batch");
     }
     file.kind = k.text;
     if (!at(Tok::End) && !cur().newline_before) {

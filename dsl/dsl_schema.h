@@ -18,8 +18,10 @@
 
 namespace hudsim::dsl {
 
-enum class Kind { Machine, World, Hud, Scenario };
+enum class Kind { Machine, World, Hud, Scenario, Batch };
 const char* kind_name(Kind k);
+// Every kind, in the order of the reference.
+const std::vector<Kind>& all_kinds();
 
 // ---------------------------------------------------------------- types of values
 enum class TypeKind {
@@ -206,11 +208,13 @@ struct MachineDesc;
 struct WorldDesc;
 struct HudLayout;
 struct ScenarioDesc;
+struct BatchDesc;
 template <class Desc> struct KindOf;
 template <> struct KindOf<MachineDesc> { static constexpr Kind kind = Kind::Machine; };
 template <> struct KindOf<WorldDesc> { static constexpr Kind kind = Kind::World; };
 template <> struct KindOf<HudLayout> { static constexpr Kind kind = Kind::Hud; };
 template <> struct KindOf<ScenarioDesc> { static constexpr Kind kind = Kind::Scenario; };
+template <> struct KindOf<BatchDesc> { static constexpr Kind kind = Kind::Batch; };
 
 struct Fragment {
   Kind kind;

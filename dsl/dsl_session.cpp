@@ -67,7 +67,7 @@ int Session::import_of(int index, Kind kind) const {
 
 namespace {
 bool kind_from_name(std::string_view name, Kind& out) {
-  for (Kind k : {Kind::Machine, Kind::World, Kind::Hud, Kind::Scenario})
+  for (Kind k : all_kinds())
     if (name == kind_name(k)) {
       out = k;
       return true;
@@ -117,6 +117,7 @@ int Session::load(const std::string& path, SourceRange from) {
   files_[static_cast<size_t>(index)].canonical = canonical;
   int errors_before = diags.error_count();
   File ast = parse_file(sources, source, diags);
+  if (!overrides.empty()) apply_overrides(*this, ast);
   files_[static_cast<size_t>(index)].ast = std::move(ast);
   files_[static_cast<size_t>(index)].parse_ok = diags.error_count() == errors_before;
 
@@ -132,6 +133,17 @@ int Session::load(const std::string& path, SourceRange from) {
     SourceRange where = e.labels[0].range;
     int imported = load(target, where);
     if (imported < 0) continue;
+    // A batch's machine axis: the scenario's machine import is served by another machine file.
+    if (!machine_replacement.empty() && files_[static_cast<size_t>(index)].ast.kind == "scenario" &&
+        files_[static_cast<size_t>(imported)].ast.kind == "machine") {
+      imported = load(machine_replacement, where);
+      if (imported < 0) continue;
+      if (files_[static_cast<size_t>(imported)].ast.kind != "machine") {
+        diags.error("E020", where, fmt::format("the machine in place of this import, {}, is a {} file", machine_replacement,
+                                               files_[static_cast<size_t>(imported)].ast.kind));
+        continue;
+      }
+    }
     const LoadedFile& importer = files_[static_cast<size_t>(index)];
     const LoadedFile& child = files_[static_cast<size_t>(imported)];
     if (!importer.ast.header_ok || !child.ast.header_ok) continue;
@@ -329,6 +341,11 @@ bool load_scenario(Session& session, const std::string& path, ContentTree& out) 
   return ok;
 }
 
+bool load_batch(Session& session, const std::string& path, BatchDesc& out) {
+  int index = session.load(path);
+  return session.lower(index, out);
+}
+
 int load_any(Session& session, const std::string& path, ContentTree& out) {
   int index = session.load(path);
   if (index < 0) return -1;
@@ -337,6 +354,7 @@ int load_any(Session& session, const std::string& path, ContentTree& out) {
   if (ast.kind == "scenario") lower_tree(session, index, out);
   else if (ast.kind == "machine") { out.machine_file = index; session.lower(index, out.machine); }
   else if (ast.kind == "world") { out.world_file = index; session.lower(index, out.world); }
+  else if (ast.kind == "batch") { out.batch_file = index; session.lower(index, out.batch); }
   else if (ast.kind == "hud") {
     out.hud_file = index;
     if (int m = session.import_of(index, Kind::Machine); m >= 0) {

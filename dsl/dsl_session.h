@@ -11,6 +11,7 @@
 
 #include "dsl/dsl_desc.h"
 #include "dsl/dsl_diag.h"
+#include "dsl/dsl_override.h"
 #include "dsl/dsl_schema.h"
 #include "dsl/dsl_syntax.h"
 
@@ -39,6 +40,10 @@ class Session {
   const SensorCatalogue* sensors = nullptr;
   const HudLayout* hud = nullptr;
   const WorldDesc* world = nullptr;  // the scenario's world: its zones and piles are places
+  // Changes to the content before it is checked (dsl_override.h): numbers set by value path, and a
+  // machine file loaded in place of the one a scenario imports.
+  std::vector<ValueOverride> overrides;
+  std::string machine_replacement;
   // A ConditionScope over `sensors` (every signal name accepted when there is no catalogue).
   ConditionScope condition_scope() const;
 
@@ -106,9 +111,13 @@ struct ContentTree {
   MachineDesc machine;
   WorldDesc world;
   HudLayout hud;
+  BatchDesc batch;  // a batch file (load_any)
+  int batch_file = -1;
   int scenario_file = -1, machine_file = -1, world_file = -1, hud_file = -1;  // Session::loaded indices
 };
 bool load_scenario(Session& session, const std::string& path, ContentTree& out);
+// A batch file (`hudsim 1 batch`, dsl/desc_batch.h).
+bool load_batch(Session& session, const std::string& path, BatchDesc& out);
 
 // Loads any content file by its header's kind (hudlint). Returns the loaded index or -1.
 int load_any(Session& session, const std::string& path, ContentTree& out);

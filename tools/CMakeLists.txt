@@ -1,10 +1,12 @@
 # Programs: every program is built into build/bin/.
 add_subdirectory(report)
 add_subdirectory(replay)
+add_subdirectory(results)
 # hudsim = hudsim.cpp + one file per subcommand (cmd_*.cpp).
 file(GLOB HUDSIM_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(hudsim hudsim.cpp scenario_job.cpp scene_view.cpp ${HUDSIM_COMMANDS})
-target_link_libraries(hudsim PRIVATE hudsim_engine hudsim_physics_plugin hudsim_hud hudsim_scene hudsim_dsl hudsim_report hudsim_replay
+file(GLOB HUDSIM_BATCH CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/batch/*.cpp)
+add_executable(hudsim hudsim.cpp scenario_job.cpp scene_view.cpp ${HUDSIM_COMMANDS} ${HUDSIM_BATCH})
+target_link_libraries(hudsim PRIVATE hudsim_engine hudsim_physics_plugin hudsim_hud hudsim_scene hudsim_dsl hudsim_report hudsim_replay hudsim_results
                       opencv_videoio CLI11::CLI11 spdlog::spdlog)
 target_compile_definitions(hudsim PRIVATE HUDSIM_CONTENT_DIR="${HUDSIM_SOURCE_DIR}/content")
 target_include_directories(hudsim PRIVATE ${HUDSIM_SOURCE_DIR})

@@ -37,6 +37,16 @@ const bool registered = hudsim::tools::register_command([](CLI::App& app) -> hud
   sub->add_flag("--realtime", job->realtime, "Pace every step to real time (default: as fast as possible)");
   sub->add_option("--record", job->record, "Write the controls of every step to this recording file");
   sub->add_flag("--quiet", job->quiet, "Print only the outcome line");
+  sub->add_option("--set", job->sets, "Change a content value before the run: PATH=VALUE, e.g. "
+                                      "'scenario.fuel.start=30 %' or machine.vehicle.fuel.tank=120L (repeatable)");
+  sub->add_option("--machine", job->machine, "Run this machine file in place of the scenario's")->check(CLI::ExistingFile);
+  sub->add_option("--trainee", job->trainee, "Store the run under this trainee in the results database");
+  sub->add_option("--results", job->results, "The results database (SQLite; default: $HUDSIM_RESULTS or "
+                                              "~/.local/share/hudsim/results.db, used when --trainee is given)");
+  // Set by `hudsim batch` for its runs (stored with the result).
+  sub->add_option("--batch", job->batch, "")->group("");
+  sub->add_option("--run-key", job->run_key, "")->group("");
+  sub->add_option("--params", job->params, "")->group("");
   return [sub, job]() -> std::optional<int> {
     if (!sub->parsed()) return std::nullopt;
     try {

@@ -44,9 +44,18 @@ struct JobContent {
 };
 // Loads and checks a scenario (throws std::invalid_argument with the rendered diagnostics). The
 // scenario sets the machine's starting fuel; `seed` (when >= 0) replaces the sensors' noise seed.
-inline JobContent load_job_content(const std::string& scenario, std::int64_t seed = -1) {
+// `sets` are `PATH=VALUE` overrides (dsl/dsl_override.h) and `machine` a machine file loaded in
+// place of the scenario's (a batch's axes).
+inline JobContent load_job_content(const std::string& scenario, std::int64_t seed = -1,
+                                   const std::vector<std::string>& sets = {}, const std::string& machine = {}) {
   dsl::Session session;
   dsl::ContentTree tree;
+  for (const auto& text : sets) {
+    dsl::ValueOverride o;
+    if (dsl::parse_override(session, text, o)) session.overrides.push_back(std::move(o));
+  }
+  if (session.diags.has_errors()) throw std::invalid_argument(session.diags.render_text());
+  session.machine_replacement = machine;
   if (!dsl::load_scenario(session, scenario, tree)) throw std::invalid_argument(session.diags.render_text());
   tree.machine.vehicle.fuel.initial_level = tree.scenario.fuel_start;
   if (seed >= 0) tree.machine.sensors.seed = static_cast<std::uint64_t>(seed);

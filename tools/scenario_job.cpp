@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
@@ -11,6 +12,7 @@
 
 #include "hud/hud.h"
 #include "physics/plugin/physics_plugin.h"
+#include "tools/results/results_db.h"
 #include "tools/scenario_hud.h"
 #include "tools/scene_view.h"
 
@@ -292,6 +294,39 @@ void fill_scenario_report(const ScenarioSystems& s, const JobContent& content, c
   }
 }
 
+std::string results_file(const ScenarioJob& job) {
+  if (!job.results.empty()) return job.results;
+  if (job.trainee.empty() && !std::getenv("HUDSIM_RESULTS")) return {};  // an anonymous run is not stored
+  const std::string path = results::default_results_path();
+  if (path.empty()) throw results::ResultsError("no place for the results database: set HUDSIM_RESULTS or HOME, or give --results FILE");
+  return path;
+}
+
+namespace {
+// Stores the run; a database that cannot take it is said (the report, when asked for, is written).
+bool store_result(results::ResultsDb& db, const report::RunReport& rep, const ScenarioJob& job, const std::string& started_at,
+                  int exit_code) {
+  results::RunRecord rec = results::record_from_report(rep);
+  rec.trainee = job.trainee.empty() ? "anonymous" : job.trainee;
+  rec.started_at = started_at;
+  rec.recording = job.record;
+  rec.report = job.report;
+  rec.batch = job.batch;
+  rec.run_key = job.run_key;
+  rec.params = job.params;
+  rec.exit_code = exit_code;
+  if (exit_code == 3) rec.status = "failed";  // a numerical failure: run again after a fix
+  try {
+    db.add(rec);
+    return true;
+  } catch (const results::ResultsError& e) {
+    fmt::print(stderr, "hudsim: error: the run's result was not stored: {}{}\n", e.what(),
+               job.report.empty() ? "" : fmt::format(" (its summary is in {}/summary.json)", job.report));
+    return false;
+  }
+}
+}  // namespace
+
 int run_scenario_job(const ScenarioJob& job_in) {
   ScenarioJob job = job_in;
   if (job.scenario.empty()) job.scenario = kDefaultScenario;
@@ -299,7 +334,12 @@ int run_scenario_job(const ScenarioJob& job_in) {
   if (job.record.empty() && !job.report.empty()) job.record = (std::filesystem::path(job.report) / "controls.rec").string();
   check_writable(job.record);
   if (!job.frames.empty() || !job.video.empty()) camera_from_name(job.camera);  // before the content loads
-  const JobContent content = load_job_content(job.scenario, job.seed);  // throws std::invalid_argument
+  // The results database: opened before the run, so that a file that is not one fails early (exit 2).
+  std::unique_ptr<results::ResultsDb> db;
+  const std::string results_path = results_file(job);
+  if (!results_path.empty()) db = std::make_unique<results::ResultsDb>(results_path, results::ResultsDb::Mode::kReadWrite);
+  const std::string started_at = results::utc_now();
+  const JobContent content = load_job_content(job.scenario, job.seed, job.sets, job.machine);  // throws std::invalid_argument
   const dsl::ScenarioDesc& sc = content.scenario;
 
   std::unique_ptr<engine::InputSource> input;
@@ -331,7 +371,8 @@ int run_scenario_job(const ScenarioJob& job_in) {
   if (!r.ok) outcome = "numerical failure";
 
   if (!job.record.empty()) engine::write_recording(recording, job.record);
-  if (!job.report.empty()) {
+  bool stored = true;
+  if (!job.report.empty() || db) {
     report::RunReport rep = report_from_run(sim, content, r, systems->log, {});
     rep.driver = sim.input().describe();
     rep.seed = job.seed >= 0 ? static_cast<std::uint64_t>(job.seed) : content.machine.sensors.seed;
@@ -340,7 +381,8 @@ int run_scenario_job(const ScenarioJob& job_in) {
       rep.outcome = "numerical_failure";
       rep.breakdown_message = r.message;
     }
-    report::write_report(rep, job.report);  // throws std::runtime_error
+    if (!job.report.empty()) report::write_report(rep, job.report);  // throws std::runtime_error
+    if (db) stored = store_result(*db, rep, job, started_at, r.ok ? (rt.outcome() == engine::Outcome::kSuccess ? 0 : 1) : 3);
   }
   for (const auto& n : systems->unpublished)
     fmt::print(stderr, "hudsim: note: the machine declares the sensor '{}' but nothing publishes it: it reads 0\n", n);
@@ -370,6 +412,7 @@ int run_scenario_job(const ScenarioJob& job_in) {
     fmt::print(stderr, "hudsim: the run failed at {}\n", r.message);
     return 3;
   }
+  if (!stored) return 2;
   return rt.outcome() == engine::Outcome::kSuccess ? 0 : 1;
 }
 

@@ -45,6 +45,15 @@ struct ScenarioJob {
   double scenario_rate = 100.0;      // Hz
   bool log_signals = true;           // every signal at the HUD rate, for the report
   bool quiet = false;                // one line only (the main job)
+  // Content changes before the load (a batch's sweeps): `PATH=VALUE` (dsl/dsl_override.h) and a
+  // machine file in place of the scenario's.
+  std::vector<std::string> sets;
+  std::string machine;
+  // The results database (tools/results/results_db.h): the run is stored when a trainee or a file
+  // is given (or HUDSIM_RESULTS is set); empty results: the default path.
+  std::string trainee;
+  std::string results;
+  std::string batch, run_key, params;  // a batch's run: its batch, id and swept values
 };
 
 // The autopilot's knowledge of a scenario: its world's pile and dump zone, its machine's reach.
@@ -65,6 +74,10 @@ std::unique_ptr<ScenarioSystems> add_scenario_systems(engine::Simulation& sim, c
 // The scenario's part of a run report: outcome, breakdown, score lines, timeline, sand, fuel, roll.
 void fill_scenario_report(const ScenarioSystems& s, const JobContent& content, const engine::Simulation& sim,
                           report::RunReport& rep);
+
+// The results database a job stores its run in (empty: none): --results, else the default path
+// (results_db.h) when a trainee is named or HUDSIM_RESULTS is set.
+std::string results_file(const ScenarioJob& job);
 
 // Runs the job; returns the exit code: 0 success, 1 breakdown / goal missed / time limit, 2 bad
 // input, 3 numerical failure.

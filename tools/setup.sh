@@ -4,6 +4,7 @@
 #   tools/setup.sh --run    ... then run the main job (build/bin/hudsim, default scenario, headless)
 #   tools/setup.sh --test   ... then run every test through ctest
 #   HUDSIM_PEERS=1 tools/setup.sh   also installs MuJoCo/qhull/Simbody and configures -DHUDSIM_PEERS=ON
+#   HUDSIM_SLURM=1 tools/setup.sh   also installs Slurm and munge (hudsim batch --backend slurm; the batch.slurm test)
 # Idempotent and silent when nothing is missing. Nothing is downloaded at build time.
 set -euo pipefail
 
@@ -12,7 +13,7 @@ build="${HUDSIM_BUILD_DIR:-$root/build}"
 mode="${1:-}"
 case "$mode" in
   ""|--run|--test) ;;
-  -h|--help) sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+  -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
   *) echo "setup.sh: unknown option '$mode' (expected --run or --test)" >&2; exit 2 ;;
 esac
 
@@ -32,6 +33,10 @@ peers_flag=()
 if [ "${HUDSIM_PEERS:-0}" = 1 ]; then
   packages+=(libmujoco-dev libqhull-dev libsimbody-dev)
   peers_flag=(-DHUDSIM_PEERS=ON)
+fi
+# The optional Slurm backend of `hudsim batch` (its test starts a one-node Slurm itself): HUDSIM_SLURM=1
+if [ "${HUDSIM_SLURM:-0}" = 1 ]; then
+  packages+=(slurm-wlm munge)
 fi
 missing=()
 for p in "${packages[@]}"; do

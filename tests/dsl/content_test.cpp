@@ -13,7 +13,7 @@ TEST(Content, EveryFileLoadsWithoutDiagnostics) {
   int files = 0;
   for (const auto& e : fs::recursive_directory_iterator(HUDSIM_CONTENT_DIR)) {
     auto ext = e.path().extension().string();
-    if (ext != ".machine" && ext != ".world" && ext != ".hud" && ext != ".scenario") continue;
+    if (ext != ".machine" && ext != ".world" && ext != ".hud" && ext != ".scenario" && ext != ".batch") continue;
     ++files;
     Session session;
     ContentTree tree;
@@ -56,4 +56,56 @@ TEST(Content, DefaultScenarioTree) {
   EXPECT_EQ(tree.world.sand.piles[0].name, "pile");
   EXPECT_EQ(tree.world.sand.delivery, "dump");
   EXPECT_TRUE(tree.machine.bucket.present);
+}
+
+// The shipped batch: its axes expand to files and its sweep resolves to the scenario's key.
+TEST(Content, FuelStartBatch) {
+  Session session;
+  BatchDesc b;
+  ASSERT_TRUE(load_batch(session, std::string(HUDSIM_CONTENT_DIR) + "/batches/fuel_start.batch", b))
+      << session.diags.render_text();
+  ASSERT_EQ(b.scenarios.size(), 1u);
+  EXPECT_NE(b.scenarios[0].find("scenarios/default.scenario"), std::string::npos);
+  EXPECT_EQ(b.drivers, std::vector<std::string>{"autopilot"});
+  EXPECT_EQ(b.seeds, (std::vector<std::int64_t>{2, 3}));
+  ASSERT_EQ(b.sweeps.size(), 1u);
+  EXPECT_EQ(b.sweeps[0].target.kind, Kind::Scenario);
+  EXPECT_EQ(b.sweeps[0].target.key->name, "fuel.start");
+  ASSERT_EQ(b.sweeps[0].values.size(), 3u);
+  EXPECT_DOUBLE_EQ(b.sweeps[0].values[1].number, 0.25);
+  EXPECT_EQ(value_text(b.sweeps[0].values[1]), "25 %");
+  EXPECT_EQ(b.timeout, 300.0);
+  EXPECT_EQ(b.slurm.time, 600.0);
+  EXPECT_EQ(b.slurm.mem, "1G");
+}
+
+// An override changes a value the file wrote (the cabin's mass), one it left at its default (the
+// sand's cell), and reports a named block the file does not have at the override.
+TEST(Content, OverridesChangeTheLoadedValues) {
+  Session session;
+  for (const char* text : {"machine.mechanism.body.cabin.mass=650 kg", "world.sand.cell=0.1 m", "scenario.fuel.start=40 %"}) {
+    ValueOverride o;
+    ASSERT_TRUE(parse_override(session, text, o)) << session.diags.render_text();
+    session.overrides.push_back(o);
+  }
+  ContentTree tree;
+  ASSERT_TRUE(load_scenario(session, std::string(HUDSIM_CONTENT_DIR) + "/scenarios/default.scenario", tree))
+      << session.diags.render_text();
+  double cabin = 0.0;
+  for (const auto& body : tree.machine.mechanism.bodies)
+    if (body.name == "cabin") cabin = body.mass;
+  EXPECT_EQ(cabin, 650.0);
+  EXPECT_EQ(tree.world.sand.cell, 0.1);
+  EXPECT_DOUBLE_EQ(tree.scenario.fuel_start, 0.4);
+
+  Session bad;
+  ValueOverride o;
+  ASSERT_TRUE(parse_override(bad, "machine.mechanism.body.cabn.mass=650 kg", o));
+  bad.overrides.push_back(o);
+  ContentTree t2;
+  EXPECT_FALSE(load_scenario(bad, std::string(HUDSIM_CONTENT_DIR) + "/scenarios/default.scenario", t2));
+  EXPECT_NE(bad.diags.render_text().find("error[E037]: value path 'machine.mechanism.body.cabn.mass': the machine file"),
+            std::string::npos)
+      << bad.diags.render_text();
+  EXPECT_NE(bad.diags.render_text().find("has no body 'cabn'"), std::string::npos);
 }
