@@ -176,7 +176,7 @@ void apply_one(Session& session, File& file, const ValueOverride& o) {
     if (e.key == kind_name(o.kind)) root = &e;
   if (!root) return;  // the schema check reports the missing block
   std::vector<Entry>* entries = &root->children;
-  std::string inside = fmt::format("the {} file", kind_name(o.kind));
+  std::string inside;  // " in 'section'" below the top-level block
   for (size_t i = 0; i + 1 < o.steps.size(); ++i) {
     const PathStep& step = o.steps[i];
     Entry* child = find_child(*entries, step);
@@ -186,9 +186,10 @@ void apply_one(Session& session, File& file, const ValueOverride& o) {
         for (const Entry& e : *entries)
           if (e.key == step.key && !e.labels.empty()) names += (names.empty() ? "" : ", ") + e.labels.front().text;
         session.diags.error("E037", o.where,
-                            fmt::format("value path '{}': {} {} has no {} '{}'", o.path, inside,
-                                        session.sources.file(file.source).path, step.key, step.label))
-            .note(names.empty() ? fmt::format("it has no {} at all", step.key) : fmt::format("its {}s: {}", step.key, names));
+                            fmt::format("value path '{}': the {} file {} has no {} '{}'{}", o.path, kind_name(o.kind),
+                                        session.sources.file(file.source).path, step.key, step.label, inside))
+            .note(names.empty() ? fmt::format("it has no {} at all there", step.key)
+                                : fmt::format("the names of its {} entries there: {}", step.key, names));
         return;
       }
       // A block the file leaves out (all its keys at their defaults): added, empty.
@@ -201,7 +202,7 @@ void apply_one(Session& session, File& file, const ValueOverride& o) {
       entries->push_back(std::move(added));
       child = &entries->back();
     }
-    inside = fmt::format("'{}'", step.key);
+    inside = fmt::format(" in '{}'", step.key);
     entries = &child->children;
   }
   const PathStep& last = o.steps.back();

@@ -88,12 +88,12 @@ std::vector<Expr> spaced(const Expr& from, const Expr& to, int count) {
 void lower_sweep(Block& s, BatchDesc& d) {
   SweepDesc sweep;
   const Expr* label = s.label(0);
+  const Expr* values = s.expr("values");
+  const bool ranged = s.has("from") || s.has("to") || s.has("count");
   if (!label) return;
   if (!resolve_value_path(s.session(), label->text, label->range, sweep.target)) return;
   sweep.target.where = label->range;
   const Key& key = *sweep.target.key;
-  const Expr* values = s.expr("values");
-  const bool ranged = s.has("from") || s.has("to") || s.has("count");
   if (values && ranged) {
     s.error(s.where("from"), "a sweep takes `values` or `from`, `to` and `count`, not both");
     return;

@@ -106,14 +106,17 @@ if [ "$up" != 1 ]; then
 fi
 echo "slurm: node up ($(sinfo -h -o '%N %T %c CPUs'))"
 
-start=$(date +%s.%N)
+start0=$(date +%s.%N)
 "$hudsim" batch "$batch" --backend slurm --out "$work/slurm"
 slurm_rc=$?
 end=$(date +%s.%N)
-echo "slurm backend: exit $slurm_rc, $(python3 -c "print(f'{$end - $start:.1f}')") s from submission to all results gathered"
-"$hudsim" batch "$batch" --backend local --jobs 2 --out "$work/local"
+echo "slurm backend: exit $slurm_rc, $(python3 -c "print(f'{$end - $start0:.1f}')") s from submission to all results gathered"
+start=$(date +%s.%N)
+"$hudsim" batch "$batch" --backend local --jobs "$cpus" --out "$work/local"
 local_rc=$?
-echo "local backend: exit $local_rc"
+lend=$(date +%s.%N)
+echo "local backend ($cpus jobs): exit $local_rc, $(python3 -c "print(f'{$lend - $start:.1f}')") s"
+echo "slurm overhead over the local pool: $(python3 -c "print(f'{($end - $start0) - ($lend - $start):.1f}')") s"
 
 python3 - "$work/slurm/results.csv" "$work/local/results.csv" <<'PY'
 import csv, sys

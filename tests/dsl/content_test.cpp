@@ -80,10 +80,10 @@ TEST(Content, FuelStartBatch) {
 }
 
 // An override changes a value the file wrote (the cabin's mass), one it left at its default (the
-// sand's cell), and reports a named block the file does not have at the override.
+// sand's bearing stiffness), and reports a named block the file does not have at the override.
 TEST(Content, OverridesChangeTheLoadedValues) {
   Session session;
-  for (const char* text : {"machine.mechanism.body.cabin.mass=650 kg", "world.sand.cell=0.1 m", "scenario.fuel.start=40 %"}) {
+  for (const char* text : {"machine.mechanism.body.cabin.mass=650 kg", "world.sand.bearing_stiffness=6e6 N/m^3", "scenario.fuel.start=40 %"}) {
     ValueOverride o;
     ASSERT_TRUE(parse_override(session, text, o)) << session.diags.render_text();
     session.overrides.push_back(o);
@@ -95,7 +95,7 @@ TEST(Content, OverridesChangeTheLoadedValues) {
   for (const auto& body : tree.machine.mechanism.bodies)
     if (body.name == "cabin") cabin = body.mass;
   EXPECT_EQ(cabin, 650.0);
-  EXPECT_EQ(tree.world.sand.cell, 0.1);
+  EXPECT_EQ(tree.world.sand.bearing_stiffness, 6e6);
   EXPECT_DOUBLE_EQ(tree.scenario.fuel_start, 0.4);
 
   Session bad;
