@@ -12,7 +12,7 @@ trap 'rm -rf "$out"' EXIT
 t() { local s e; s=$(date +%s.%N); "$@" > /dev/null || true; e=$(date +%s.%N); python3 -c "print(f'{$e - $s:.1f}')"; }
 seq_s=$(t "$build/bin/hudsim" batch "$here/eight_default.batch" --jobs 1 --out "$out/seq")
 par_s=$(t "$build/bin/hudsim" batch "$here/eight_default.batch" --jobs "$jobs" --out "$out/par")
-cut -d, -f1,5,6,8 "$out/par/results.csv" | sed 's/^/  /'
+cut -d, -f1,5,6,7,9 "$out/par/results.csv" | sed 's/^/  /'
 same=$(python3 - "$out/seq/results.csv" "$out/par/results.csv" <<'PY'
 import csv, sys
 a, b = ([r["state_hash"] for r in csv.DictReader(open(p))] for p in sys.argv[1:])
