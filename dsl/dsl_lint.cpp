@@ -31,7 +31,7 @@ std::map<std::string, LintCheck>& lint_registry() {
 }
 bool is_content(const fs::path& p) {
   auto e = p.extension().string();
-  return e == ".machine" || e == ".world" || e == ".hud" || e == ".scenario";
+  return e == ".machine" || e == ".world" || e == ".hud" || e == ".scenario" || e == ".batch";
 }
 // A folder run's exclusion patterns, against the path below the folder and the file name.
 bool excluded(const fs::path& file, const fs::path& folder, const std::vector<std::string>& patterns) {
