@@ -104,6 +104,8 @@ void Simulation::prepare(std::int64_t steps) {
   if (config_.record_controls) recorder_.reserve(steps);
   prepared_ = steps;
   run_start_ = step_;
+  wall_s_ = 0.0;
+  frame_work_ = {};
   failure_.reserve(256);
 }
 
@@ -116,13 +118,12 @@ void Simulation::step_loop() {
   ctx.controls = &controls_;
   ctx.stop = &stop_;
   stop_ = false;
-  frame_work_ = {};
   // One clock reading per step: a step's end is the next step's start (headless), or the wait for
   // the boundary returns the time it read (paced).
   clock_.start();
   wall_start_ = clock_.boundary(0);
   auto began = wall_start_;
-  for (std::int64_t n = 0; n < prepared_ && !failed_ && !stop_; ++n) {
+  for (std::int64_t n = 0; step_ - run_start_ < prepared_ && !failed_ && !stop_; ++n) {
     if (paced) {
       const auto late = clock_.wait_for_boundary(n);
       timer_.record_lateness(late);
@@ -141,7 +142,7 @@ void Simulation::step_loop() {
     began = ended;
     if (!failed_) ++step_;
   }
-  wall_s_ = std::chrono::duration<double>(began - wall_start_).count();
+  wall_s_ += std::chrono::duration<double>(began - wall_start_).count();
 }
 
 RunResult Simulation::finish() {

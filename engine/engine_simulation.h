@@ -66,7 +66,10 @@ class Simulation {
 
   // run_steps() in three parts, so tests can watch the loop alone:
   void prepare(std::int64_t steps);  // allocates every buffer of the run
-  void step_loop();                  // runs the prepared steps; no heap allocation
+  // Runs the prepared steps that are left; no heap allocation. After a system stopped it
+  // (StepContext::stop), a second call continues the same run (play's pause): its pacing starts
+  // again from the call, its statistics and wall time add up.
+  void step_loop();
   RunResult finish();                // statistics, hash
 
   // Hash of the plugin state, the step counter, the signal values and the last controls (bitwise).
