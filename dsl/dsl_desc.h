@@ -7,6 +7,7 @@
 #include "dsl/desc_controls.h"
 #include "dsl/desc_hud.h"
 #include "dsl/desc_hydraulics.h"
+#include "dsl/desc_input_map.h"
 #include "dsl/desc_mechanism.h"
 #include "dsl/desc_scenario.h"
 #include "dsl/desc_sensors.h"

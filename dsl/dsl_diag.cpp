@@ -99,6 +99,8 @@ const std::vector<DiagCode>& diagnostic_codes() {
       {"W115", "more than 4 colours"},
       {"W116", "blink rate outside 0.8..5 Hz or above 3 flashes per second"},
       {"W117", "red without a second cue"},
+      {"W118", "device input bound to more than one control"},
+      {"W119", "driving control without a keyboard binding"},
   };
   return codes;
 }

@@ -30,7 +30,7 @@ std::map<std::string, LintCheck>& lint_registry() {
 }
 bool is_content(const fs::path& p) {
   auto e = p.extension().string();
-  return e == ".machine" || e == ".world" || e == ".hud" || e == ".scenario";
+  return e == ".machine" || e == ".world" || e == ".hud" || e == ".scenario" || e == ".controls";
 }
 }  // namespace
 

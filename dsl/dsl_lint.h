@@ -35,7 +35,7 @@ struct LintOptions {
   std::string format = "text";  // text | json | sarif
 };
 
-// Lints files and folders (folders: every *.machine, *.world, *.hud, *.scenario inside).
+// Lints files and folders (folders: every *.machine, *.world, *.hud, *.scenario, *.controls inside).
 // Writes the report to `out` and a one-line summary to `summary`. Returns the exit code:
 // 0 no errors (and warnings within --max-warnings), 1 errors found, 2 could not run.
 int run_hudlint(const std::vector<std::string>& paths, const LintOptions& options, std::string& out,

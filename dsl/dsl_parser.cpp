@@ -49,7 +49,7 @@ const char* cmp_op_text(CmpOp op) {
 }
 
 const std::vector<std::string_view>& content_kinds() {
-  static const std::vector<std::string_view> kinds = {"machine", "world", "hud", "scenario"};
+  static const std::vector<std::string_view> kinds = {"machine", "world", "hud", "scenario", "controls"};
   return kinds;
 }
 

@@ -130,7 +130,7 @@ std::string generate_reference() {
       "  and compared with a checked-in trace, in tests/engine/scenario_golden/: 001_for_binds_loosest,\n"
       "  002_show_hide_last_while_task, 003_repeat, 004_rule_order, 005_message_area, 006_alarms,\n"
       "  007_breakdown_ends_run (each case's opening comment says what it pins and why its trace is right).\n\n";
-  for (Kind kind : {Kind::Machine, Kind::World, Kind::Hud, Kind::Scenario}) {
+  for (Kind kind : kKinds) {
     out += fmt::format("## `hudsim 1 {}`\n", kind_name(kind));
     std::set<const Section*> done;
     const Section& file = file_section(kind);

@@ -17,6 +17,7 @@ const char* kind_name(Kind k) {
     case Kind::World: return "world";
     case Kind::Hud: return "hud";
     case Kind::Scenario: return "scenario";
+    case Kind::Controls: return "controls";
   }
   return "?";
 }
@@ -200,7 +201,7 @@ const Section& file_section(Kind kind) {
 
 std::vector<std::string> schema_problems() {
   std::vector<std::string> problems;
-  for (Kind kind : {Kind::Machine, Kind::World, Kind::Hud, Kind::Scenario}) {
+  for (Kind kind : kKinds) {
     std::function<void(const Section&, std::string)> walk = [&](const Section& s, std::string where) {
       for (size_t i = 0; i < s.keys.size(); ++i) {
         const Key& k = s.keys[i];

@@ -18,8 +18,10 @@
 
 namespace hudsim::dsl {
 
-enum class Kind { Machine, World, Hud, Scenario };
+enum class Kind { Machine, World, Hud, Scenario, Controls };
 const char* kind_name(Kind k);
+// Every kind, in the order of the reference.
+inline constexpr Kind kKinds[] = {Kind::Machine, Kind::World, Kind::Hud, Kind::Scenario, Kind::Controls};
 
 // ---------------------------------------------------------------- types of values
 enum class TypeKind {
@@ -206,11 +208,13 @@ struct MachineDesc;
 struct WorldDesc;
 struct HudLayout;
 struct ScenarioDesc;
+struct InputMapDesc;
 template <class Desc> struct KindOf;
 template <> struct KindOf<MachineDesc> { static constexpr Kind kind = Kind::Machine; };
 template <> struct KindOf<WorldDesc> { static constexpr Kind kind = Kind::World; };
 template <> struct KindOf<HudLayout> { static constexpr Kind kind = Kind::Hud; };
 template <> struct KindOf<ScenarioDesc> { static constexpr Kind kind = Kind::Scenario; };
+template <> struct KindOf<InputMapDesc> { static constexpr Kind kind = Kind::Controls; };
 
 struct Fragment {
   Kind kind;

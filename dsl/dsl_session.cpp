@@ -67,7 +67,7 @@ int Session::import_of(int index, Kind kind) const {
 
 namespace {
 bool kind_from_name(std::string_view name, Kind& out) {
-  for (Kind k : {Kind::Machine, Kind::World, Kind::Hud, Kind::Scenario})
+  for (Kind k : kKinds)
     if (name == kind_name(k)) {
       out = k;
       return true;
@@ -289,6 +289,11 @@ bool load_hud(Session& session, const std::string& path, HudLayout& out) {
   return ok;
 }
 
+bool load_input_map(Session& session, const std::string& path, InputMapDesc& out) {
+  int index = session.load(path);
+  return session.lower(index, out);
+}
+
 namespace {
 bool lower_tree(Session& session, int index, ContentTree& out) {
   out.scenario_file = index;
@@ -337,6 +342,7 @@ int load_any(Session& session, const std::string& path, ContentTree& out) {
   if (ast.kind == "scenario") lower_tree(session, index, out);
   else if (ast.kind == "machine") { out.machine_file = index; session.lower(index, out.machine); }
   else if (ast.kind == "world") { out.world_file = index; session.lower(index, out.world); }
+  else if (ast.kind == "controls") { out.controls_file = index; session.lower(index, out.controls); }
   else if (ast.kind == "hud") {
     out.hud_file = index;
     if (int m = session.import_of(index, Kind::Machine); m >= 0) {

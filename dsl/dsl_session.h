@@ -99,6 +99,7 @@ class Session {
 bool load_machine(Session& session, const std::string& path, MachineDesc& out);
 bool load_world(Session& session, const std::string& path, WorldDesc& out);
 bool load_hud(Session& session, const std::string& path, HudLayout& out);
+bool load_input_map(Session& session, const std::string& path, InputMapDesc& out);
 
 // A scenario with everything it imports.
 struct ContentTree {
@@ -106,7 +107,8 @@ struct ContentTree {
   MachineDesc machine;
   WorldDesc world;
   HudLayout hud;
-  int scenario_file = -1, machine_file = -1, world_file = -1, hud_file = -1;  // Session::loaded indices
+  InputMapDesc controls;  // a lone controls file (hudlint)
+  int scenario_file = -1, machine_file = -1, world_file = -1, hud_file = -1, controls_file = -1;  // Session::loaded indices
 };
 bool load_scenario(Session& session, const std::string& path, ContentTree& out);
 

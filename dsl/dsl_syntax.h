@@ -101,7 +101,7 @@ inline constexpr int kLanguageVersion = 1;
 inline constexpr size_t kMaxFileSize = 64u << 20;  // bytes of one source file
 inline constexpr int kMaxNesting = 64;             // blocks in blocks; parentheses, lists, `not`, `-` in an expression
 inline constexpr int kMaxTerms = 10000;            // operands of `and`/`or` in one expression (all levels together)
-const std::vector<std::string_view>& content_kinds();  // machine, world, hud, scenario
+const std::vector<std::string_view>& content_kinds();  // machine, world, hud, scenario, controls
 
 // Parses one source file. Errors go to `diags`; the result holds whatever could be parsed.
 File parse_file(const SourceManager& sources, int source, Diagnostics& diags);

@@ -13,7 +13,7 @@ TEST(Content, EveryFileLoadsWithoutDiagnostics) {
   int files = 0;
   for (const auto& e : fs::recursive_directory_iterator(HUDSIM_CONTENT_DIR)) {
     auto ext = e.path().extension().string();
-    if (ext != ".machine" && ext != ".world" && ext != ".hud" && ext != ".scenario") continue;
+    if (ext != ".machine" && ext != ".world" && ext != ".hud" && ext != ".scenario" && ext != ".controls") continue;
     ++files;
     Session session;
     ContentTree tree;
