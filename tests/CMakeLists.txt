@@ -21,6 +21,7 @@ hudsim_test_area(physics hudsim_physics hudsim_physics_plugin)
 hudsim_test_area(hud hudsim_hud)
 hudsim_test_area(report hudsim_report opencv_imgcodecs)
 hudsim_test_area(replay hudsim_replay)
+hudsim_test_area(play hudsim_play)
 
 # The scene view on the headless GL context (Mesa's llvmpipe through EGL; no X server, no GPU).
 file(GLOB scene_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scene/*_test.cpp)

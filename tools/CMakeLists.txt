@@ -1,11 +1,16 @@
 # Programs: every program is built into build/bin/.
 add_subdirectory(report)
 add_subdirectory(replay)
+# The play window: SDL2 (window, devices, audio), OpenGL through libepoxy, a physics thread.
+find_package(SDL2 REQUIRED CONFIG)
+find_package(Threads REQUIRED)
+pkg_check_modules(PLAY_EPOXY REQUIRED IMPORTED_TARGET epoxy)
+add_subdirectory(play)
 # hudsim = hudsim.cpp + one file per subcommand (cmd_*.cpp).
 file(GLOB HUDSIM_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(hudsim hudsim.cpp scenario_job.cpp scene_view.cpp ${HUDSIM_COMMANDS})
+add_executable(hudsim hudsim.cpp scenario_job.cpp scene_view.cpp ${HUDSIM_COMMANDS} ${HUDSIM_PLAY_WINDOW_SOURCES})
 target_link_libraries(hudsim PRIVATE hudsim_engine hudsim_physics_plugin hudsim_hud hudsim_scene hudsim_dsl hudsim_report hudsim_replay
-                      opencv_videoio CLI11::CLI11 spdlog::spdlog)
+                      hudsim_play SDL2::SDL2 PkgConfig::PLAY_EPOXY opencv_videoio CLI11::CLI11 spdlog::spdlog Threads::Threads)
 target_compile_definitions(hudsim PRIVATE HUDSIM_CONTENT_DIR="${HUDSIM_SOURCE_DIR}/content")
 target_include_directories(hudsim PRIVATE ${HUDSIM_SOURCE_DIR})
 
@@ -242,3 +247,26 @@ add_test(NAME hudsim.replay.finds_the_scenario_next_to_the_recording COMMAND sh 
 set_tests_properties(hudsim.replay.finds_the_scenario_next_to_the_recording PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION
   "the recorded scenario content/scenarios/default.scenario is not here; using moved/content/scenarios/default.scenario \\(next to the recording\\).*are as recorded.*replay OK.*exit=0")
 file(MAKE_DIRECTORY ${replay_dir})
+
+# `hudsim play` under Xvfb (started by the test) with SDL's dummy audio driver: a scripted attempt,
+# twice, exits as run does, writes its report, and ends in the same state; bad input exits 2.
+set(play_env "MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa_shader_cache;SDL_AUDIODRIVER=dummy")
+add_test(NAME hudsim.play.xvfb_script COMMAND sh ${HUDSIM_SOURCE_DIR}/tests/play/play_xvfb_test.sh $<TARGET_FILE:hudsim>
+         ${HUDSIM_SOURCE_DIR}/tests/play/play_session.script ${CMAKE_CURRENT_SOURCE_DIR}/check_summary.py
+         ${CMAKE_BINARY_DIR}/play_xvfb)
+set_tests_properties(hudsim.play.xvfb_script PROPERTIES LABELS play ENVIRONMENT "${play_env}" TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "hudsim play: goal_missed after 4.0 s simulated.*step time over 3077 steps.*frames: [1-9][0-9]* at.*play under Xvfb: OK")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/play_bad.script "0 key Up down\n1.5 key Upp up\n")
+add_test(NAME hudsim.play.bad_script COMMAND sh -c
+  "$<TARGET_FILE:hudsim> play --input-script ${CMAKE_CURRENT_BINARY_DIR}/play_bad.script 2>&1; echo exit=$?")
+set_tests_properties(hudsim.play.bad_script PROPERTIES LABELS play
+  PASS_REGULAR_EXPRESSION "play_bad.script:2:9: error: unknown key 'Upp' \\(did you mean 'Up'\\?\\)\nexit=2")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/play_bad.controls "hudsim 1 controls\ncontrols \"bad\" {\n  key Up { control = throttel }\n}\n")
+add_test(NAME hudsim.play.bad_controls COMMAND sh -c
+  "$<TARGET_FILE:hudsim> play --controls ${CMAKE_CURRENT_BINARY_DIR}/play_bad.controls 2>&1; echo exit=$?")
+set_tests_properties(hudsim.play.bad_controls PROPERTIES LABELS play
+  PASS_REGULAR_EXPRESSION "play_bad.controls:3:22: error\\[E016\\]: 'throttel' is not a valid value for 'control'.*did you mean 'throttle'.*exit=2")
+add_test(NAME hudsim.play.no_display COMMAND sh -c
+  "env -u DISPLAY -u WAYLAND_DISPLAY SDL_VIDEODRIVER=x11 $<TARGET_FILE:hudsim> play --input-script ${HUDSIM_SOURCE_DIR}/tests/play/play_session.script 2>&1; echo exit=$?")
+set_tests_properties(hudsim.play.no_display PROPERTIES LABELS play
+  PASS_REGULAR_EXPRESSION "hudsim play: error: SDL cannot open the video subsystem.*xvfb-run -a hudsim play.*xvfb and xauth.*\nexit=2")

@@ -189,7 +189,7 @@ std::unique_ptr<ScenarioSystems> add_scenario_systems(engine::Simulation& sim, c
     hud_size = recorder->hud_area().size();
   }
   HudSystem* hud = nullptr;
-  if (!content.hud.empty()) {
+  if (!content.hud.empty() && job.hud) {
     // With the scene view, the HUD is drawn at least as often as the frames, at the HUD area's size.
     const double rate = recorder ? std::max(job.hud_rate, job.frame_rate) : job.hud_rate;
     auto h = std::make_unique<HudSystem>(content.hud, sim.bus(), *rt, hud_size, &s->hud_ms, &s->hud_frames);

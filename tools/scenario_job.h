@@ -44,6 +44,7 @@ struct ScenarioJob {
   double hud_rate = 10.0;            // Hz
   double scenario_rate = 100.0;      // Hz
   bool log_signals = true;           // every signal at the HUD rate, for the report
+  bool hud = true;                   // render the HUD on the simulation's thread (play draws it on its own)
   bool quiet = false;                // one line only (the main job)
 };
 
