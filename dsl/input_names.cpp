@@ -2,14 +2,13 @@
 // these codes, so tools/play passes them to SDL unchanged), a game controller's axes and buttons in
 // SDL's order (SDL_GameControllerAxis / SDL_GameControllerButton), and the bindable controls
 // (engine/engine_controls.h; tests/play checks the two lists agree).
-#include <array>
 
 #include "dsl/desc_input_map.h"
 
 namespace hudsim::dsl {
 
 namespace {
-constexpr std::array<KeyName, 97> kKeys{{
+constexpr KeyName kKeys[] = {
     {"A", 4},  {"B", 5},  {"C", 6},  {"D", 7},  {"E", 8},  {"F", 9},  {"G", 10}, {"H", 11}, {"I", 12},
     {"J", 13}, {"K", 14}, {"L", 15}, {"M", 16}, {"N", 17}, {"O", 18}, {"P", 19}, {"Q", 20}, {"R", 21},
     {"S", 22}, {"T", 23}, {"U", 24}, {"V", 25}, {"W", 26}, {"X", 27}, {"Y", 28}, {"Z", 29},
@@ -27,20 +26,20 @@ constexpr std::array<KeyName, 97> kKeys{{
     {"Keypad7", 95}, {"Keypad8", 96}, {"Keypad9", 97}, {"Keypad0", 98},
     {"LeftCtrl", 224}, {"LeftShift", 225}, {"LeftAlt", 226}, {"RightCtrl", 228}, {"RightShift", 229},
     {"RightAlt", 230},
-}};
-constexpr std::array<std::string_view, 6> kPadAxes{"leftx", "lefty", "rightx", "righty", "lefttrigger", "righttrigger"};
-constexpr std::array<std::string_view, 15> kPadButtons{"a",         "b",          "x",          "y",
+};
+constexpr std::string_view kPadAxes[] = {"leftx", "lefty", "rightx", "righty", "lefttrigger", "righttrigger"};
+constexpr std::string_view kPadButtons[] = {"a",         "b",          "x",          "y",
                                                        "back",      "guide",      "start",      "leftstick",
                                                        "rightstick", "leftshoulder", "rightshoulder", "dpup",
                                                        "dpdown",    "dpleft",     "dpright"};
 using K = BindableControl::Kind;
-constexpr std::array<BindableControl, 13> kControls{{
+constexpr BindableControl kControls[] = {
     {"steering", K::axis, -1, 1},       {"throttle", K::axis, 0, 1},    {"brake", K::axis, 0, 1},
     {"clutch", K::axis, 0, 1},          {"loader_lift", K::axis, -1, 1}, {"loader_tilt", K::axis, -1, 1},
     {"gear_select", K::gear, -1, 16},   {"gear_up", K::edge, 0, 1},     {"gear_down", K::edge, 0, 1},
     {"parking_brake", K::flag, 0, 1},   {"diff_lock", K::flag, 0, 1},   {"four_wheel_drive", K::flag, 0, 1},
     {"alarm_ack", K::edge, 0, 1},
-}};
+};
 }  // namespace
 
 std::span<const KeyName> key_names() { return kKeys; }

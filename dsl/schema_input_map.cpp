@@ -63,10 +63,10 @@ const Section gamepad_section{
     "gamepad",
     "A game controller SDL knows (Xbox, PlayStation and most gamepads), by SDL's standard axis and button names.",
     {
-        block("axis", {label("axis", one_of(span_names(pad_axis_names())), "SDL's axis name")}, axis_section,
+        block("axis", {label("name", one_of(span_names(pad_axis_names())), "SDL's axis name")}, axis_section,
               "an analog stick or trigger")
             .many(),
-        block("button", {label("button", one_of(span_names(pad_button_names())), "SDL's button name")}, press_section,
+        block("button", {label("name", one_of(span_names(pad_button_names())), "SDL's button name")}, press_section,
               "a button")
             .many(),
     }};
