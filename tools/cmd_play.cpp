@@ -31,6 +31,8 @@ const bool registered = hudsim::tools::register_command([](CLI::App& app) -> hud
       ->capture_default_str();
   sub->add_option("--fps", o->fps, "Most frames a second the window draws")->check(hudsim::tools::number_in(1.0, 240.0))
       ->capture_default_str();
+  sub->add_option("--screenshot", o->screenshot, "Write the last frame of each attempt to this PNG (and its end screen "
+                                                "to <name>_end.png)");
   sub->add_flag("--fullscreen", o->fullscreen, "Fill the screen");
   sub->add_flag("!--no-sound", o->sound, "No sound");
   sub->add_flag("!--no-motion", o->motion, "Send no motion-platform datagrams");

@@ -1,5 +1,8 @@
 #include "tools/play/play_session.h"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -236,6 +239,12 @@ void PlaySession::build_attempt() {
 }
 
 void PlaySession::run_attempt() {
+  // The physics thread asks for real-time scheduling (SCHED_FIFO), so that drawing, the software
+  // rasteriser's threads and other processes cannot preempt a step; without the permission it runs
+  // at normal priority and says so.
+  sched_param sp{};
+  sp.sched_priority = 10;
+  realtime_ = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp) == 0;
   engine::Simulation& sim = *sim_;
   AttemptSystems& a = *systems_;
   bool restarted = false;

@@ -44,7 +44,7 @@ struct PlayOptions {
   bool fullscreen = false;
   bool sound = true;
   bool motion = true;                // send the motion platform's datagrams (when the controls file has a motion block)
-  bool stats = false;                // print the frame-time statistics
+  std::string screenshot;            // PNG of the last frame of an attempt (and FILE_end.png of its end screen)
 };
 
 struct PlayResult {
@@ -79,6 +79,8 @@ class PlaySession {
   void join();
   const PlayResult& result() const { return result_; }
   std::uint64_t attempt() const { return attempt_; }
+  // The last attempt's physics thread ran with real-time scheduling (SCHED_FIFO).
+  bool realtime() const { return realtime_.load(); }
 
   TripleBuffer<PlaySnapshot>& snapshots() { return snapshots_; }
   TripleBuffer<DeviceState>& devices() { return devices_; }
@@ -102,7 +104,7 @@ class PlaySession {
   std::int64_t steps_ = 0;
   std::thread thread_;
   std::atomic<int> command_{0};
-  std::atomic<bool> paused_{false}, ended_{false};
+  std::atomic<bool> paused_{false}, ended_{false}, realtime_{false};
   std::uint64_t attempt_ = 0;
   PlayResult result_;
 };

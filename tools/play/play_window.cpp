@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
 #include <cmath>
 #include <fmt/format.h>
 #include <optional>
@@ -257,7 +259,7 @@ int run_play(const PlayOptions& options_in) {
   Clock::time_point run_began = Clock::now(), last_frame = Clock::now();
   const auto frame_period = std::chrono::duration<double>(1.0 / std::max(1.0, o.fps));
   PlayStats stats;
-  bool quit = false;
+  bool quit = false, end_written = false;
   int exit_code = 1;
   const auto begin_run = [&] {
     frame_ms.clear();
@@ -268,6 +270,7 @@ int run_play(const PlayOptions& options_in) {
     camera.set_map_area(desc.map_area[0], desc.map_area[1], desc.map_area[2], desc.map_area[3]);
     run_began = last_frame = Clock::now();
     screen = Screen::kRunning;
+    end_written = false;
   };
   const auto set_camera = [&](scene::CameraKind k) {
     camera_kind = k;
@@ -350,9 +353,13 @@ int run_play(const PlayOptions& options_in) {
         exit_code = r.exit_code;
         fmt::print("hudsim play: {}\n", r.outcome_line);
         fmt::print("{}\n", stats.format());
+        fmt::print("physics thread: {}\n", session.realtime() ? "real-time scheduling (SCHED_FIFO, priority 10)"
+                                                               : "normal scheduling (no permission for SCHED_FIFO)");
         if (map.motion.present && o.motion)
           fmt::print("motion platform: {} datagrams to {}:{} ({} not sent)\n", r.motion_sent, map.motion.host,
                      map.motion.port, r.motion_dropped);
+        if (!o.screenshot.empty() && !view.empty() && !cv::imwrite(o.screenshot, view))
+          fmt::print(stderr, "hudsim play: error: cannot write '{}'\n", o.screenshot);
         screen = Screen::kEnd;
         if (script || r.quit) quit = true;  // a scripted session, or Escape: the end screen's one frame
       }
@@ -360,6 +367,12 @@ int run_play(const PlayOptions& options_in) {
     if (screen == Screen::kEnd) {
       shown = &screens.end(o.trainee, session.result(), stats);
       sound.muted.store(true);
+      if (!o.screenshot.empty() && !end_written) {
+        const std::filesystem::path p(o.screenshot);
+        const std::string end_file = (p.parent_path() / (p.stem().string() + "_end.png")).string();
+        if (!cv::imwrite(end_file, *shown)) fmt::print(stderr, "hudsim play: error: cannot write '{}'\n", end_file);
+        end_written = true;
+      }
     }
     if (shown) {
       presenter->present(*shown, window.drawable());
