@@ -104,6 +104,14 @@ const std::vector<DiagCode>& diagnostic_codes() {
       {"W115", "more than 4 colours"},
       {"W116", "blink rate outside 0.8..5 Hz or above 3 flashes per second"},
       {"W117", "red without a second cue"},
+      {"W118", "banners in one slot that can hold at once at the same priority"},
+      {"W119", "messages of two rules that can hold at once"},
+      {"W120", "highlight of a gauge that is hidden or not drawn then"},
+      {"W121", "a task shows and hides the same gauge"},
+      {"W122", "deadband as wide as the signal's range"},
+      {"W123", "a breakdown and its HUD banner disagree"},
+      {"W124", "device input bound to more than one control"},
+      {"W125", "driving control without a keyboard binding"},
   };
   return codes;
 }

@@ -18,12 +18,14 @@ const char* kind_name(Kind k) {
     case Kind::Hud: return "hud";
     case Kind::Scenario: return "scenario";
     case Kind::Batch: return "batch";
+    case Kind::Controls: return "controls";
   }
   return "?";
 }
 
 const std::vector<Kind>& all_kinds() {
-  static const std::vector<Kind> kinds = {Kind::Machine, Kind::World, Kind::Hud, Kind::Scenario, Kind::Batch};
+  static const std::vector<Kind> kinds = {Kind::Machine, Kind::World, Kind::Hud, Kind::Scenario, Kind::Batch,
+                                          Kind::Controls};
   return kinds;
 }
 

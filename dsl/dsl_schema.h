@@ -18,7 +18,7 @@
 
 namespace hudsim::dsl {
 
-enum class Kind { Machine, World, Hud, Scenario, Batch };
+enum class Kind { Machine, World, Hud, Scenario, Batch, Controls };
 const char* kind_name(Kind k);
 // Every kind, in the order of the reference.
 const std::vector<Kind>& all_kinds();
@@ -209,12 +209,14 @@ struct WorldDesc;
 struct HudLayout;
 struct ScenarioDesc;
 struct BatchDesc;
+struct InputMapDesc;
 template <class Desc> struct KindOf;
 template <> struct KindOf<MachineDesc> { static constexpr Kind kind = Kind::Machine; };
 template <> struct KindOf<WorldDesc> { static constexpr Kind kind = Kind::World; };
 template <> struct KindOf<HudLayout> { static constexpr Kind kind = Kind::Hud; };
 template <> struct KindOf<ScenarioDesc> { static constexpr Kind kind = Kind::Scenario; };
 template <> struct KindOf<BatchDesc> { static constexpr Kind kind = Kind::Batch; };
+template <> struct KindOf<InputMapDesc> { static constexpr Kind kind = Kind::Controls; };
 
 struct Fragment {
   Kind kind;

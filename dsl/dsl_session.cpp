@@ -303,6 +303,11 @@ bool load_hud(Session& session, const std::string& path, HudLayout& out) {
   return ok;
 }
 
+bool load_input_map(Session& session, const std::string& path, InputMapDesc& out) {
+  int index = session.load(path);
+  return session.lower(index, out);
+}
+
 namespace {
 bool lower_tree(Session& session, int index, ContentTree& out) {
   out.scenario_file = index;
@@ -357,6 +362,7 @@ int load_any(Session& session, const std::string& path, ContentTree& out) {
   else if (ast.kind == "machine") { out.machine_file = index; session.lower(index, out.machine); }
   else if (ast.kind == "world") { out.world_file = index; session.lower(index, out.world); }
   else if (ast.kind == "batch") { out.batch_file = index; session.lower(index, out.batch); }
+  else if (ast.kind == "controls") { out.controls_file = index; session.lower(index, out.controls); }
   else if (ast.kind == "hud") {
     out.hud_file = index;
     if (int m = session.import_of(index, Kind::Machine); m >= 0) {

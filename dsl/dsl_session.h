@@ -104,6 +104,7 @@ class Session {
 bool load_machine(Session& session, const std::string& path, MachineDesc& out);
 bool load_world(Session& session, const std::string& path, WorldDesc& out);
 bool load_hud(Session& session, const std::string& path, HudLayout& out);
+bool load_input_map(Session& session, const std::string& path, InputMapDesc& out);
 
 // A scenario with everything it imports.
 struct ContentTree {
@@ -113,7 +114,8 @@ struct ContentTree {
   HudLayout hud;
   BatchDesc batch;  // a batch file (load_any)
   int batch_file = -1;
-  int scenario_file = -1, machine_file = -1, world_file = -1, hud_file = -1;  // Session::loaded indices
+  InputMapDesc controls;  // a lone controls file (hudlint)
+  int scenario_file = -1, machine_file = -1, world_file = -1, hud_file = -1, controls_file = -1;  // Session::loaded indices
 };
 bool load_scenario(Session& session, const std::string& path, ContentTree& out);
 // A batch file (`hudsim 1 batch`, dsl/desc_batch.h).
