@@ -168,9 +168,12 @@ void SceneRecorder::capture(double t, double dt, const cv::Mat& hud_layer) {
   renderer_->trace_path(frame);
   camera_.update(desc_, frame, dt);
   const cv::Mat& image = renderer_->render(frame, camera_);
+  const auto compose_began = std::chrono::steady_clock::now();
   image.copyTo(composed_);
   scene::compose_view(composed_, hud_layer, hud_area_);
-  ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
+  const auto done = std::chrono::steady_clock::now();
+  compose_ms_ = std::chrono::duration<double, std::milli>(done - compose_began).count();
+  ms_ += std::chrono::duration<double, std::milli>(done - began).count();
   if (!options_.frames.empty()) {
     const std::string name = (std::filesystem::path(options_.frames) / fmt::format("frame_{:05d}.png", frames_)).string();
     if (!cv::imwrite(name, composed_, png_params_)) throw std::runtime_error(fmt::format("cannot write '{}'", name));

@@ -69,6 +69,7 @@ class SceneRecorder {
   cv::Rect hud_area() const { return hud_area_; }
   std::int64_t frames() const { return frames_; }
   double ms_per_frame() const { return frames_ ? ms_ / double(frames_) : 0.0; }
+  double last_compose_ms() const { return compose_ms_; }  // the last frame's copy + HUD composite
   const scene::SceneRenderer& renderer() const { return *renderer_; }
   const std::string& gl_renderer() const { return context_->renderer(); }
 
@@ -84,7 +85,7 @@ class SceneRecorder {
   cv::Mat composed_;
   cv::Rect hud_area_;
   std::int64_t frames_ = 0;
-  double ms_ = 0.0;
+  double ms_ = 0.0, compose_ms_ = 0.0;
   std::vector<int> png_params_;
 };
 

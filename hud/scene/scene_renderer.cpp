@@ -332,6 +332,7 @@ const cv::Mat& SceneRenderer::render(const SceneFrame& frame, const SceneCamera&
     set_uniform(s.depth_prog, "light_view_proj", light_vp);
     s.draw_meshes(frame, s.depth_prog);
   }
+  if (s.options.time_passes) glFinish();
   timings_.shadow_ms = ms_since(began);
 
   // 2. Colour pass, multisampled. The projection flips y so that glReadPixels returns the top row first.
@@ -421,6 +422,7 @@ const cv::Mat& SceneRenderer::render(const SceneFrame& frame, const SceneCamera&
     glDrawArrays(GL_TRIANGLES, 0, 3);
   }
   glBindVertexArray(0);
+  if (s.options.time_passes) glFinish();
   timings_.draw_ms = ms_since(draw_began);
 
   // 3. Resolve the samples and read the image back (BGR, top row first).
@@ -428,13 +430,16 @@ const cv::Mat& SceneRenderer::render(const SceneFrame& frame, const SceneCamera&
   glBindFramebuffer(GL_READ_FRAMEBUFFER, s.ms_fbo);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.out_fbo);
   glBlitFramebuffer(0, 0, size_.width, size_.height, 0, 0, size_.width, size_.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  if (s.options.time_passes) glFinish();
+  timings_.resolve_ms = ms_since(resolve_began);
+  const auto readback_began = Clock::now();
   glBindFramebuffer(GL_READ_FRAMEBUFFER, s.out_fbo);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glPixelStorei(GL_PACK_ROW_LENGTH, static_cast<GLint>(s.image.step / 3));
   glReadPixels(0, 0, size_.width, size_.height, GL_BGR, GL_UNSIGNED_BYTE, s.image.data);
   glPixelStorei(GL_PACK_ROW_LENGTH, 0);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  timings_.resolve_ms = ms_since(resolve_began);
+  timings_.readback_ms = ms_since(readback_began);
   return s.image;
 }
 

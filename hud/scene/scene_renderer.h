@@ -20,8 +20,11 @@
 
 namespace hudsim::scene {
 
+// Wall time of each pass. The GL work is asynchronous: without SceneOptions::time_passes a pass's
+// figure is only its submission, and the work lands in the read-back (resolve_ms + readback_ms);
+// with it, a glFinish after each pass charges each its own work.
 struct SceneTimings {
-  double shadow_ms = 0, draw_ms = 0, resolve_ms = 0;  // CPU wall time (includes the GL work: glFinish)
+  double shadow_ms = 0, draw_ms = 0, resolve_ms = 0, readback_ms = 0;
   std::size_t triangles = 0;                          // drawn in the colour pass
   int sand_rows_uploaded = 0;                         // in the last frame
 };
@@ -30,6 +33,7 @@ struct SceneOptions {
   int samples = 4;         // MSAA samples (1: none)
   int shadow_size = 1024;  // 0: no shadows
   bool draw_path = true;   // the path so far, in the top camera
+  bool time_passes = false;  // glFinish after each pass so that timings() splits the work (benchmarks)
 };
 
 class SceneRenderer {
