@@ -5,15 +5,18 @@
 // pass (SceneOptions::time_passes) that splits the frame into shadow, 3D, resolve, read-back, HUD
 // render and HUD composite.
 //   build/bin/scene_bench [--frames N] [--size WxH] [--camera C] [--samples S] [--shadow SIZE (0: none)]
-//                         [--passes 0|1 (the second run; default 1)]
+//                         [--passes 0|1 (the second run; default 1)] [--save PNG (the last frame)]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <vector>
+
+#include <opencv2/imgcodecs.hpp>
 
 #include "hud/hud.h"
 #include "tools/scenario_hud.h"
@@ -23,7 +26,7 @@ using namespace hudsim;
 
 int main(int argc, char** argv) {
   int frames = 40, samples = 4, shadow = 1024, passes = 1;
-  std::string size_text = "1280x720", camera = "cabin";
+  std::string size_text = "1280x720", camera = "cabin", save;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--frames")) frames = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--size")) size_text = argv[i + 1];
@@ -31,6 +34,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--samples")) samples = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--shadow")) shadow = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--passes")) passes = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--save")) save = argv[i + 1];
   }
   frames = std::max(1, frames);
   try {
@@ -43,6 +47,13 @@ int main(int argc, char** argv) {
     using Clock = std::chrono::steady_clock;
     auto ms_between = [](Clock::time_point a, Clock::time_point b) {
       return std::chrono::duration<double, std::milli>(b - a).count();
+    };
+    // CPU time of the whole process (the llvmpipe threads too): steadier than wall time when the
+    // machine is shared, as it is while others build.
+    auto cpu_ms = [] {
+      timespec ts{};
+      clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+      return 1e3 * double(ts.tv_sec) + 1e-6 * double(ts.tv_nsec);
     };
     auto median = [](std::vector<double> v) {
       std::sort(v.begin(), v.end());
@@ -57,8 +68,9 @@ int main(int argc, char** argv) {
       o.render.time_passes = run == 1;
       tools::SceneRecorder rec(content, plugin, o);
       // Per frame: total, HUD render, shadow, 3D, resolve, read-back, HUD composite.
-      std::vector<double> col[7];
+      std::vector<double> col[7], cpu;
       for (int k = -3; k < frames; ++k) {  // 3 frames of warm-up (shader compilation, first upload)
+        const double c0 = cpu_ms();
         const auto t0 = Clock::now();
         for (std::size_t s = 0; s < values.size(); ++s) values[s] = 50.0 + 10.0 * std::sin(0.1 * k + s);
         hud::FrameInput in;
@@ -68,18 +80,22 @@ int main(int argc, char** argv) {
         const auto t1 = Clock::now();
         rec.capture(0.1 * k, 0.1, layer);
         const auto t2 = Clock::now();
+        const double c1 = cpu_ms();
         if (k < 0) continue;
+        cpu.push_back(c1 - c0);
         const auto& tm = rec.renderer().timings();
         const double v[7] = {ms_between(t0, t2), ms_between(t0, t1), tm.shadow_ms, tm.draw_ms,
                              tm.resolve_ms,      tm.readback_ms,     rec.last_compose_ms()};
         for (int c = 0; c < 7; ++c) col[c].push_back(v[c]);
       }
+      if (run == 0 && !save.empty()) cv::imwrite(save, rec.last_frame());
       const double best = *std::min_element(col[0].begin(), col[0].end());
       if (run == 0) {
         std::printf("scene_bench: %s camera, %s, %d samples, shadow %d, on %s\n", camera.c_str(), size_text.c_str(),
                     samples, shadow, rec.gl_renderer().c_str());
         std::printf("ms_per_frame=%.2f (median of %d frames; the fastest %.2f: the machine is shared)\n", median(col[0]),
                     frames, best);
+        std::printf("cpu_ms_per_frame=%.2f (median CPU time of all the process's threads; 2 cores)\n", median(cpu));
         std::printf("triangles=%zu (scene total %zu)\n", rec.renderer().timings().triangles,
                     rec.renderer().triangle_count());
       } else {
