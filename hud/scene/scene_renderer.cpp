@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hud/scene/scene_gl.h"
+#include "hud/scene/scene_mesh_winding.h"
 #include "hud/scene/scene_shaders.h"
 #include "hud/scene/scene_terrain_mesh.h"
 
@@ -53,6 +54,7 @@ struct SceneRenderer::Impl {
     int body = -1;
     GLuint vao = 0, vbo = 0;
     GLsizei count = 0;
+    bool closed = false;  // wound counter-clockwise from outside: drawn with its back faces culled
   };
   SceneOptions options;
   cv::Size size;
@@ -130,12 +132,15 @@ struct SceneRenderer::Impl {
       MeshBuffer b;
       b.body = m.body;
       b.count = static_cast<GLsizei>(m.vertex_count());
+      SceneMesh oriented = m;
+      b.closed = orient_closed_parts(oriented);
       mesh_triangles += m.vertex_count() / 3;
       glGenVertexArrays(1, &b.vao);
       glBindVertexArray(b.vao);
       glGenBuffers(1, &b.vbo);
       glBindBuffer(GL_ARRAY_BUFFER, b.vbo);
-      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.vertices.size() * sizeof(float)), m.vertices.data(), GL_STATIC_DRAW);
+      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(oriented.vertices.size() * sizeof(float)), oriented.vertices.data(),
+                   GL_STATIC_DRAW);
       const GLsizei step = 9 * sizeof(float);
       for (int a = 0; a < 3; ++a) {
         glEnableVertexAttribArray(static_cast<GLuint>(a));
@@ -187,15 +192,26 @@ struct SceneRenderer::Impl {
     set_uniform(p, "use_shadow", shadow_tex != 0 ? 1 : 0);
   }
 
-  void draw_meshes(const SceneFrame& frame, GLuint program) {
+  void draw_meshes(const SceneFrame& frame, GLuint program, bool cull = false) {
     const GLint loc = glGetUniformLocation(program, "model");
     for (const MeshBuffer& m : meshes) {
       if (m.body < 0 || static_cast<std::size_t>(m.body) >= frame.poses.size()) continue;
+      if (cull) (m.closed ? glEnable : glDisable)(GL_CULL_FACE);
       const Eigen::Matrix4f model = model_of(frame.poses[static_cast<std::size_t>(m.body)]);
       glUniformMatrix4fv(loc, 1, GL_FALSE, model.data());
       glBindVertexArray(m.vao);
       glDrawArrays(GL_TRIANGLES, 0, m.count);
     }
+  }
+
+  // The closed meshes with their back faces culled (scene_mesh_winding.h); the colour pass's
+  // projection flips y, which turns the front faces clockwise on screen.
+  void draw_meshes_culled(const SceneFrame& frame, GLuint program) {
+    glFrontFace(GL_CW);
+    glCullFace(GL_BACK);
+    draw_meshes(frame, program, true);
+    glDisable(GL_CULL_FACE);
+    glFrontFace(GL_CCW);
   }
 
   Eigen::Matrix4f light_view_proj(const SceneFrame& frame) const {
@@ -358,7 +374,7 @@ const cv::Mat& SceneRenderer::render(const SceneFrame& frame, const SceneCamera&
   // the top they come last, over their path.
   const bool top = camera.kind() == CameraKind::kTop;
   s.set_lighting(s.mesh_prog, camera, vp, light_vp);
-  if (!top) s.draw_meshes(frame, s.mesh_prog);
+  if (!top) s.draw_meshes_culled(frame, s.mesh_prog);
   timings_.triangles += s.mesh_triangles;
   // Sand particles.
   const std::size_t np = std::min(frame.particles.size() / 3, static_cast<std::size_t>(std::max(0, s.particle_cap)));
@@ -410,7 +426,7 @@ const cv::Mat& SceneRenderer::render(const SceneFrame& frame, const SceneCamera&
   }
   if (top) {
     s.set_lighting(s.mesh_prog, camera, vp, light_vp);
-    s.draw_meshes(frame, s.mesh_prog);
+    s.draw_meshes_culled(frame, s.mesh_prog);
   }
   // The sky last, behind everything (only the pixels nothing covered are shaded).
   if (camera.kind() != CameraKind::kTop) {
