@@ -6,6 +6,7 @@
 #include "engine/engine_text.h"
 #include "tools/hudsim_commands.h"
 #include "tools/play/play_window.h"
+#include "tools/results/results_db.h"
 #include "tools/scene_view.h"
 
 namespace {
@@ -33,13 +34,28 @@ const bool registered = hudsim::tools::register_command([](CLI::App& app) -> hud
       ->capture_default_str();
   sub->add_option("--screenshot", o->screenshot, "Write the last frame of each attempt to this PNG (and its end screen "
                                                 "to <name>_end.png)");
+  auto* results_opt = sub->add_option("--results", o->results,
+                                      "Store each finished attempt in this results database (SQLite; default when "
+                                      "--trainee is given: $HUDSIM_RESULTS or ~/.local/share/hudsim/results.db)");
+  auto* trainee_opt = sub->get_option("--trainee");
   sub->add_flag("--fullscreen", o->fullscreen, "Fill the screen");
   sub->add_flag("!--no-sound", o->sound, "No sound");
   sub->add_flag("!--no-motion", o->motion, "Send no motion-platform datagrams");
-  return [sub, o]() -> std::optional<int> {
+  return [sub, o, results_opt, trainee_opt]() -> std::optional<int> {
     if (!sub->parsed()) return std::nullopt;
     try {
+      // As `hudsim run`: a named trainee's attempts are stored; the database is opened (and checked)
+      // before the window opens, so a file that is not one fails at once (exit 2).
+      if (results_opt->count() == 0 && (trainee_opt->count() > 0 || std::getenv("HUDSIM_RESULTS"))) {
+        o->results = hudsim::results::default_results_path();
+        if (o->results.empty())
+          throw hudsim::results::ResultsError("no place for the results database: set HUDSIM_RESULTS or HOME, or give --results FILE");
+      }
+      if (!o->results.empty()) hudsim::results::ResultsDb check(o->results, hudsim::results::ResultsDb::Mode::kReadWrite);
       return hudsim::play::run_play(*o);
+    } catch (const hudsim::results::ResultsError& e) {
+      fmt::print(stderr, "hudsim play: error: {}\n", e.what());
+      return 2;
     } catch (const hudsim::engine::TextError& e) {
       fmt::print(stderr, "{}\n", e.what());
       return 2;

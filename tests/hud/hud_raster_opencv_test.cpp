@@ -335,6 +335,29 @@ TEST(CompactHudSnapshot, NominalWarningCritical) {
   }
 }
 
+// Banners in one slot queue by priority (issue 20): out of fuel (warning) and rollover (danger)
+// hold together; only ROLLOVER is drawn, with "+1" for the one waiting, never one over the other.
+TEST(BannerQueueSnapshot, OneSlotOneBanner) {
+  dsl::HudLayout L = banner_layout();
+  std::get<dsl::BannerDesc>(L.gauges[static_cast<std::size_t>(L.index_of("out_of_fuel"))].body).priority =
+      dsl::BannerPriority::warning;
+  HudModel model(L);
+  std::vector<double> v(model.signals().size(), 0.0);
+  v[static_cast<std::size_t>(model.slot("fuel.level"))] = 0.005;
+  v[static_cast<std::size_t>(model.slot("cabin.roll"))] = 24 * kDeg;
+  FrameInput in;
+  in.values = v;
+  in.time = 0.1;
+  HudRenderer renderer(model);
+  const cv::Size area{640, 360};
+  const cv::Mat& layer = renderer.render(in, area);
+  cv::Mat a = sky(area), b = soil(area), out;
+  composite_over(layer, a, {0, 0, area.width, area.height});
+  composite_over(layer, b, {0, 0, area.width, area.height});
+  cv::hconcat(a, b, out);
+  EXPECT_TRUE(matches_snapshot("banner_queue", out));
+}
+
 // A missing golden fails and is not created (outside the explicit refresh).
 TEST(Snapshot, MissingGoldenFails) {
   if (updating_snapshots()) GTEST_SKIP() << "HUDSIM_UPDATE_SNAPSHOTS=1 creates goldens";

@@ -1,5 +1,7 @@
 #include "tools/play/play_session.h"
 
+#include "tools/results/results_db.h"
+
 #include <pthread.h>
 #include <sched.h>
 
@@ -239,6 +241,7 @@ void PlaySession::build_attempt() {
 }
 
 void PlaySession::run_attempt() {
+  attempt_started_ = results::utc_now();
   // The physics thread asks for real-time scheduling (SCHED_FIFO), so that drawing, the software
   // rasteriser's threads and other processes cannot preempt a step; without the permission it runs
   // at normal priority and says so.
@@ -312,6 +315,25 @@ void PlaySession::finish_attempt(engine::Simulation& sim, const engine::RunResul
       r.sim_time, rtf, rt.score(), rt.passed() ? " (passed)" : "", rt.tasks_completed(), rt.cycles(), options_.report);
   result_.exit_code = !r.ok ? 3 : rt.outcome() == engine::Outcome::kSuccess ? 0 : 1;
   result_.report = std::move(rep);
+  // The trainee's results: one row per finished attempt, in one transaction (as `hudsim run` stores).
+  if (!options_.results.empty()) {
+    try {
+      results::ResultsDb db(options_.results, results::ResultsDb::Mode::kReadWrite);
+      results::RunRecord rec = results::record_from_report(result_.report);
+      rec.trainee = options_.trainee;
+      rec.started_at = attempt_started_;
+      rec.driver = options_.input_script.empty() ? "play" : "play --input-script " + options_.input_script;
+      rec.report = options_.report;
+      rec.recording = (std::filesystem::path(options_.report) / "controls.rec").string();
+      rec.exit_code = result_.exit_code;
+      if (result_.exit_code == 3) rec.status = "failed";
+      result_.result_id = db.add(rec);
+    } catch (const results::ResultsError& e) {
+      fmt::print(stderr, "hudsim play: error: the attempt's result was not stored: {} (its summary is in {}/summary.json)\n",
+                 e.what(), options_.report);
+      result_.exit_code = 2;
+    }
+  }
 }
 
 }  // namespace hudsim::play

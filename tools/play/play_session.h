@@ -45,6 +45,7 @@ struct PlayOptions {
   bool sound = true;
   bool motion = true;                // send the motion platform's datagrams (when the controls file has a motion block)
   std::string screenshot;            // PNG of the last frame of an attempt (and FILE_end.png of its end screen)
+  std::string results;               // the results database each finished attempt is stored in (empty: none)
 };
 
 struct PlayResult {
@@ -54,6 +55,7 @@ struct PlayResult {
   std::string outcome_line;          // "success after 312.4 s simulated, score 87.5 (passed), ..."
   std::uint64_t motion_sent = 0, motion_dropped = 0;
   bool quit = false;                 // ended by Escape / the script's quit (not by the scenario)
+  std::int64_t result_id = 0;        // its row in the results database (0: not stored)
 };
 
 enum class Command : int { kNone = 0, kPause = 1, kRestart = 2, kQuit = 3 };
@@ -106,6 +108,7 @@ class PlaySession {
   std::atomic<int> command_{0};
   std::atomic<bool> paused_{false}, ended_{false}, realtime_{false};
   std::uint64_t attempt_ = 0;
+  std::string attempt_started_;  // UTC, for the results database
   PlayResult result_;
 };
 
