@@ -300,6 +300,15 @@ TEST_P(DefaultHudSnapshot, MatchesGolden) {
 INSTANTIATE_TEST_SUITE_P(Hud, DefaultHudSnapshot, ::testing::ValuesIn(hud_cases()),
                          [](const auto& info) { return info.param.name; });
 
+// A HUD layer over the bright sky and the dark soil, side by side (the two worst backgrounds).
+cv::Mat over_sky_and_soil(const cv::Mat& layer, cv::Size area) {
+  cv::Mat a = sky(area), b = soil(area), out;
+  composite_over(layer, a, {0, 0, area.width, area.height});
+  composite_over(layer, b, {0, 0, area.width, area.height});
+  cv::hconcat(a, b, out);
+  return out;
+}
+
 // The second shipped layout (content/hud/compact.hud, with the machine it imports) in the three states of
 // content/inputs/compact_states.csv, read as hudsnap reads it: nominal, warning (every scale gauge in its
 // amber band, its live parts amber), critical (red, the outlines on: the row's time is in the cue's on phase).
@@ -327,11 +336,7 @@ TEST(CompactHudSnapshot, NominalWarningCritical) {
     in.time = rows[k].time;
     const cv::Size area{640, 360};
     const cv::Mat& layer = renderer.render(in, area);
-    cv::Mat a = sky(area), b = soil(area), out;
-    composite_over(layer, a, {0, 0, area.width, area.height});
-    composite_over(layer, b, {0, 0, area.width, area.height});
-    cv::hconcat(a, b, out);
-    EXPECT_TRUE(matches_snapshot(names[k], out));
+    EXPECT_TRUE(matches_snapshot(names[k], over_sky_and_soil(layer, area)));
   }
 }
 
@@ -351,11 +356,7 @@ TEST(BannerQueueSnapshot, OneSlotOneBanner) {
   HudRenderer renderer(model);
   const cv::Size area{640, 360};
   const cv::Mat& layer = renderer.render(in, area);
-  cv::Mat a = sky(area), b = soil(area), out;
-  composite_over(layer, a, {0, 0, area.width, area.height});
-  composite_over(layer, b, {0, 0, area.width, area.height});
-  cv::hconcat(a, b, out);
-  EXPECT_TRUE(matches_snapshot("banner_queue", out));
+  EXPECT_TRUE(matches_snapshot("banner_queue", over_sky_and_soil(layer, area)));
 }
 
 // A missing golden fails and is not created (outside the explicit refresh).
