@@ -52,6 +52,9 @@ endforeach()
 target_sources(scene_bench PRIVATE ${HUDSIM_SOURCE_DIR}/tools/scene_view.cpp)
 target_link_libraries(scene_bench PRIVATE hudsim_scene hudsim_replay opencv_videoio)
 target_include_directories(scene_bench PRIVATE ${HUDSIM_SOURCE_DIR})
+# The report's benchmark writes the instructor's report of a synthetic 10-minute run.
+target_link_libraries(report_bench PRIVATE hudsim_report)
+target_include_directories(report_bench PRIVATE ${HUDSIM_SOURCE_DIR})
 
 # The side-by-side peer benchmark (MuJoCo, ODE dynamics, Simbody): only with -DHUDSIM_PEERS=ON.
 if(HUDSIM_PEERS)
