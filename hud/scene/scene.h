@@ -7,13 +7,11 @@
 //   SceneCamera     cabin, chase and top cameras                             scene_camera.h
 //   SceneRenderer   one frame -> cv::Mat (BGR), 4x MSAA, shadows, fog        scene_renderer.h
 //   compose_view    scene image + HUD layer -> the frame the trainee sees    scene_compose.h
-//   ScreenPresenter the finished frame on a window's default framebuffer      scene_present.h
 #pragma once
 
 #include "hud/scene/scene_camera.h"
 #include "hud/scene/scene_compose.h"
 #include "hud/scene/scene_gl_context.h"
 #include "hud/scene/scene_mesh.h"
-#include "hud/scene/scene_present.h"
 #include "hud/scene/scene_renderer.h"
 #include "hud/scene/scene_types.h"

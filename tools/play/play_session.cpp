@@ -195,6 +195,11 @@ void PlaySession::build_attempt() {
   engine::SimulationConfig config;
   config.mode = engine::ClockMode::kRealTime;
   config.h = h();
+  // A short spin before each step boundary: the physics thread runs under SCHED_FIFO, which wakes
+  // it within tens of microseconds, and every microsecond it spins is taken from the drawing and
+  // the software rasteriser on a 2-core machine (at the engine's default of 200 us it spun ~15 %
+  // of a core). A late start delays a step, it does not lengthen it (no overrun).
+  config.spin_margin = std::chrono::microseconds(50);
   double duration = options_.until > 0.0 ? options_.until : sc.time_limit > 0.0 ? sc.time_limit + 1.0 : 1800.0;
   if (script_ && script_->quit_time() >= 0.0) duration = std::min(duration, script_->quit_time());
   steps_ = std::max<std::int64_t>(1, std::llround(duration / config.h));

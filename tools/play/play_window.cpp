@@ -1,12 +1,12 @@
 #include "tools/play/play_window.h"
 
 #include <SDL.h>
-#include <epoxy/gl.h>
 
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <cmath>
 #include <fmt/format.h>
 #include <optional>
@@ -34,7 +34,12 @@ constexpr const char* kDisplayHint =
     "play needs a display: run it on a desktop, or headless under a virtual X server "
     "(`xvfb-run -a hudsim play ...`; Debian packages xvfb and xauth, which tools/setup.sh installs)";
 
-// The SDL window with its OpenGL 3.3 core context.
+// The SDL window and its surface. The scene is drawn on the headless GL context (as `hudsim run
+// --frames` draws it) and read back, because the HUD is composited on the CPU (OpenCV) anyway; the
+// finished frame is then copied onto the window's surface (X11: a shared-memory image). Presenting
+// through a GL window instead would cost a texture upload and a full-screen textured draw: on
+// Mesa's llvmpipe that draw alone took ~20 ms of CPU a frame at 1280x720, as much as the whole
+// single-sampled scene, against ~2 ms for the copy.
 class Window {
  public:
   Window(cv::Size size, bool fullscreen, std::string& why) {
@@ -42,52 +47,62 @@ class Window {
       why = fmt::format("SDL cannot open the video subsystem ({}); {}", SDL_GetError(), kDisplayHint);
       return;
     }
-    SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
-    SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 3);
-    SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_CORE);
-    SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
-    SDL_GL_SetAttribute(SDL_GL_DEPTH_SIZE, 0);
-    Uint32 flags = SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE | SDL_WINDOW_ALLOW_HIGHDPI;
+    // The window's own framebuffer (X11: MIT-SHM), not SDL's "texture framebuffer": that one makes
+    // an OpenGL context of its own (SDL even makes one to test the driver), which fails beside the
+    // scene's EGL context on this thread (GLX BadAccess).
+    SDL_SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");
+    Uint32 flags = SDL_WINDOW_RESIZABLE;
     if (fullscreen) flags |= SDL_WINDOW_FULLSCREEN_DESKTOP;
     window_ = SDL_CreateWindow("hudsim play", SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, size.width, size.height, flags);
     if (!window_) {
-      why = fmt::format("SDL cannot make an OpenGL window ({}); {}", SDL_GetError(), kDisplayHint);
+      why = fmt::format("SDL cannot make a window ({}); {}", SDL_GetError(), kDisplayHint);
       return;
     }
-    context_ = SDL_GL_CreateContext(window_);
-    if (!context_) {
-      why = fmt::format("SDL cannot make an OpenGL 3.3 core context ({}); {}", SDL_GetError(),
-                        "install the Debian packages libgl1 libgl1-mesa-dri (tools/setup.sh does)");
+    if (!SDL_GetWindowSurface(window_)) {
+      why = fmt::format("SDL cannot give the window a surface ({}); {}", SDL_GetError(), kDisplayHint);
       return;
     }
-    SDL_GL_MakeCurrent(window_, context_);
-    if (epoxy_gl_version() < 33) {
-      why = fmt::format("the window's OpenGL context is version {}, play needs 3.3 core", epoxy_gl_version() / 10.0);
-      return;
-    }
-    SDL_GL_SetSwapInterval(0);  // the frame cap paces the drawing; never wait for vertical sync
-    const GLubyte* r = glGetString(GL_RENDERER);
-    renderer_ = r ? reinterpret_cast<const char*>(r) : "?";
     ok_ = true;
   }
   ~Window() {
-    if (context_) SDL_GL_DeleteContext(context_);
     if (window_) SDL_DestroyWindow(window_);
   }
   bool ok() const { return ok_; }
-  cv::Size drawable() const {
-    int w = 0, h = 0;
-    SDL_GL_GetDrawableSize(window_, &w, &h);
-    return {w, h};
+
+  // Copies a BGR frame onto the window, letterboxed (scaled to the largest rectangle of its aspect,
+  // centred) when the window's size differs, and shows it.
+  void present(const cv::Mat& bgr) {
+    SDL_Surface* surface = SDL_GetWindowSurface(window_);  // a new one after a resize
+    if (!surface || bgr.empty() || bgr.type() != CV_8UC3) return;
+    const cv::Size size(surface->w, surface->h);
+    const cv::Mat* frame = &bgr;
+    if (size != bgr.size()) {
+      fitted_.create(size, CV_8UC3);
+      fitted_.setTo(cv::Scalar::all(0));
+      const double scale = std::min(double(size.width) / bgr.cols, double(size.height) / bgr.rows);
+      const cv::Size inner(std::max(1, int(bgr.cols * scale)), std::max(1, int(bgr.rows * scale)));
+      cv::resize(bgr, fitted_(cv::Rect((size.width - inner.width) / 2, (size.height - inner.height) / 2, inner.width,
+                                       inner.height)),
+                 inner, 0, 0, cv::INTER_LINEAR);
+      frame = &fitted_;
+    }
+    if (SDL_MUSTLOCK(surface) && SDL_LockSurface(surface) != 0) return;
+    const SDL_PixelFormat* f = surface->format;
+    if (f->BytesPerPixel == 4 && f->Rmask == 0x00ff0000u && f->Gmask == 0x0000ff00u && f->Bmask == 0x000000ffu) {
+      cv::Mat target(size, CV_8UC4, surface->pixels, static_cast<std::size_t>(surface->pitch));  // B, G, R, X bytes
+      cv::cvtColor(*frame, target, cv::COLOR_BGR2BGRA);
+    } else {  // any other format: SDL converts
+      SDL_ConvertPixels(size.width, size.height, SDL_PIXELFORMAT_BGR24, frame->data, static_cast<int>(frame->step),
+                        f->format, surface->pixels, surface->pitch);
+    }
+    if (SDL_MUSTLOCK(surface)) SDL_UnlockSurface(surface);
+    SDL_UpdateWindowSurface(window_);
   }
-  void swap() { SDL_GL_SwapWindow(window_); }
-  const std::string& renderer() const { return renderer_; }
 
  private:
   SDL_Window* window_ = nullptr;
-  SDL_GLContext context_ = nullptr;
   bool ok_ = false;
-  std::string renderer_;
+  cv::Mat fitted_;
 };
 
 // The HUD of a snapshot, as the HUD system of `hudsim run` renders it (tools/scenario_job.cpp).
@@ -213,6 +228,9 @@ int run_play(const PlayOptions& options_in) {
   if (!o.input_script.empty()) script = load_input_script(o.input_script);  // throws engine::TextError
 
   std::string why;
+  // The scene's GL context: headless (EGL, Mesa's surfaceless platform), current on this thread;
+  const std::unique_ptr<scene::GlContext> gl = scene::GlContext::create_headless(why);
+  if (!gl) throw tools::SceneUnavailable("play's scene view needs OpenGL 3.3: " + why);
   Window window(size, o.fullscreen, why);
   if (!window.ok()) throw tools::SceneUnavailable(why);
   PlaySession session(content, map, o, script ? &*script : nullptr);
@@ -224,12 +242,10 @@ int run_play(const PlayOptions& options_in) {
   scene::SceneOptions render;
   render.samples = o.msaa;
   std::unique_ptr<scene::SceneRenderer> renderer;
-  std::unique_ptr<scene::ScreenPresenter> presenter;
   try {
     renderer = std::make_unique<scene::SceneRenderer>(desc, size, render);
-    presenter = std::make_unique<scene::ScreenPresenter>();
   } catch (const std::exception& e) {
-    throw tools::SceneUnavailable(fmt::format("the scene cannot start on {}: {}", window.renderer(), e.what()));
+    throw tools::SceneUnavailable(fmt::format("the scene cannot start on {}: {}", gl->renderer(), e.what()));
   }
   scene::SceneCamera camera(camera_kind);
   camera.set_map_area(desc.map_area[0], desc.map_area[1], desc.map_area[2], desc.map_area[3]);
@@ -246,7 +262,7 @@ int run_play(const PlayOptions& options_in) {
   }
   const SoundFeed feed(session, content);
   fmt::print("hudsim play: trainee '{}', scenario '{}' ({}), {} on {}, devices: {}{}\n", o.trainee, content.scenario.name,
-             o.scenario, script ? "the input script '" + o.input_script + "'" : std::string("live input"), window.renderer(),
+             o.scenario, script ? "the input script '" + o.input_script + "'" : std::string("live input"), gl->renderer(),
              devices.describe(), audio && audio->ok() ? ", sound through SDL's '" + audio->driver() + "' driver" : "");
 
   enum class Screen { kStart, kRunning, kEnd } screen = Screen::kStart;
@@ -374,10 +390,7 @@ int run_play(const PlayOptions& options_in) {
         end_written = true;
       }
     }
-    if (shown) {
-      presenter->present(*shown, window.drawable());
-      window.swap();
-    }
+    if (shown) window.present(*shown);
     const Clock::time_point now = Clock::now();
     if (screen == Screen::kRunning && shown) frame_ms.push_back(std::chrono::duration<double, std::milli>(now - last_frame).count());
     last_frame = now;

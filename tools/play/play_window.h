@@ -1,8 +1,8 @@
 // `hudsim play`: the trainee's real-time window. The main thread owns SDL (window, events, devices)
-// and the OpenGL 3.3 core context SDL makes; it draws the scene and the HUD from the physics
-// thread's snapshots (play_session.h) at up to --fps frames a second, exactly as `hudsim run
-// --frames` composes them (tools/scene_view.h, hud/scene/scene_compose.h), and presents the frame on
-// the window (hud/scene/scene_present.h). Keys of its own (never bound in a controls file):
+// and the headless OpenGL 3.3 core context (EGL, as `hudsim run --frames`); it draws the scene and
+// the HUD from the physics thread's snapshots (play_session.h) at up to --fps frames a second,
+// exactly as `hudsim run --frames` composes them (tools/scene_view.h, hud/scene/scene_compose.h),
+// and copies the frame onto the window's surface. Keys of its own (never bound in a controls file):
 //   Return start / play again     P pause     R restart     C next camera, F1 cabin, F2 chase, F3 top
 //   Escape / closing the window   quit (a running attempt ends and writes its report)
 // With --input-script the session starts at once, the script drives the devices and the camera,
