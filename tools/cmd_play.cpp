@@ -27,8 +27,10 @@ const bool registered = hudsim::tools::register_command([](CLI::App& app) -> hud
       ->check(hudsim::tools::number_in(1e-3, 86400.0));
   sub->add_option("--report", o->report, "Folder of each finished attempt's report")->capture_default_str();
   sub->add_option("--frame-size", o->frame_size, "Size WxH of the window and the scene")->capture_default_str();
-  sub->add_option("--msaa", o->msaa, "Samples per pixel of the scene: 1 (none), 2, 4 or 8")
-      ->check(CLI::IsMember({1, 2, 4, 8}))
+  sub->add_option("--msaa", o->msaa,
+                  "Samples per pixel of the scene: 1 (none), 2, 4 or 8; 0 (the default): 4 on a GPU, 1 on a software "
+                  "rasteriser such as Mesa's llvmpipe, where 4 samples cost 2.5 times the frame")
+      ->check(CLI::IsMember({0, 1, 2, 4, 8}))
       ->capture_default_str();
   sub->add_option("--fps", o->fps, "Most frames a second the window draws")->check(hudsim::tools::number_in(1.0, 240.0))
       ->capture_default_str();

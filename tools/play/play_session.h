@@ -38,7 +38,7 @@ struct PlayOptions {
   std::string report = "play-report";  // the report folder of each finished attempt
   std::string camera = "cabin";
   std::string frame_size = "1280x720";  // the window's and the scene's size
-  int msaa = 4;
+  int msaa = 0;  // samples per pixel; 0: 4 on a GPU, 1 on a software rasteriser (play_window.cpp)
   double until = 0.0;                // s of simulated time at the latest (0: the scenario's time limit + 1 s)
   double fps = 30.0;                 // the drawing thread's frame cap
   bool fullscreen = false;

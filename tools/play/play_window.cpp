@@ -189,6 +189,15 @@ class SoundFeed {
   std::vector<std::pair<std::size_t, double>> reliefs_;
 };
 
+// The scene's samples per pixel when --msaa is not given: frame rate before smooth edges. On a
+// software rasteriser 4x MSAA costs about 2.5 times the single-sampled frame (README, scene_bench),
+// which would halve the frame rate of a 2-core machine; on a GPU it is almost free.
+int default_samples(const std::string& gl_renderer) {
+  for (const char* software : {"llvmpipe", "softpipe", "swrast", "Software Rasterizer"})
+    if (gl_renderer.find(software) != std::string::npos) return 1;
+  return 4;
+}
+
 PlayStats make_stats(const PlayResult& r, const std::vector<double>& frame_ms, double wall_s) {
   PlayStats s;
   const engine::TimingSummary& t = r.run.timing;
@@ -240,7 +249,7 @@ int run_play(const PlayOptions& options_in) {
 
   const scene::SceneDesc desc = tools::make_scene_desc(content, session.plugin());
   scene::SceneOptions render;
-  render.samples = o.msaa;
+  render.samples = o.msaa > 0 ? o.msaa : default_samples(gl->renderer());
   std::unique_ptr<scene::SceneRenderer> renderer;
   try {
     renderer = std::make_unique<scene::SceneRenderer>(desc, size, render);
@@ -262,7 +271,9 @@ int run_play(const PlayOptions& options_in) {
   }
   const SoundFeed feed(session, content);
   fmt::print("hudsim play: trainee '{}', scenario '{}' ({}), {} on {}, devices: {}{}\n", o.trainee, content.scenario.name,
-             o.scenario, script ? "the input script '" + o.input_script + "'" : std::string("live input"), gl->renderer(),
+             o.scenario, script ? "the input script '" + o.input_script + "'" : std::string("live input"),
+             fmt::format("{} at {} sample{} a pixel{}", gl->renderer(), render.samples, render.samples == 1 ? "" : "s",
+                         o.msaa > 0 ? "" : " (--msaa 0: chosen for this renderer)"),
              devices.describe(), audio && audio->ok() ? ", sound through SDL's '" + audio->driver() + "' driver" : "");
 
   enum class Screen { kStart, kRunning, kEnd } screen = Screen::kStart;
