@@ -177,29 +177,34 @@ void main() { frag = vec4(shade(vec3(0.74, 0.58, 0.34), normalize(v_normal), v_f
 )";
 
 // The sky: a full-screen triangle; the colour from the view ray's elevation, and the sun's disc.
+// The ray (far point minus near point of the pixel) is an affine function of the pixel's position,
+// so it is computed at the three corners and interpolated, exactly; per pixel only the colour.
+// s^64 by squaring. (Per pixel, the unprojection and pow(s, 64) cost ~7 ms of CPU a 1280x720
+// frame on llvmpipe, a quarter of the single-sampled frame.)
 inline constexpr const char* kSkyVertex = R"(#version 330 core
-out vec2 v_ndc;
+uniform mat4 inv_view_proj;
+out vec3 v_ray;
 void main() {
   vec2 p = vec2((gl_VertexID == 1) ? 3.0 : -1.0, (gl_VertexID == 2) ? 3.0 : -1.0);
-  v_ndc = p;
+  vec4 a = inv_view_proj * vec4(p, -1.0, 1.0);
+  vec4 b = inv_view_proj * vec4(p, 1.0, 1.0);
+  v_ray = b.xyz / b.w - a.xyz / a.w;
   gl_Position = vec4(p, 0.9999, 1.0);
 }
 )";
 inline constexpr const char* kSkyFragment = R"(#version 330 core
-in vec2 v_ndc;
-uniform mat4 inv_view_proj;
+in vec3 v_ray;
 uniform vec3 sun_dir;
 uniform vec3 fog_rgb;
 out vec4 frag;
 void main() {
-  vec4 a = inv_view_proj * vec4(v_ndc, -1.0, 1.0);
-  vec4 b = inv_view_proj * vec4(v_ndc, 1.0, 1.0);
-  vec3 d = normalize(b.xyz / b.w - a.xyz / a.w);
+  vec3 d = normalize(v_ray);
   float up = clamp(d.z, 0.0, 1.0);
   vec3 zenith = vec3(0.22, 0.45, 0.80);
   vec3 sky = mix(fog_rgb, zenith, pow(up, 0.55));
   float s = max(dot(d, sun_dir), 0.0);
-  sky += vec3(1.0, 0.92, 0.75) * (smoothstep(0.9990, 0.9996, s) + 0.25 * pow(s, 64.0));
+  float s2 = s * s, s4 = s2 * s2, s8 = s4 * s4, s16 = s8 * s8, s32 = s16 * s16;
+  sky += vec3(1.0, 0.92, 0.75) * (smoothstep(0.9990, 0.9996, s) + 0.25 * (s32 * s32));
   if (d.z < 0.0) sky = mix(fog_rgb, vec3(0.36, 0.37, 0.30), clamp(-d.z * 4.0, 0.0, 1.0));
   frag = vec4(sky, 1.0);
 }
