@@ -1,5 +1,7 @@
 #include "dsl/dsl_diag.h"
 
+#include "dsl/dsl_utf8.h"
+
 #include <fmt/format.h>
 
 #include <cctype>
@@ -20,13 +22,18 @@ void SourceFile::line_col(uint32_t offset, int& line, int& col) const {
   size_t index = static_cast<size_t>(it - line_starts.begin()) - 1;
   line = static_cast<int>(index) + 1;
   col = 1;
-  for (uint32_t i = line_starts[index]; i < offset; ++i)
+  // A byte-order mark before the first line is no column.
+  const uint32_t from = index == 0 && std::string_view(text).starts_with(kUtf8Bom) && offset >= kUtf8Bom.size()
+                            ? static_cast<uint32_t>(kUtf8Bom.size())
+                            : line_starts[index];
+  for (uint32_t i = from; i < offset; ++i)
     if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) ++col;
 }
 
 std::string_view SourceFile::line_text(int line) const {
   if (line < 1 || static_cast<size_t>(line) > line_starts.size()) return {};
   uint32_t begin = line_starts[static_cast<size_t>(line) - 1];
+  if (line == 1 && std::string_view(text).starts_with(kUtf8Bom)) begin = static_cast<uint32_t>(kUtf8Bom.size());
   uint32_t end = begin;
   while (end < text.size() && text[end] != '\n' && text[end] != '\r') ++end;
   return std::string_view(text).substr(begin, end - begin);
@@ -112,17 +119,19 @@ const std::vector<DiagCode>& diagnostic_codes() {
       {"W123", "a breakdown and its HUD banner disagree"},
       {"W124", "device input bound to more than one control"},
       {"W125", "driving control without a keyboard binding"},
+      {"E055", "control character or invalid UTF-8 in a string"},
+      {"E056", "not a readable content file (a folder, a device, or over the size limit)"},
   };
   return codes;
 }
 
 Diagnostic* Diagnostics::duplicate(const std::string& code, SourceRange where, const std::string& message) {
-  for (const auto& d : list_)
-    if (d.code == code && d.range.file == where.file && d.range.begin == where.begin && d.range.end == where.end &&
-        d.message == message) {
-      discarded_ = Diagnostic{};
-      return &discarded_;
-    }
+  // One hash lookup per report: a file of many thousand errors stays linear.
+  std::string key = fmt::format("{}\x1f{}\x1f{}\x1f{}\x1f{}", code, where.file, where.begin, where.end, message);
+  if (!seen_.insert(std::move(key)).second) {
+    discarded_ = Diagnostic{};
+    return &discarded_;
+  }
   return nullptr;
 }
 
@@ -212,6 +221,28 @@ std::vector<const Diagnostic*> Diagnostics::sorted() const {
 
 namespace {
 
+// A source line as the terminal shows it: a tab as a space, a control character or a byte that is
+// not UTF-8 as U+FFFD (one column each, as line_col counts them).
+std::string printable(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (size_t i = 0; i < text.size();) {
+    uint32_t cp = 0;
+    const size_t n = utf8_sequence(text, i, cp);
+    if (n == 0) {
+      out += "\xef\xbf\xbd";
+      ++i;
+      while (i < text.size() && (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80) ++i;  // counted as no column
+      continue;
+    }
+    if (cp == '\t') out += ' ';
+    else if (cp < 0x20 || cp == 0x7f) out += "\xef\xbf\xbd";
+    else out.append(text.substr(i, n));
+    i += n;
+  }
+  return out;
+}
+
 // Prints "  3 |   text" and "    |   ^^^^" for a range (clipped to its first line).
 void render_snippet(std::string& out, const SourceFile& f, SourceRange r) {
   int line = 0, col = 0;
@@ -254,13 +285,11 @@ void render_snippet(std::string& out, const SourceFile& f, SourceRange r) {
     col = static_cast<int>(cols_before) + 1 + (cut_front ? 3 : 0);
     width = std::min(width, kAfter);
     std::string shown = cut_front ? "..." : "";
-    for (char c : text) shown += (c == '\t') ? ' ' : c;
+    shown += printable(text);
     if (cut_back) shown += "...";
     out += fmt::format(" {} | {}\n", number, shown);
   } else {
-    std::string shown;
-    for (char c : text) shown += (c == '\t') ? ' ' : c;
-    out += fmt::format(" {} | {}\n", number, shown);
+    out += fmt::format(" {} | {}\n", number, printable(text));
   }
   out += fmt::format(" {} | {}{}\n", pad, std::string(static_cast<size_t>(col - 1), ' '),
                      std::string(static_cast<size_t>(width), '^'));
@@ -272,23 +301,6 @@ std::string location(const SourceManager& sm, SourceRange r) {
   int line = 0, col = 0;
   f.line_col(r.begin, line, col);
   return fmt::format("{}:{}:{}", f.path, line, col);
-}
-
-std::string json_escape(std::string_view s) {
-  std::string out;
-  for (unsigned char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
-      default:
-        if (c < 0x20) out += fmt::format("\\u{:04x}", c);
-        else out += static_cast<char>(c);
-    }
-  }
-  return out;
 }
 
 const char* severity_name(Severity s) { return s == Severity::Error ? "error" : "warning"; }

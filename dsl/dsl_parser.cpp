@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "dsl/dsl_syntax.h"
+#include "dsl/dsl_utf8.h"
 
 namespace hudsim::dsl {
 
@@ -118,8 +119,8 @@ class Lexer {
   std::vector<Token> run() {
     std::vector<Token> out;
     bool newline = true;
-    size_t i = 0;
     const size_t n = text_.size();
+    size_t i = text_.starts_with(kUtf8Bom) ? kUtf8Bom.size() : 0;  // a byte-order mark is accepted
     while (true) {
       // Whitespace and comments.
       while (i < n) {
@@ -133,6 +134,7 @@ class Lexer {
       t.newline_before = newline;
       newline = false;
       t.begin = static_cast<uint32_t>(i);
+      if (errors_ >= kMaxErrorsPerFile) i = n;  // a binary file: stop at the error budget, as the parser does
       if (i >= n) {
         t.kind = Tok::End;
         t.end = t.begin;
@@ -189,27 +191,57 @@ class Lexer {
         ++i;
         std::string value;
         bool closed = false;
-        while (i < n && text_[i] != '\n') {
+        while (i < n && text_[i] != '\n' && errors_ < kMaxErrorsPerFile) {
           char d = text_[i];
           if (d == '"') { closed = true; ++i; break; }
-          if (d == '\\' && i + 1 < n) {
+          if (d == '\\' && i + 1 < n && text_[i + 1] != '\n') {
             char e = text_[i + 1];
             if (e == 'n') value += '\n';
             else if (e == 't') value += '\t';
             else if (e == '"' || e == '\\') value += e;
             else {
-              error("E006", static_cast<uint32_t>(i), static_cast<uint32_t>(i + 2),
-                    fmt::format("unknown escape '\\{}' in string", e))
+              std::uint32_t cp = 0;
+              const size_t len = std::max<size_t>(utf8_sequence(text_, i + 1, cp), 1);
+              const bool printable = len > 1 || (static_cast<unsigned char>(e) >= 0x20 && e != 0x7f);
+              error("E006", static_cast<uint32_t>(i), static_cast<uint32_t>(i + 1 + len),
+                    printable ? fmt::format("unknown escape '\\{}' in string", valid_utf8(text_.substr(i + 1, len)))
+                              : fmt::format("unknown escape: '\\' before byte 0x{:02x} in string", static_cast<unsigned char>(e)))
                   .help("the escapes are \\\", \\\\, \\n and \\t");
-              value += e;
+              value += valid_utf8(text_.substr(i + 1, len));
+              i += 1 + len;
+              continue;
             }
             i += 2;
             continue;
           }
-          value += d;
-          ++i;
+          // Strings hold printable UTF-8 text: a NUL, another control character or a byte that is
+          // not UTF-8 would reach the HUD's text, file names and JSON output.
+          std::uint32_t cp = 0;
+          const size_t len = utf8_sequence(text_, i, cp);
+          if (len == 0) {
+            size_t e = i + 1;
+            while (e < n && e < i + 4 && (static_cast<unsigned char>(text_[e]) & 0xC0) == 0x80) ++e;
+            error("E055", static_cast<uint32_t>(i), static_cast<uint32_t>(e),
+                  fmt::format("invalid UTF-8 in string (byte 0x{:02x})", static_cast<unsigned char>(d)))
+                .help("save the file as UTF-8");
+            value += "\xef\xbf\xbd";
+            i = e;
+            continue;
+          }
+          if (cp == '\r' && i + 1 < n && text_[i + 1] == '\n') break;  // the end of a CRLF line: unterminated
+          if ((cp < 0x20 && cp != '\t') || cp == 0x7f) {
+            error("E055", static_cast<uint32_t>(i), static_cast<uint32_t>(i + 1),
+                  cp == 0 ? std::string("NUL byte in string")
+                          : fmt::format("control character U+{:04X} in string", cp))
+                .help("strings hold printable text; write a line break as \\n and a tab as \\t");
+            value += "\xef\xbf\xbd";
+            ++i;
+            continue;
+          }
+          value.append(text_.substr(i, len));
+          i += len;
         }
-        if (!closed) {
+        if (!closed && errors_ < kMaxErrorsPerFile) {
           error("E006", t.begin, static_cast<uint32_t>(i), "unterminated string")
               .help("close the string with '\"' on the same line");
         }
@@ -256,15 +288,25 @@ class Lexer {
             case '^': t.kind = Tok::Caret; break;
             case '%': t.kind = Tok::Percent; break;
             default: {
-              // One diagnostic per run of unexpected bytes (a UTF-8 sequence counts as one).
+              // One diagnostic per character (a UTF-8 sequence counts as one; a byte that starts
+              // none, with the continuation bytes after it, as one).
               size_t s = i;
-              ++i;
-              while (i < n && (static_cast<unsigned char>(text_[i]) & 0xC0) == 0x80) ++i;
+              std::uint32_t cp = 0;
+              const size_t len = utf8_sequence(text_, i, cp);
+              if (len > 0) {
+                i += len;
+              } else {
+                ++i;
+                while (i < n && i < s + 4 && (static_cast<unsigned char>(text_[i]) & 0xC0) == 0x80) ++i;
+              }
               unsigned char uc = static_cast<unsigned char>(c);
-              std::string shown = (uc >= 0x20 && uc < 0x7f) ? fmt::format("'{}'", c)
-                                  : uc >= 0x80 ? fmt::format("'{}'", text_.substr(s, i - s))
-                                               : fmt::format("byte 0x{:02x}", uc);
-              error("E005", static_cast<uint32_t>(s), static_cast<uint32_t>(i), fmt::format("unexpected character {}", shown));
+              std::string shown = len == 0                     ? fmt::format("byte 0x{:02x} (not UTF-8)", uc)
+                                  : cp == 0xfeff               ? std::string("U+FEFF (a byte-order mark inside the file)")
+                                  : (uc >= 0x20 && uc < 0x7f) ? fmt::format("'{}'", c)
+                                  : cp >= 0x80                 ? fmt::format("'{}' (U+{:04X})", text_.substr(s, len), cp)
+                                                               : fmt::format("byte 0x{:02x}", uc);
+              Diagnostic& d = error("E005", static_cast<uint32_t>(s), static_cast<uint32_t>(i), fmt::format("unexpected character {}", shown));
+              if (cp == 0xfeff && len > 0) d.help("a byte-order mark is accepted only at the very start of a file: delete this one");
               newline = t.newline_before;
               continue;
             }
@@ -279,8 +321,11 @@ class Lexer {
 
  private:
   Diagnostic& error(const char* code, uint32_t b, uint32_t e, std::string msg) {
-    return diags_.error(code, SourceRange{source_, b, e}, std::move(msg));
+    Diagnostic& d = diags_.error(code, SourceRange{source_, b, e}, std::move(msg));
+    if (++errors_ == kMaxErrorsPerFile) d.note("too many errors in this file; stopping here");
+    return d;
   }
+  int errors_ = 0;
   const SourceFile& f_;
   std::string_view text_;
   int source_;
@@ -374,14 +419,15 @@ class Parser {
   // ---- header
   void parse_header(File& file, std::string_view text) {
     const Token& t = cur();
-    SourceRange line{source_, 0, 0};
+    const uint32_t start = text.starts_with(kUtf8Bom) ? static_cast<uint32_t>(kUtf8Bom.size()) : 0;
+    SourceRange line{source_, start, start};
     {
-      uint32_t e = 0;
+      uint32_t e = start;
       while (e < text.size() && text[e] != '\n' && text[e] != '\r') ++e;
       line.end = e;
     }
     file.header_range = line;
-    if (!(t.kind == Tok::Ident && t.text == "hudsim") || t.begin != 0 || text.empty()) {
+    if (!(t.kind == Tok::Ident && t.text == "hudsim") || t.begin != start || text.size() == start) {
       error("E002", t.kind == Tok::End ? line : cur_range(),
             "the first line must declare the language version and the content kind")
           .help("start the file with e.g. `hudsim 1 scenario` (kinds: machine, world, hud, scenario, batch)");
