@@ -329,9 +329,11 @@ bool check_value(Session& s, const Expr& x, const Type& type, std::string_view w
     case TypeKind::Path: {
       if (x.kind != ExprKind::String) return wrong();
       std::string full = s.resolve(x.range.file, x.text);
-      if (!s.file_exists(full)) {
-        s.diags.error("E036", x.range, fmt::format("file '{}' not found", x.text))
-            .note(fmt::format("looked for {}", full));
+      if (const std::string why = s.unreadable(full); !why.empty()) {
+        if (why == "not found")
+          s.diags.error("E036", x.range, fmt::format("file '{}' not found", x.text)).note(fmt::format("looked for {}", full));
+        else
+          s.diags.error("E056", x.range, fmt::format("file '{}' {}", x.text, why)).note(fmt::format("resolved to {}", full));
         return false;
       }
       return true;

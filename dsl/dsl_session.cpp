@@ -14,30 +14,59 @@ void Session::add_virtual_file(const std::string& path, std::string text) {
   virtual_files_[fs::path(path).lexically_normal().string()] = std::move(text);
 }
 
-bool Session::file_exists(const std::string& path) const {
+bool Session::file_exists(const std::string& path) const { return unreadable(path).empty(); }
+
+std::string Session::unreadable(const std::string& path) const {
   std::string key = fs::path(path).lexically_normal().string();
-  if (virtual_files_.count(key)) return true;
-  if (!filesystem_) return false;
+  if (virtual_files_.count(key)) return {};
+  if (!filesystem_) {
+    // In memory a folder is the prefix of the files in it.
+    auto it = virtual_files_.lower_bound(key + "/");
+    return it != virtual_files_.end() && it->first.rfind(key + "/", 0) == 0 ? "is a folder, not a file" : "not found";
+  }
   std::error_code ec;
-  return fs::is_regular_file(path, ec);
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) return "not found";
+  if (fs::is_directory(st)) return "is a folder, not a file";
+  if (!fs::is_regular_file(st)) return "is not a regular file (a device, a pipe or a socket)";
+  const auto size = fs::file_size(path, ec);
+  if (ec) return "cannot be read";
+  if (size > kMaxFileSize)
+    return fmt::format("is {:.1f} MB, larger than the limit of {} MB for a content file", static_cast<double>(size) / (1 << 20),
+                       kMaxFileSize >> 20);
+  return {};
 }
 
-bool Session::read_file(const std::string& path, std::string& text) const {
+bool Session::read_file(const std::string& path, std::string& text, std::string* why) const {
   std::string key = fs::path(path).lexically_normal().string();
   if (auto it = virtual_files_.find(key); it != virtual_files_.end()) {
     text = it->second;
     return true;
   }
-  if (!filesystem_) return false;
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) return false;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) return false;
-  text = ss.str();
-  return true;
+  std::string reason = unreadable(path);
+  if (reason.empty()) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+      reason = "cannot be read (permission denied?)";
+    } else {
+      // At most the limit plus one byte: a file that grew past the limit since it was measured is refused.
+      std::error_code ec;
+      const auto size = static_cast<std::size_t>(fs::file_size(path, ec));
+      std::string buffer(std::min<std::size_t>(ec ? kMaxFileSize + 1 : size + 1, kMaxFileSize + 1), '\0');
+      in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+      if (in.bad()) {
+        reason = "cannot be read";
+      } else {
+        buffer.resize(static_cast<std::size_t>(in.gcount()));
+        if (buffer.size() > kMaxFileSize)
+          reason = fmt::format("is larger than the limit of {} MB for a content file", kMaxFileSize >> 20);
+        else
+          text = std::move(buffer);
+      }
+    }
+  }
+  if (why) *why = reason;
+  return reason.empty();
 }
 
 std::string Session::dir_of_source(int source) const {
@@ -101,12 +130,16 @@ int Session::load(const std::string& path, SourceRange from) {
   }
   if (auto it = by_canonical_.find(canonical); it != by_canonical_.end()) return it->second;
 
-  std::string text;
-  if (!read_file(normal, text)) {
-    if (from.valid())
+  std::string text, why;
+  if (!read_file(normal, text, &why)) {
+    if (from.valid() && why == "not found")
       diags.error("E018", from, fmt::format("imported file '{}' not found", normal));
+    else if (from.valid())
+      diags.error("E056", from, fmt::format("imported file '{}' {}", normal, why))
+          .help("an import names a content file (machine, world, hud)");
     else
-      diags.error("E001", from, fmt::format("cannot read file '{}'", normal)).file = normal;
+      diags.error("E001", from, why == "not found" ? fmt::format("cannot read file '{}'", normal)
+                                                   : fmt::format("cannot read file '{}': it {}", normal, why)).file = normal;
     by_canonical_[canonical] = -1;
     return -1;
   }

@@ -74,7 +74,11 @@ class Session {
 
   // File helpers.
   bool file_exists(const std::string& path) const;
-  bool read_file(const std::string& path, std::string& text) const;
+  // Reads a regular file of at most kMaxFileSize bytes (never more: a device or a growing file is
+  // not read unbounded). False with the reason in `why` ("not found", "is a folder", ...).
+  bool read_file(const std::string& path, std::string& text, std::string* why = nullptr) const;
+  // Empty when `path` is a readable regular file within the size limit, else why not.
+  std::string unreadable(const std::string& path) const;
   std::string dir_of_source(int source) const;
   // Resolves `relative` against the folder of source file `source`.
   std::string resolve(int source, std::string_view relative) const;
