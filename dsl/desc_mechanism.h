@@ -97,6 +97,13 @@ struct PointLoadDesc {
 enum class IntegratorType { kRk4, kTrapezoidal };
 enum class LoopMethod { kPenalty, kAli3p, kLagrange };
 
+// Size limits of one mechanism (in the reference; the mechanism schema reports each at its source).
+inline constexpr int kMaxBodies = 100000;
+// Velocity coordinates of a mechanism with cut joints: closed loops are solved with dense nv x nv
+// matrices (the reduced mass matrix and the matrix factorised: 8 nv^2 bytes each, O(nv^3) work per
+// evaluation). Open trees have no such limit: the articulated-body recursion is O(n).
+inline constexpr int kMaxLoopCoordinates = 1000;
+
 struct MechanismDesc {
   std::string name;
   std::vector<BodyDesc> bodies;

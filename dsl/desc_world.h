@@ -65,6 +65,9 @@ struct SandPileDesc {
 
 // The deformable sand field (physics/sand): a height-field grid over a rectangle of the world,
 // the piles on it, the bulk material and the particles digging makes.
+// Cells of the sand height field (a larger grid is an error: memory and the per-step cost).
+inline constexpr double kMaxSandCells = 4e6;
+
 struct SandFieldDesc {
   bool present = false;
   double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // m, the grid's rectangle

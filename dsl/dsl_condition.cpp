@@ -71,6 +71,10 @@ class Compiler {
   };
 
   const Expr* named(std::string_view name) const {
+    if (scope_.named_index.size() == scope_.named.size()) {
+      auto it = scope_.named_index.find(std::string(name));
+      return it == scope_.named_index.end() ? nullptr : it->second;
+    }
     for (const auto& [n, x] : scope_.named)
       if (n == name) return x;
     return nullptr;

@@ -16,6 +16,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "dsl/dsl_units.h"
@@ -81,8 +82,15 @@ struct ConditionScope {
   // Looks a signal up (nullptr: no catalogue; every name is accepted as a signal of unknown range).
   std::function<SignalInfo(std::string_view)> signal;
   std::vector<std::string_view> signal_names;  // for "did you mean"
-  // Named conditions visible here (name -> expression).
+  // Named conditions visible here (name -> expression), in order; add_named() also indexes them
+  // (a scenario of thousands of named conditions compiles in linear time). Entries pushed onto
+  // `named` directly are found by a linear search.
   std::vector<std::pair<std::string, const Expr*>> named;
+  std::unordered_map<std::string, const Expr*> named_index;
+  void add_named(std::string name, const Expr* x) {
+    named_index.emplace(name, x);  // the first of a name wins, as the search in order does
+    named.emplace_back(std::move(name), x);
+  }
   // Places of the world (scenarios only; empty elsewhere: `in zone` is then an error).
   std::vector<PlaceInfo> places;
 };

@@ -176,6 +176,15 @@ std::string generate_reference() {
                      kMaxFormatWidth);
   out += fmt::format("| tick step | {:g} of the range | `ticks` and `minor` against the larger magnitude of the range's ends (finer steps cannot be told apart) |\n",
                      kMinTickStepRelative);
+  out += fmt::format("| bodies | {} | bodies of one mechanism |\n", kMaxBodies);
+  out += fmt::format("| loop coordinates | {} | velocity coordinates of a mechanism with cut joints, solved with dense matrices; open trees have no limit |\n",
+                     kMaxLoopCoordinates);
+  out += fmt::format("| sand cells | {:.0f} million | cells of the sand height field (`cell` against the field's size) |\n",
+                     kMaxSandCells / 1e6);
+  out += "\nStrings hold printable UTF-8 text: a NUL byte, another control character (other than a tab) or bytes\n"
+         "that are not UTF-8 inside a string are errors (E055); write a line break as `\\n`. A UTF-8 byte-order\n"
+         "mark at the start of a file is accepted. An import or a file setting must name a regular file within\n"
+         "the file size limit: a folder, a device or a larger file is E056.\n";
   out += "\n## Diagnostics\n\n| code | meaning |\n| --- | --- |\n";
   for (const auto& c : diagnostic_codes()) out += fmt::format("| {} | {} |\n", c.code, escape(c.title));
   return out;

@@ -6,6 +6,8 @@
 // The driver controls are the engine's (engine/engine_controls.h); their targets are named here only.
 #include <fmt/format.h>
 
+#include <unordered_set>
+
 #include "dsl/dsl.h"
 
 namespace hudsim::dsl {
@@ -62,6 +64,7 @@ const Section controls_section{
 
 
 void lower_controls(Block& root, MachineDesc& m) {
+  std::unordered_set<std::string> servo_names;
   for (Block s : root.child("actuators").all("servo")) {
     JointServoDesc d;
     d.name = s.label_text(0);
@@ -77,8 +80,8 @@ void lower_controls(Block& root, MachineDesc& m) {
     d.damping = s.number("damping");
     d.max_torque = s.number("max_torque");
     d.where = source_ref(s);
-    for (const auto& other : m.controls.servos)
-      if (other.name == d.name) s.error(s.key_range(), fmt::format("servo '{}' is declared twice", d.name), "E014");
+    if (!servo_names.insert(d.name).second)
+      s.error(s.key_range(), fmt::format("servo '{}' is declared twice", d.name), "E014");
     m.controls.servos.push_back(d);
   }
   for (Block c : root.child("controls").all("control")) {
@@ -97,8 +100,7 @@ void lower_controls(Block& root, MachineDesc& m) {
     d.expo = c.number("expo");
     d.where = source_ref(c);
     if (d.target == ControlRouteDesc::Target::kServo) {
-      bool found = false;
-      for (const auto& s : m.controls.servos) found = found || s.name == d.name;
+      const bool found = servo_names.count(d.name) > 0;
       if (!found && targets == 1)
         c.error(c.where("servo"), fmt::format("unknown servo '{}'", d.name), "E020")
             .help("declare it in `actuators { servo " + d.name + " { ... } }`");

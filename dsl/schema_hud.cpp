@@ -16,6 +16,8 @@
 //   }
 #include <fmt/format.h>
 
+#include <unordered_set>
+
 #include <cmath>
 
 #include "dsl/dsl.h"
@@ -455,12 +457,13 @@ void lower_hud(Block& root, HudLayout& L) {
   std::vector<SourceRange> where;
   const ConditionScope scope = root.session().condition_scope();
   const int errors_before = root.session().diags.error_count();
+  std::unordered_set<std::string> declared;  // gauge names (a linear-time duplicate check)
   for (Block b : root.all("gauge")) {
     GaugeDesc g;
     g.name = b.label_text(0);
     const std::string kind = b.label_text(1);
-    for (const auto& other : L.gauges)
-      if (other.name == g.name) b.error(b.label(0)->range, fmt::format("gauge '{}' declared twice", g.name), "E027");
+    if (!declared.insert(g.name).second)
+      b.error(b.label(0)->range, fmt::format("gauge '{}' declared twice", g.name), "E027");
     g.source = b.text("source");
     auto at = b.vector("at");
     if (at.size() == 2) g.at = {at[0], at[1]};

@@ -9,8 +9,11 @@
 //                            child_at = (0.8, 0, 0) m  cut = on }
 //   }
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+
+#include <unordered_map>
 
 #include "dsl/dsl.h"
 
@@ -100,7 +103,7 @@ const Section mechanism_section{
         prop("loop_closure", one_of({"penalty", "ali3p", "lagrange"}),
              "loop-closure method: penalty, ALI3-P (trapezoidal), or Lagrange multipliers with Baumgarte terms")
             .defaults("penalty"),
-        prop("step", number(dims::time).at_least(1e-7), "integration step").defaults("1.3 ms"),
+        prop("step", number(dims::time).between(1e-7, 1.0), "integration step").defaults("1.3 ms"),
         prop("newton_iterations", integer().between(1, 1000), "maximum Newton iterations (trapezoidal)").defaults("20"),
         prop("newton_tolerance", number().at_least(1e-16),
              "stop test of the trapezoidal rule's iterations, relative: the position correction h^2/4 |da| "
@@ -193,6 +196,8 @@ void lower_mechanism(Block& root, MachineDesc& machine) {
     d.penalty_xi = pen.number("xi");
     d.penalty_omega = pen.number("omega");
   }
+  // Names by hash: a machine of tens of thousands of bodies lowers in linear time.
+  std::unordered_map<std::string, std::size_t> body_index, joint_index;
   for (Block b : mech.all("body")) {
     BodyDesc bd;
     bd.name = b.label_text(0);
@@ -202,15 +207,13 @@ void lower_mechanism(Block& root, MachineDesc& machine) {
     bd.inertia = {I[0], P[0], P[1], P[0], I[1], P[2], P[1], P[2], I[2]};
     bd.where = where(b);
     if (!(bd.mass > 0)) b.error(b.where("mass"), fmt::format("body '{}' needs a positive mass", bd.name));
-    for (const auto& other : d.bodies)
-      if (other.name == bd.name) b.error(b.label(0)->range, fmt::format("body '{}' defined twice", bd.name), "E027");
-    d.bodies.push_back(bd);
+    if (!body_index.emplace(bd.name, d.bodies.size()).second)
+      b.error(b.label(0)->range, fmt::format("body '{}' defined twice", bd.name), "E027");
+    d.bodies.push_back(std::move(bd));
   }
   auto known_body = [&](const Block& b, std::string_view key) {
     const std::string n = b.text(key);
-    if (n == "ground" || n == "world") return;
-    for (const auto& bd : d.bodies)
-      if (bd.name == n) return;
+    if (n == "ground" || n == "world" || body_index.count(n)) return;
     b.error(b.where(key), fmt::format("unknown body '{}'", n));
   };
   for (Block j : mech.all("joint")) {
@@ -236,9 +239,43 @@ void lower_mechanism(Block& root, MachineDesc& machine) {
     jd.cut = j.boolean("cut");
     jd.locked_for_assembly = j.boolean("locked");
     jd.where = where(j);
-    for (const auto& other : d.joints)
-      if (other.name == jd.name) j.error(j.label(0)->range, fmt::format("joint '{}' defined twice", jd.name), "E027");
-    d.joints.push_back(jd);
+    if (!joint_index.emplace(jd.name, d.joints.size()).second)
+      j.error(j.label(0)->range, fmt::format("joint '{}' defined twice", jd.name), "E027");
+    d.joints.push_back(std::move(jd));
+  }
+  // Size limits (in the reference): bodies, and the coordinates of a mechanism with loops.
+  {
+    const std::vector<Block> bodies = mech.all("body");
+    if (bodies.size() > static_cast<std::size_t>(kMaxBodies))
+      bodies[kMaxBodies].error(bodies[kMaxBodies].label(0)->range,
+                               fmt::format("too many bodies: {}, limit {} in one mechanism", bodies.size(), kMaxBodies),
+                               "E026");
+    long coordinates = 0;
+    std::size_t first_cut = d.joints.size();  // index of the first cut joint (none: size)
+    for (std::size_t i = 0; i < d.joints.size(); ++i) {
+      const JointDesc& jd = d.joints[i];
+      if (jd.cut) {
+        first_cut = std::min(first_cut, i);
+        continue;
+      }
+      switch (jd.type) {
+        case JointType::kRevolute: case JointType::kPrismatic: coordinates += 1; break;
+        case JointType::kCylindrical: case JointType::kUniversal: coordinates += 2; break;
+        case JointType::kSpherical: case JointType::kPlanar: coordinates += 3; break;
+        case JointType::kFixed: break;
+        case JointType::kFloating: coordinates += 6; break;
+      }
+    }
+    if (first_cut < d.joints.size() && coordinates > kMaxLoopCoordinates) {
+      const Block cut = mech.all("joint")[first_cut];
+      cut.error(cut.label(0)->range,
+                fmt::format("a mechanism with cut joints may have at most {} velocity coordinates, this one has {}",
+                            kMaxLoopCoordinates, coordinates),
+                "E026")
+          .note("closed loops are solved with dense matrices (memory and work grow with the square and the cube of "
+                "the coordinates); an open tree of any size is solved in linear time")
+          .help("close the loops in a smaller mechanism, or replace the cut joint by a spring");
+    }
   }
   for (Block s : mech.all("spring")) {
     SpringDesc sd;
@@ -262,8 +299,8 @@ void lower_mechanism(Block& root, MachineDesc& machine) {
     f.coordinate = t.integer("coordinate");
     f.value = t.number("value");
     f.where = where(t);
-    bool found = false;
-    for (const auto& jd : d.joints) found = found || (jd.name == f.joint && !jd.cut);
+    const auto it = joint_index.find(f.joint);
+    const bool found = it != joint_index.end() && !d.joints[it->second].cut;
     if (!found) t.error(t.where("joint"), fmt::format("unknown tree joint '{}'", f.joint));
     d.joint_forces.push_back(f);
   }

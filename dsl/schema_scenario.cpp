@@ -13,6 +13,9 @@
 // Gauges are named from the HUD the scenario imports; signals from the machine's sensors.
 #include <fmt/format.h>
 
+#include <unordered_map>
+#include <unordered_set>
+
 #include "dsl/dsl.h"
 
 namespace hudsim::dsl {
@@ -154,9 +157,9 @@ class ScenarioLowering {
     // Named conditions first: later conditions may use them by name.
     for (Block c : root_.all("condition")) {
       std::string name = c.label_text(0);
-      for (const auto& [n, x] : scope_.named)
-        if (n == name) c.error(c.label(0)->range, fmt::format("condition '{}' defined twice", name), "E027");
-      if (const Expr* x = c.value()) scope_.named.emplace_back(name, x);
+      if (!declared_["condition"].insert(name).second)
+        c.error(c.label(0)->range, fmt::format("condition '{}' defined twice", name), "E027");
+      if (const Expr* x = c.value()) scope_.add_named(name, x);
     }
     for (Block c : root_.all("condition")) {
       NamedConditionDesc d;
@@ -176,7 +179,7 @@ class ScenarioLowering {
       d.image = b.path("image");
       d.ends_run = b.boolean("ends_run");
       d.pos = pos_of(b);
-      unique(s_.breakdowns, d.name, b, "breakdown");
+      unique(d.name, b, "breakdown");
       s_.breakdowns.push_back(std::move(d));
     }
     for (Block a : root_.all("alarm")) {
@@ -190,7 +193,7 @@ class ScenarioLowering {
       d.image = a.path("image");
       d.latched = a.boolean("latched");
       d.pos = pos_of(a);
-      unique(s_.alarms, d.name, a, "alarm");
+      unique(d.name, a, "alarm");
       s_.alarms.push_back(std::move(d));
     }
     if (Block sc = root_.child("scoring"); sc.present()) scoring(sc);
@@ -218,6 +221,12 @@ class ScenarioLowering {
     for (const auto& x : list)
       if (x.name == name) b.error(b.label(0)->range, fmt::format("{} '{}' defined twice", what, name), "E027");
   }
+  // The same for the scenario's own lists (breakdowns, alarms, tasks), which may be long: by hash.
+  void unique(const std::string& name, const Block& b, const char* what) {
+    if (!declared_[what].insert(name).second)
+      b.error(b.label(0)->range, fmt::format("{} '{}' defined twice", what, name), "E027");
+  }
+  std::unordered_map<std::string, std::unordered_set<std::string>> declared_;  // names by kind
 
   void compile(const Expr& x, ConditionProgram& out) { compile_condition(x, scope_, session_.diags, out); }
 
@@ -351,7 +360,7 @@ class ScenarioLowering {
     d.name = t.label_text(0);
     d.title = t.label_count() > 1 ? t.label_text(1) : d.name;
     d.pos = pos_of(t);
-    unique(s_.tasks, d.name, t, "task");
+    unique(d.name, t, "task");
     gauges(t.all("show"), d.show);
     gauges(t.all("hide"), d.hide);
     highlights(t, d.highlight);

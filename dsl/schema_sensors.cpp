@@ -11,6 +11,8 @@
 // this file checks the form: the measurement kinds and their keys, dimensions and bounds.
 #include <fmt/format.h>
 
+#include <unordered_set>
+
 #include <cmath>
 
 #include "dsl/dsl.h"
@@ -329,6 +331,7 @@ void lower_processing(Block& s, SensorDesc& d) {
 }
 
 void lower_sensors(Block& root, MachineDesc& m) {
+  std::unordered_set<std::string> declared;  // sensor names (a linear-time duplicate check)
   Block sensors = root.child("sensors");
   for (const Key& k : measure_section.keys) root.session().mark_queried(&k);  // each kind reads its own keys
   if (sensors.present()) m.sensors.seed = static_cast<std::uint64_t>(sensors.number("seed"));
@@ -363,8 +366,8 @@ void lower_sensors(Block& root, MachineDesc& m) {
       s.error(s.where("range"), fmt::format("the range is {} but the sensor declares no unit", d.dim.name()), "E011")
           .help(fmt::format("add `unit = \"{}\"`", d.dim.si_unit()));
     }
-    for (const auto& other : m.sensors.sensors)
-      if (other.name == d.name) s.error(s.label(0)->range, fmt::format("sensor '{}' declared twice", d.name), "E027");
+    if (!declared.insert(d.name).second)
+      s.error(s.label(0)->range, fmt::format("sensor '{}' declared twice", d.name), "E027");
     d.nominal = 0.5 * (d.lo + d.hi);
     if (s.has("nominal")) {
       const Expr* x = s.expr("nominal");

@@ -23,6 +23,8 @@
 //   }
 #include <fmt/format.h>
 
+#include <unordered_set>
+
 #include <cmath>
 
 #include "dsl/dsl.h"
@@ -351,6 +353,7 @@ void lower_vehicle(Block& root, MachineDesc& m) {
     d.gearbox.gears.push_back(gd);
   }
 
+  std::unordered_set<std::string> wheel_names;
   for (Block w : v.all("wheel")) {
     WheelDesc wd;
     wd.name = w.label_text(0);
@@ -377,8 +380,8 @@ void lower_vehicle(Block& root, MachineDesc& m) {
     wd.kappa = w.has("kappa") ? w.number("kappa") : -1.0;
     wd.lateral_stiffness_scale = w.number("lateral_stiffness");
     if (wd.mu_s < wd.mu_c) w.error(w.where("mu_s"), "wheel: mu_s must not be below mu_c");
-    for (const auto& other : d.wheels)
-      if (other.name == wd.name) w.error(w.label(0)->range, fmt::format("wheel '{}' declared twice", wd.name), "E027");
+    if (!wheel_names.insert(wd.name).second)
+      w.error(w.label(0)->range, fmt::format("wheel '{}' declared twice", wd.name), "E027");
     d.wheels.push_back(wd);
   }
   for (Block a : v.all("axle")) {

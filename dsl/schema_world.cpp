@@ -5,6 +5,8 @@
 //   }
 #include <fmt/format.h>
 
+#include <unordered_set>
+
 #include <algorithm>
 #include <cmath>
 
@@ -83,7 +85,6 @@ const Section start_section{
         prop("heading", number(dims::angle), "direction the machine faces, from +x towards +y").defaults("0 deg"),
     }};
 
-constexpr double kMaxCells = 4e6;  // a larger grid is an error: memory and the per-step cost
 
 SandPileDesc::Shape pile_shape(const std::string& s) {
   return s == "ridge" ? SandPileDesc::Shape::ridge
@@ -111,6 +112,7 @@ void lower_sand(Block s, WorldDesc& w) {
     s.error(s.where("particle_radius"), fmt::format("sand: the particle radius ({} m) must be at least the cell "
                                                    "size ({} m): a particle merges into one cell", f.particle_radius, f.cell))
         .help("use a larger `particle_radius` or a finer `cell`");
+  std::unordered_set<std::string> pile_names;
   for (Block p : s.all("pile")) {
     SandPileDesc d;
     d.name = p.label_text(0);
@@ -125,8 +127,8 @@ void lower_sand(Block s, WorldDesc& w) {
     if (p.has("heightmap")) d.heightmap_file = p.path("heightmap");
     if (d.shape == SandPileDesc::Shape::heightmap && d.heightmap_file.empty())
       p.error(p.where("shape"), fmt::format("pile '{}': shape = heightmap needs `heightmap = \"file.png\"`", d.name));
-    for (const auto& o : f.piles)
-      if (o.name == d.name) p.error(p.key_range(), fmt::format("pile '{}' is declared twice", d.name), "E014");
+    if (!pile_names.insert(d.name).second)
+      p.error(p.key_range(), fmt::format("pile '{}' is declared twice", d.name), "E014");
     f.piles.push_back(d);
   }
   // The delivery zone: named, or the first zone.
@@ -163,12 +165,12 @@ void lower_sand(Block s, WorldDesc& w) {
   }
   if (f.cell > 0 && f.x_max > f.x_min && f.y_max > f.y_min) {
     const double cells = std::ceil((f.x_max - f.x_min) / f.cell) * std::ceil((f.y_max - f.y_min) / f.cell);
-    if (cells > kMaxCells)
+    if (cells > kMaxSandCells)
       s.error(s.where("cell"), fmt::format("sand: {:.0f} x {:.0f} m at a {} m cell is {:.3g} million cells; at most {:.0f} "
                                            "million are allowed", f.x_max - f.x_min, f.y_max - f.y_min, f.cell, cells / 1e6,
-                                           kMaxCells / 1e6))
+                                           kMaxSandCells / 1e6))
           .help(fmt::format("use `cell = {:.3g} m` or a smaller field (`from`, `to`)",
-                            std::ceil(std::sqrt((f.x_max - f.x_min) * (f.y_max - f.y_min) / kMaxCells) * 1000) / 1000));
+                            std::ceil(std::sqrt((f.x_max - f.x_min) * (f.y_max - f.y_min) / kMaxSandCells) * 1000) / 1000));
   }
 }
 
