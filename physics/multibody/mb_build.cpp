@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string_view>
+#include <unordered_map>
 
 namespace hudsim::physics {
 
@@ -44,10 +46,11 @@ Model build_model(const dsl::MechanismDesc& d) {
                                 "loop_closure = ali3p needs integrator = trapezoidal (the solver has no ALI3-P with "
                                 "rk4); with rk4 use lagrange or penalty");
   ModelBuilder b(d.name.empty() ? "mechanism" : d.name);
+  std::unordered_map<std::string_view, int> index_of;  // body name -> builder index (first declaration)
+  for (std::size_t i = 0; i < d.bodies.size(); ++i) index_of.emplace(d.bodies[i].name, static_cast<int>(i) + 1);
   auto body = [&](const std::string& name, const dsl::SourceRef& w, const std::string& who) {
     if (name.empty() || name == "ground" || name == "world") return 0;
-    for (std::size_t i = 0; i < d.bodies.size(); ++i)
-      if (d.bodies[i].name == name) return static_cast<int>(i) + 1;
+    if (auto it = index_of.find(name); it != index_of.end()) return it->second;
     throw std::invalid_argument(where(w) + who + ": unknown body '" + name + "'");
   };
   for (const auto& bd : d.bodies) {

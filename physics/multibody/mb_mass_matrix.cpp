@@ -1,6 +1,7 @@
 #include "physics/multibody/mb_mass_matrix.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace hudsim::physics {
 
@@ -14,6 +15,8 @@ inline Mat3 skew(const Vec3& a) {
 
 void mass_matrix_tip_to_base(const Model& m, Workspace& ws) {
   using C = Workspace::Composite;
+  if (!ws.has_dense_matrices())
+    throw std::logic_error("mass_matrix_tip_to_base: the workspace of a large open tree has no dense Mz");
   const int nb = m.body_count();
   const int nv = m.nv;
   const Vec6* W = ws.loads.wrenches().data();

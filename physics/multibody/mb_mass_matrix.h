@@ -1,7 +1,8 @@
 // Reduced equations of motion (paper Eq 9) by accumulation, one backward pass:
 //   MA_j = Mbar_j + sum_children MA_c,   QA_j = (Qbar_j - Mbar_j D_j) + sum_children QA_c,
 //   Mz(i,k) = b_i^T MA_k b_k (i on the path of k),  Qz(i) = b_i^T QA_i + joint forces.
-// Never forms R. Requires fwd_position/velocity and the applied loads in ws.loads / ws.Qjoint.
+// Never forms R. Requires fwd_position/velocity and the applied loads in ws.loads / ws.Qjoint, and
+// ws.has_dense_matrices() (every model with cut joints; open trees of at most kDenseTreeCoordinates).
 #pragma once
 
 #include "physics/multibody/mb_state.h"

@@ -84,8 +84,7 @@ ModelBuilder::ModelBuilder(std::string name) {
 
 int ModelBuilder::add_body(std::string name, double mass, const Vec3& com_B, const Mat3& I_Bcm_B) {
   if (name.empty()) throw std::invalid_argument("a body needs a name");
-  for (const Body& b : m_.bodies)
-    if (b.name == name) throw std::invalid_argument("body '" + name + "' is defined twice");
+  if (name == m_.bodies[0].name || body_names_.count(name)) throw std::invalid_argument("body '" + name + "' is defined twice");
   if (!(mass > 0.0) || !std::isfinite(mass))
     throw std::invalid_argument("body '" + name + "': mass must be positive and finite");
   if (!I_Bcm_B.allFinite() || (I_Bcm_B - I_Bcm_B.transpose()).norm() > 1e-9 * (1.0 + I_Bcm_B.norm()))
@@ -97,6 +96,7 @@ int ModelBuilder::add_body(std::string name, double mass, const Vec3& com_B, con
     throw std::invalid_argument("body '" + name + "': inertia is not physically possible (principal moments " +
                                 std::to_string(ev(0)) + ", " + std::to_string(ev(1)) + ", " + std::to_string(ev(2)) +
                                 " violate the triangle inequality)");
+  body_names_.insert(name);
   m_.bodies.push_back(Body{std::move(name), mass, I_Bcm_B, com_B});
   com_.push_back(com_B);
   return static_cast<int>(m_.bodies.size()) - 1;
@@ -112,8 +112,7 @@ int ModelBuilder::add_joint(std::string name, JointType type, int parent, const 
   check_body(m_, child, "joint '" + name + "'");
   if (child == 0) throw std::invalid_argument("joint '" + name + "': the ground cannot be a child");
   if (parent == child) throw std::invalid_argument("joint '" + name + "': parent and child are the same body");
-  for (const auto& j : joints_)
-    if (j.name == name) throw std::invalid_argument("joint '" + name + "' is defined twice");
+  if (!joint_names_.insert(name).second) throw std::invalid_argument("joint '" + name + "' is defined twice");
   joints_.push_back(PendingJoint{std::move(name), type, parent, child, F, M, std::move(q0), std::move(v0), locked, false});
   return static_cast<int>(joints_.size()) - 1;
 }
@@ -123,8 +122,7 @@ void ModelBuilder::add_cut_joint(std::string name, JointType type, int a, const 
   check_body(m_, b, "cut joint '" + name + "'");
   if (a == b) throw std::invalid_argument("cut joint '" + name + "': both sides are the same body");
   if (type == JointType::kFloating) throw std::invalid_argument("cut joint '" + name + "': a floating joint closes no loop");
-  for (const auto& j : joints_)
-    if (j.name == name) throw std::invalid_argument("joint '" + name + "' is defined twice");
+  if (!joint_names_.insert(name).second) throw std::invalid_argument("joint '" + name + "' is defined twice");
   joints_.push_back(PendingJoint{std::move(name), type, a, b, F, M, {}, {}, false, true});
 }
 
@@ -205,16 +203,20 @@ Model ModelBuilder::build() const {
   order.push_back(0);
   std::vector<std::vector<int>> children(nb);
   for (int b = 1; b < nb; ++b) children[joints_[joint_of[b]].parent].push_back(b);
-  std::function<void(int)> visit = [&](int b) {
-    for (int c : children[b]) {
-      order.push_back(c);
-      visit(c);
-    }
-  };
-  visit(0);
+  // Depth first, children in declaration order, with an explicit stack: a chain of tens of thousands
+  // of bodies must not recurse that deep.
+  std::vector<int> pending(children[0].rbegin(), children[0].rend());
+  while (!pending.empty()) {
+    const int c = pending.back();
+    pending.pop_back();
+    order.push_back(c);
+    pending.insert(pending.end(), children[c].rbegin(), children[c].rend());
+  }
   if (static_cast<int>(order.size()) != nb) {
+    std::vector<bool> reached(nb, false);
+    for (int b : order) reached[b] = true;
     for (int b = 1; b < nb; ++b)
-      if (std::find(order.begin(), order.end(), b) == order.end())
+      if (!reached[b])
         throw std::invalid_argument("body '" + m.bodies[b].name +
                                     "' is in a loop of tree joints not connected to the ground: declare a cut joint");
   }

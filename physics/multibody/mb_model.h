@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <memory>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "physics/physics_element.h"
@@ -209,6 +210,7 @@ class ModelBuilder {
   Model m_;
   std::vector<Vec3> com_;
   std::vector<PendingJoint> joints_;
+  std::unordered_set<std::string> body_names_, joint_names_;  // duplicate checks in O(1)
   std::vector<PendingForce> forces_;
   struct PendingSpring {
     Spring s;

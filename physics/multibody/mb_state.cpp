@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <stdexcept>
+
+#include "dsl/desc_mechanism.h"
 #include "physics/multibody/mb_articulated.h"
 
 namespace hudsim::physics {
@@ -31,14 +34,21 @@ Workspace make_workspace(const Model& m) {
   ws.Z.assign(nb, Vec6::Zero());
   ws.D.assign(nb, Vec6::Zero());
   ws.MA.assign(nb, Workspace::Composite{});
-  ws.Mz.assign(nv * nv, 0.0);
+  // Dense matrices: models with loops (limited by dsl::kMaxLoopCoordinates) and small trees.
+  const bool dense = !m.rows.empty() || m.nv <= kDenseTreeCoordinates;
+  if (!m.rows.empty() && m.nv > dsl::kMaxLoopCoordinates)
+    throw std::invalid_argument(fmt::format(
+        "the mechanism has cut joints and {} velocity coordinates; closed loops are solved with dense matrices, "
+        "limit {} coordinates",
+        m.nv, dsl::kMaxLoopCoordinates));
+  ws.Mz.assign(dense ? nv * nv : 0, 0.0);
   ws.Qz.assign(nv, 0.0);
   ws.Qjoint.assign(nv, 0.0);
   ws.phi.assign(nc, 0.0);
   ws.phidot.assign(nc, 0.0);
   ws.bias.assign(nc, 0.0);
   ws.Phi_z.assign(nc * nv, 0.0);
-  ws.A.assign(nv * nv, 0.0);
+  ws.A.assign(dense ? nv * nv : 0, 0.0);
   ws.rhs.assign(nv, 0.0);
   ws.tmp.assign(nv, 0.0);
   ws.tmp_c.assign(nc, 0.0);

@@ -56,7 +56,10 @@ struct Workspace {
     alignas(16) double a[kSize];
   };
   std::vector<Composite> MA;  // (nbody)
-  std::vector<double> Mz;     // (nv*nv) row-major reduced mass matrix
+  // (nv*nv) row-major reduced mass matrix. Empty for an open tree of more than
+  // kDenseTreeCoordinates: those are solved by the articulated-body recursion alone (memory and work
+  // O(n)); mass_matrix_tip_to_base needs it (has_dense_matrices()).
+  std::vector<double> Mz;
   std::vector<double> Qz;     // (nv)
   std::vector<double> Qjoint; // (nv) joint forces
   // ---- articulated-body dynamics (mb_articulated.cpp; trees without loop closure)
@@ -72,7 +75,7 @@ struct Workspace {
   std::vector<double> bias;    // (nc) Phidot_z zdot
   std::vector<double> Phi_z;   // (nc*nv) row-major
   // ---- linear algebra
-  std::vector<double> A;       // (nv*nv) matrix being factorised
+  std::vector<double> A;       // (nv*nv, or empty as Mz) matrix being factorised
   std::vector<double> rhs;     // (nv)
   std::vector<double> tmp;     // (nv)
   std::vector<double> tmp_c;   // (nc)
@@ -97,7 +100,14 @@ struct Workspace {
   // Last evaluation's failure (inside dynamics).
   Status status;
   int newton_iterations = 0;   // of the last implicit step
+
+  bool has_dense_matrices() const { return Mz.size() == Qz.size() * Qz.size(); }
 };
+
+// Open trees up to this many velocity coordinates keep the dense Mz and A (tests, benchmarks and the
+// penalty solve of small trees read them); larger trees only the O(n) buffers. Models with cut
+// joints always have them (their size is limited by dsl::kMaxLoopCoordinates).
+inline constexpr int kDenseTreeCoordinates = 1000;
 
 Workspace make_workspace(const Model& m);
 
