@@ -10,6 +10,7 @@ namespace hudsim::engine {
 
 PacingClock::PacingClock(double h, std::chrono::nanoseconds spin_margin) : spin_margin_(spin_margin) {
   if (!(h > 0.0) || !std::isfinite(h)) throw std::invalid_argument(fmt::format("clock: step h = {} s must be positive", h));
+  if (h > 3600.0) throw std::invalid_argument(fmt::format("clock: step h = {} s is longer than an hour", h));
   h_ns_ = std::chrono::nanoseconds(std::llround(h * 1e9));
   if (h_ns_.count() <= 0) throw std::invalid_argument(fmt::format("clock: step h = {} s is below 1 ns", h));
 }
@@ -49,8 +50,10 @@ DurationStats duration_stats(const std::vector<std::int64_t>& samples_ns) {
 void StepTimer::reserve(std::int64_t steps) {
   samples_.clear();
   lateness_.clear();
-  samples_.reserve(static_cast<std::size_t>(std::max<std::int64_t>(steps, 0)));
-  lateness_.reserve(static_cast<std::size_t>(std::max<std::int64_t>(steps, 0)));
+  // The first kMaxTimedSteps steps are timed (memory stays bounded whatever a run or a recording claims).
+  const auto n = static_cast<std::size_t>(std::clamp<std::int64_t>(steps, 0, kMaxTimedSteps));
+  samples_.reserve(n);
+  lateness_.reserve(n);
 }
 
 void StepTimer::clear() {

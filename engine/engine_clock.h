@@ -59,6 +59,9 @@ struct TimingSummary {
 };
 
 // Records each step's compute time into a buffer allocated once (reserve), so recording never allocates.
+// Steps a StepTimer keeps (2 x 8 bytes each): about 3 h of steps of 1.3 ms; later steps are not timed.
+inline constexpr std::int64_t kMaxTimedSteps = std::int64_t{1} << 23;
+
 class StepTimer {
  public:
   void reserve(std::int64_t steps);

@@ -219,6 +219,9 @@ Recording parse_recording(std::string_view text, std::string file) {
     } else if (k == "h") {
       auto h = parse_double(v.text);
       if (!h || !std::isfinite(*h) || *h <= 0.0) fail(v.col, fmt::format("h must be a positive number of s, got '{}'", v.text));
+      if (*h < kMinRecordingStep || *h > kMaxRecordingStep)
+        fail(v.col, fmt::format("h = {} s is outside the steps a machine may take ({:g} s to {:g} s)", v.text,
+                                kMinRecordingStep, kMaxRecordingStep));
       r.h = *h;
     } else if (k == "steps") {
       auto n = parse_int(v.text);
@@ -293,9 +296,18 @@ Recording parse_recording(std::string_view text, std::string file) {
   if (!lines.next(line)) return r;
   split_words(line, w);
   if (r.version < 2 || w[0].text != "trace") fail(1, r.version < 2 ? "text after 'end'" : "expected 'trace' or the end of the file after 'end'");
+  const int trace_line = lines.line;
   if (!parse_trace(lines, line, w, r, fail))
     throw TextError(file, lines.line, 0, "unexpected end of file: expected the trace's 'end' (truncated recording?)");
   if (lines.next(line)) fail(1, "text after the trace's 'end'");
+  // The trace samples the whole run, every `every` steps: its rows bound the steps the header may
+  // claim (a replay runs and times every claimed step).
+  const std::int64_t covered = r.trace.steps.empty() ? 0 : r.trace.steps.back();
+  if (r.steps - covered > r.trace.every)
+    throw TextError(file, trace_line, 1,
+                    fmt::format("the trace ends at step {} (a row every {} steps), but the header claims {} steps; a "
+                                "recording's trace runs to its last step",
+                                covered, r.trace.every, r.steps));
   return r;
 }
 

@@ -63,6 +63,8 @@ struct SignalTrace {
 
 inline constexpr int kRecordingVersion = 2;
 inline constexpr double kMaxRecordingSeconds = 48.0 * 3600.0;  // simulated time a recording may claim
+inline constexpr double kMinRecordingStep = 1e-7;  // s: the steps a mechanism may take (its `step` key)
+inline constexpr double kMaxRecordingStep = 1.0;
 
 struct Recording {
   int version = kRecordingVersion;  // as read (written: always the current one)

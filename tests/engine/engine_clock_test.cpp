@@ -42,6 +42,26 @@ TEST(StepTimer, CountsOverrunsOfH) {
             "simulated 2 s in 1 s of wall time (2.0x real time, headless)\n");
 }
 
+// A run (or a recording) claiming 2^40 steps reserves a bounded timer, not 16 TB.
+TEST(StepTimer, ReservesAtMostKMaxTimedSteps) {
+  StepTimer t;
+  t.reserve(std::int64_t{1} << 40);
+  EXPECT_LE(t.samples().capacity(), static_cast<std::size_t>(kMaxTimedSteps) + 16);
+  for (int i = 0; i < 3; ++i) t.record(std::chrono::nanoseconds(100));
+  EXPECT_EQ(t.samples().size(), 3u);
+  t.reserve(100);
+  EXPECT_TRUE(t.samples().empty());
+}
+
+TEST(PacingClock, AStepTooLargeForNanosecondsIsNamed) {
+  try {
+    PacingClock clock(1e300);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "clock: step h = 1e+300 s is longer than an hour");
+  }
+}
+
 TEST(PacingClock, BoundariesComeFromTheStepCounterAndWaitsAreNeverEarly) {
   PacingClock clock(0.0013);
   EXPECT_EQ(clock.h_ns(), std::chrono::nanoseconds(1300000));

@@ -233,6 +233,24 @@ TEST(RecordingV2, HugeStepCountsAreRefused) {
             "r.rec:4:7: error: steps must be a step count, got '1099511627777'");
 }
 
+// 2^40 steps of a tiny h stay under 48 h: the step is bounded like a mechanism's, and a trace that
+// ends long before the claimed last step gives the claim away (the file bounds the run).
+TEST(RecordingV2, ClaimsBeyondTheFileAreRefused) {
+  EXPECT_EQ(error_of("hudsim-recording 2\nplugin p\nh 1e-9\n"),
+            "r.rec:3:3: error: h = 1e-9 s is outside the steps a machine may take (1e-07 s to 1 s)");
+  EXPECT_EQ(error_of("hudsim-recording 2\nplugin p\nh 1e300\n"),
+            "r.rec:3:3: error: h = 1e300 s is outside the steps a machine may take (1e-07 s to 1 s)");
+  const std::string head = "hudsim-recording 2\nplugin p\nh 1.5e-7\nsteps 1099511627776\nsource s\nhash 0x1\nprogram 0.1\nbuild b\n";
+  EXPECT_EQ(error_of(head + "controls\nend\ntrace 300000 a\n300000 1\n600000 2\nend\n"),
+            "r.rec:11:1: error: the trace ends at step 600000 (a row every 300000 steps), but the header claims "
+            "1099511627776 steps; a recording's trace runs to its last step");
+  // A trace to the last step is consistent (the last row may be up to one period before it).
+  const Recording r = parse_recording("hudsim-recording 2\nplugin p\nh 0.001\nsteps 250\nsource s\nhash 0x1\nprogram 0.1\n"
+                                      "build b\ncontrols\nend\ntrace 100 a\n100 1\n200 2\nend\n",
+                                      "r.rec");
+  EXPECT_EQ(r.steps, 250);
+}
+
 TEST(RecordingV2, TruncatedFilesNeverCrash) {
   const std::string text = format_recording(v2_recording());
   int parsed = 0;
