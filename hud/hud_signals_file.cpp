@@ -7,6 +7,8 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <map>
+#include <optional>
 #include <sstream>
 
 #include "dsl/dsl_diag.h"
@@ -25,12 +27,34 @@ struct Column {
 
 constexpr int kIgnored = -2;
 
-// What a reader needs besides the text: the signals it may ignore, and where its notes go.
+// What a reader needs besides the text: the signals it may ignore, where its notes go, and the
+// dimension of each signal whose dimension is known.
 struct Known {
   const std::vector<std::string>& names;
   std::vector<std::string>* notes;
+  const SignalDims* dims = nullptr;
   bool contains(const std::string& n) const { return std::find(names.begin(), names.end(), n) != names.end(); }
 };
+
+// The dimensions of the given sensors, and of the signals the layout's gauges show in a unit.
+SignalDims signal_dims(const HudModel& model, const SignalDims* given) {
+  SignalDims out = given ? *given : SignalDims{};
+  for (const auto& g : model.layout().gauges)
+    if (!g.source.empty() && !g.unit.name.empty() && !out.count(g.source))
+      if (auto u = dsl::parse_unit(g.unit.name)) out.emplace(g.source, u->dim);
+  return out;
+}
+
+std::string a_dim(const dsl::Dim& d) { return d.dimensionless() ? "dimensionless" : d.name(); }
+
+// The SI value of a cell; an overflow (1e308 km) is an error at the cell.
+double to_si(double v, const Column& c, const std::string& where, const std::string& cell) {
+  const double si = v * c.factor + c.offset;
+  if (!std::isfinite(si))
+    throw SignalsFileError(fmt::format("{}: error: '{}' overflows when converted to SI (the largest value is about 1.8e308)",
+                                       where, cell));
+  return si;
+}
 
 std::string trim(std::string s) {
   auto ws = [](unsigned char c) { return std::isspace(c) != 0; };
@@ -75,6 +99,13 @@ Column column_for(const HudModel& model, std::string header, const std::string& 
   if (!unit.empty()) {
     auto u = dsl::parse_unit(unit);
     if (!u) throw SignalsFileError(fmt::format("{}: error: unknown unit '{}'", where, unit));
+    std::optional<dsl::Dim> want;
+    if (c.slot == -1) want = dsl::dims::time;
+    else if (known.dims)
+      if (auto it = known.dims->find(header); it != known.dims->end()) want = it->second;
+    if (want && u->dim != *want)
+      throw SignalsFileError(fmt::format("{}: error: '{}' is {}, but the unit '{}' is {}", where, header, a_dim(*want), unit,
+                                         a_dim(u->dim)));
     c.factor = u->factor;
     c.offset = u->offset;
   }
@@ -103,9 +134,17 @@ std::vector<SignalsRow> read_csv(const HudModel& model, const std::string& path,
       start = comma + 1;
     }
     if (cols.empty()) {
+      std::map<int, std::pair<std::string, int>> first_of_slot;  // slot (time: -1) -> its header and column
       for (auto& [cell, col] : cells) {
-        cols.push_back(column_for(model, trim(cell), fmt::format("{}:{}:{}", path, line_no, col), known));
+        const std::string where = fmt::format("{}:{}:{}", path, line_no, col);
+        cols.push_back(column_for(model, trim(cell), where, known));
         if (cols.back().slot == -1) have_time = true;
+        if (cols.back().slot != kIgnored) {
+          auto [it, fresh] = first_of_slot.emplace(cols.back().slot, std::pair{trim(cell), col});
+          if (!fresh)
+            throw SignalsFileError(fmt::format("{}: error: column '{}' gives the same signal as column {} ('{}')", where,
+                                               trim(cell), it->second.second, it->second.first));
+        }
       }
       if (!have_time) throw SignalsFileError(fmt::format("{}:{}:1: error: the header has no 'time' column", path, line_no));
       continue;
@@ -122,7 +161,7 @@ std::vector<SignalsRow> read_csv(const HudModel& model, const std::string& path,
       double v = std::strtod(cell.c_str(), &end);
       if (cell.empty() || *end != '\0' || !std::isfinite(v))
         throw SignalsFileError(fmt::format("{}:{}:{}: error: '{}' is not a number", path, line_no, cells[i].second, cell));
-      v = v * cols[i].factor + cols[i].offset;
+      v = to_si(v, cols[i], fmt::format("{}:{}:{}", path, line_no, cells[i].second), cell);
       if (cols[i].slot == -1) r.time = v;
       else if (cols[i].slot >= 0) r.values[static_cast<std::size_t>(cols[i].slot)] = v;
     }
@@ -193,6 +232,7 @@ std::vector<SignalsRow> read_json(const HudModel& model, const std::string& path
     r.line = j.line;
     r.values.assign(model.signals().size(), 0.0);
     bool have_time = false;
+    std::map<std::string, std::string> seen;  // keys of this frame -> where
     j.expect('{');
     if (!j.peek('}'))
       while (true) {
@@ -204,8 +244,10 @@ std::vector<SignalsRow> read_json(const HudModel& model, const std::string& path
         // A key ignored once is noted once (its first frame), not in every frame.
         std::vector<std::string>* notes = known.notes && std::find(ignored.begin(), ignored.end(), key) == ignored.end()
                                               ? known.notes : nullptr;
-        Column c = column_for(model, key, at, Known{known.names, notes});
-        v = v * c.factor + c.offset;
+        Column c = column_for(model, key, at, Known{known.names, notes, known.dims});
+        if (auto [it, fresh] = seen.emplace(key, at); !fresh)
+          throw SignalsFileError(fmt::format("{}: error: \"{}\" appears twice in one frame (first at {})", at, key, it->second));
+        v = to_si(v, c, at, key);
         if (c.slot == -1) r.time = v, have_time = true;
         else if (c.slot >= 0) r.values[static_cast<std::size_t>(c.slot)] = v;
         else if (notes) ignored.push_back(key);
@@ -231,8 +273,10 @@ std::vector<SignalsRow> read_json(const HudModel& model, const std::string& path
 }  // namespace
 
 std::vector<SignalsRow> read_signals(const HudModel& model, const std::string& path, const std::string& text,
-                                     const std::vector<std::string>& known, std::vector<std::string>* notes) {
-  const Known k{known, notes};
+                                     const std::vector<std::string>& known, std::vector<std::string>* notes,
+                                     const SignalDims* dims) {
+  const SignalDims all_dims = signal_dims(model, dims);
+  const Known k{known, notes, &all_dims};
   std::size_t first = text.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && text[first] == '[') return read_json(model, path, text, k);
   return read_csv(model, path, text, k);

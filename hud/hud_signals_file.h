@@ -8,10 +8,12 @@
 // Frames are named by their time: frame_file_name().
 #pragma once
 
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "dsl/dsl_units.h"
 #include "hud/hud_primitives.h"
 
 namespace hudsim::hud {
@@ -30,9 +32,13 @@ struct SignalsRow {
 // Parses `text` (CSV, or JSON when it starts with '['); `path` names the file in messages.
 // Columns (keys) naming a signal of `known` that the layout does not read are ignored, each with one
 // "file:line:col: note: ..." line appended to `notes` (when given). Throws SignalsFileError.
+// A column's unit must have its signal's dimension: `dims` gives it for the machine's sensors; for the
+// others the display unit of a gauge that shows the signal does (the time column's is a time). A
+// name given twice, and a value that overflows when converted to SI, are errors too.
+using SignalDims = std::map<std::string, dsl::Dim, std::less<>>;
 std::vector<SignalsRow> read_signals(const HudModel& model, const std::string& path, const std::string& text,
                                      const std::vector<std::string>& known = {},
-                                     std::vector<std::string>* notes = nullptr);
+                                     std::vector<std::string>* notes = nullptr, const SignalDims* dims = nullptr);
 
 // The PNG name of a frame at `time` (s): "frame_t0012.500s.png", the time with 3 decimals and at least
 // 4 digits before the point, so names sort by time up to 9999.999 s (negative times: "frame_t-001.000s.png").

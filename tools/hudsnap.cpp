@@ -240,7 +240,8 @@ int run(int argc, char** argv) {
   app.add_option("--size", size_text, "frame size WxH")->capture_default_str();
   app.add_option("--background", bg_spec, "image under the HUD, or sky, soil, horizon, transparent (default: plain)");
   app.add_flag("--preview", show_preview, "open a window with a slider per signal");
-  app.add_option("--preview-frames", preview_frames, "close the preview after N frames (0: when closed)");
+  app.add_option("--preview-frames", preview_frames, "close the preview after N frames (0: when closed)")
+      ->check(CLI::Range(0, 1000000));
   app.add_option("--task", task, "draw the HUD as this task of the scenario shows it (highlights, blinks, messages)");
   try {
     app.parse(argc, argv);
@@ -263,14 +264,21 @@ int run(int argc, char** argv) {
       return preview(model, tree.machine_file >= 0 ? &tree.machine.sensors : nullptr, size, preview_frames, view.get(),
                      tree.scenario_file >= 0 ? &tree.scenario : nullptr, task_no);
     if (signals.empty() || out_dir.empty()) throw BadInput("give --signals FILE and --out DIR (or --preview)");
-    std::ifstream f(signals, std::ios::binary);
-    if (!f) throw BadInput(fmt::format("{}: error: cannot read the signals file", signals));
-    std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-    // Sensors of the input's machine that the layout does not draw are ignored with a note.
+    // The signals file is read like content: a regular file within the content size limit.
+    dsl::Session reader;
+    std::string text, why;
+    if (!reader.read_file(signals, text, &why))
+      throw BadInput(fmt::format("{}: error: cannot read the signals file: it {}", signals, why == "not found" ? "does not exist" : why));
+    // Sensors of the input's machine that the layout does not draw are ignored with a note; their
+    // dimensions check the columns' units.
     std::vector<std::string> known, notes;
+    hud::SignalDims dims;
     if (tree.machine_file >= 0)
-      for (const auto& d : tree.machine.sensors.sensors) known.push_back(d.name);
-    std::vector<hud::SignalsRow> rows = hud::read_signals(model, signals, text, known, &notes);
+      for (const auto& d : tree.machine.sensors.sensors) {
+        known.push_back(d.name);
+        dims.emplace(d.name, d.dim);
+      }
+    std::vector<hud::SignalsRow> rows = hud::read_signals(model, signals, text, known, &notes, &dims);
     for (const auto& n : notes) std::fprintf(stderr, "%s\n", n.c_str());
     std::filesystem::create_directories(out_dir);
     const bool transparent = bg_spec == "transparent";

@@ -84,6 +84,44 @@ TEST(SignalsFile, KnownSignalTheLayoutDoesNotDrawIsANote) {
 }
 
 // Frames are named by their time: sortable up to 9999.999 s, repeats numbered.
+// A column's unit must have its signal's dimension: the sensors' (when given), else the display unit
+// of the gauge that shows it; the time column's is a time.
+TEST(SignalsFile, AUnitOfAnotherDimensionIsAnError) {
+  HudModel m = model();
+  EXPECT_EQ(error_of(m, "time, engine.speed [kg]\n0, 1\n"),
+            "s.csv:1:7: error: 'engine.speed' is angular velocity, but the unit 'kg' is mass");
+  EXPECT_EQ(error_of(m, "time [m], engine.speed\n0, 1\n"), "s.csv:1:1: error: 'time' is time, but the unit 'm' is length");
+  const SignalDims sensors{{"bucket.mass", dsl::dims::mass}};
+  try {
+    read_signals(m, "s.csv", "time, bucket.mass [km/h]\n0, 1\n", {}, nullptr, &sensors);
+    FAIL();
+  } catch (const SignalsFileError& e) {
+    EXPECT_STREQ(e.what(), "s.csv:1:7: error: 'bucket.mass' is mass, but the unit 'km/h' is velocity");
+  }
+  EXPECT_NO_THROW(read_signals(m, "s.csv", "time [min], engine.speed [rad/s], bucket.mass [t]\n0, 1, 2\n"));
+}
+
+TEST(SignalsFile, ADuplicatedColumnIsAnError) {
+  HudModel m = model();
+  EXPECT_EQ(error_of(m, "time, engine.speed, bucket.mass, engine.speed [rpm]\n0, 1, 2, 3\n"),
+            "s.csv:1:34: error: column 'engine.speed [rpm]' gives the same signal as column 7 ('engine.speed')");
+  EXPECT_EQ(error_of(m, "time, time\n0, 1\n"), "s.csv:1:7: error: column 'time' gives the same signal as column 1 ('time')");
+  try {
+    read_signals(m, "s.json", "[{\"time\": 0, \"bucket.mass\": 1, \"bucket.mass\": 2}]");
+    FAIL();
+  } catch (const SignalsFileError& e) {
+    EXPECT_STREQ(e.what(), "s.json:1:32: error: \"bucket.mass\" appears twice in one frame (first at s.json:1:14)");
+  }
+}
+
+TEST(SignalsFile, AValueOverflowingInSiIsAnError) {
+  HudModel m = model();
+  EXPECT_EQ(error_of(m, "time, bucket.mass [t]\n0, 1e306\n"),
+            "s.csv:2:4: error: '1e306' overflows when converted to SI (the largest value is about 1.8e308)");
+  EXPECT_EQ(error_of(m, "time [h], bucket.mass\n1e305, 1\n"),
+            "s.csv:2:1: error: '1e305' overflows when converted to SI (the largest value is about 1.8e308)");
+}
+
 TEST(SignalsFile, FrameNamesFollowTheTime) {
   EXPECT_EQ(frame_file_name(12.5), "frame_t0012.500s.png");
   EXPECT_EQ(frame_file_name(0.0), "frame_t0000.000s.png");
