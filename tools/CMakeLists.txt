@@ -175,6 +175,23 @@ set_tests_properties(hudsim.simulate.failure_message PROPERTIES LABELS tools WIL
 add_test(NAME hudsim.model_info.json COMMAND hudsim model-info ${mech}/four_bar.machine --json)
 set_tests_properties(hudsim.model_info.json PROPERTIES LABELS tools
   PASS_REGULAR_EXPRESSION "\"constraints\": 5,[^}]*\"dynamic_constraints\": 2,[^}]*\"dof\": *1")
+# Numeric options are checked before anything runs: a step below the mechanism's 1e-7 s (1e-300 used
+# to overflow the step count, write t = 0 and exit 0), and more than 1e9 steps, are errors (exit 2).
+add_test(NAME hudsim.simulate.tiny_step COMMAND sh -c
+  "$<TARGET_FILE:hudsim> simulate ${mech}/pendulum.machine --duration 1 --step 1e-300 2>&1; echo exit=$?")
+set_tests_properties(hudsim.simulate.tiny_step PROPERTIES LABELS tools
+  PASS_REGULAR_EXPRESSION "--step: '1e-300' is outside \\[1e-07, 1\\].*exit=2")
+add_test(NAME hudsim.simulate.too_many_steps COMMAND sh -c
+  "$<TARGET_FILE:hudsim> simulate ${mech}/pendulum.machine --duration 1e6 --step 1e-6 2>&1; echo exit=$?")
+set_tests_properties(hudsim.simulate.too_many_steps PROPERTIES LABELS tools TIMEOUT 20
+  PASS_REGULAR_EXPRESSION "error: --duration 1e\\+06 s at a step of 1e-06 s is 1e\\+12 steps; at most 1e\\+09 are allowed.*exit=2")
+# hudlint's JSON and SARIF are valid JSON for any input: NUL bytes, control characters and invalid
+# UTF-8 in strings and outside them (parsed back by Python's json module).
+foreach(fmt json sarif)
+  add_test(NAME hudlint.${fmt}_is_valid_json_for_hostile_text COMMAND sh -c
+    "$<TARGET_FILE:hudlint> --format ${fmt} ${HUDSIM_SOURCE_DIR}/tests/dsl/golden/string_control_characters.in ${HUDSIM_SOURCE_DIR}/tests/dsl/golden/text_invalid_utf8_outside_strings.in | python3 -c 'import json,sys; d=json.load(sys.stdin); print(\"parsed\", len(d) if isinstance(d, list) else len(d[\"runs\"][0][\"results\"]))'")
+  set_tests_properties(hudlint.${fmt}_is_valid_json_for_hostile_text PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION "parsed [1-9]")
+endforeach()
 # The whole tractor: model-info counts the paper's structure; box_on_ground rests on its floor
 # (z = 0.1 m - m g / K = 0.0990 m) instead of falling through it (the contact section is assembled).
 add_test(NAME hudsim.model_info.tractor COMMAND hudsim model-info ${HUDSIM_SOURCE_DIR}/content/machines/tractor.machine --json)

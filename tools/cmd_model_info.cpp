@@ -3,11 +3,13 @@
 // apart), cut joints, coordinates, constraint equations and degrees of freedom (nv - numerical rank
 // of the constraint Jacobian at the assembled initial state), and the hydraulic, driveline, tire,
 // contact, servo, control-map and sensor components.
+#include <cmath>
 #include <cstdio>
 #include <fmt/format.h>
 #include <memory>
 
 #include "tools/cmd_mechanism.h"
+#include "tools/report/report_json.h"
 #include "tools/hudsim_commands.h"
 
 namespace hudsim::tools {
@@ -18,15 +20,10 @@ struct Options {
   bool json = false;
 };
 
-std::string js(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    if (c == '\n') { o += "\\n"; continue; }
-    o += c;
-  }
-  return o + "\"";
-}
+// A JSON string literal: escaped, invalid UTF-8 replaced (names come from content and files).
+std::string js(const std::string& s) { return report::json_string(s); }
+// A JSON number: 6 significant digits, null when not finite (JSON has no inf or NaN).
+std::string jn(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : std::string("null"); }
 
 template <class List, class F>
 std::string json_list(const List& list, F item) {
@@ -76,7 +73,7 @@ int run_model_info(const Options& o) {
     j += fmt::format("  \"position_coordinates\": {},\n  \"velocities\": {},\n  \"constraints\": {},\n"
                      "  \"dynamic_constraints\": {},\n  \"constraint_rank\": {},\n  \"dof\": {},\n",
                      m.nq, m.nv, m.constraint_count(), m.dynamic_row_count(), in.rank, in.dof);
-    j += fmt::format("  \"element_states\": {},\n  \"mass\": {:.6g},\n", m.nx, m.total_mass());
+    j += fmt::format("  \"element_states\": {},\n  \"mass\": {},\n", m.nx, jn(m.total_mass()));
     std::vector<std::string> body_names;
     for (int b = 1; b < m.body_count(); ++b) body_names.push_back(m.bodies[b].name);
     j += "  \"body_list\": " + json_list(body_names, js) + ",\n";
@@ -95,13 +92,13 @@ int run_model_info(const Options& o) {
                      names(h.cylinders));
     std::vector<int> gears;
     for (const auto& g : v.gearbox.gears) gears.push_back(g.number);
-    j += fmt::format("  \"driveline\": {{\"engine\": {}, \"gears\": {}, \"axles\": {}, \"fuel_tank_L\": {:.6g}}},\n",
+    j += fmt::format("  \"driveline\": {{\"engine\": {}, \"gears\": {}, \"axles\": {}, \"fuel_tank_L\": {}}},\n",
                      v.empty() ? "false" : "true",
                      json_list(gears, [](int g) { return std::to_string(g); }), names(v.axles),
-                     v.fuel.tank_capacity * 1e3);
+                     jn(v.fuel.tank_capacity * 1e3));
     j += "  \"tires\": " + json_list(v.wheels, [](const dsl::WheelDesc& w) {
-           return fmt::format("{{\"name\": {}, \"body\": {}, \"radius\": {:.6g}, \"width\": {:.6g}, \"discs\": {}}}",
-                              js(w.name), js(w.body), w.radius, w.width, w.discs);
+           return fmt::format("{{\"name\": {}, \"body\": {}, \"radius\": {}, \"width\": {}, \"discs\": {}}}",
+                              js(w.name), js(w.body), jn(w.radius), jn(w.width), w.discs);
          }) + ",\n";
     const int boxes = mc.contact ? static_cast<int>(mc.contact->model().boxes.size()) : 0;
     const int points = mc.contact ? static_cast<int>(mc.contact->model().points.size()) : 0;

@@ -21,6 +21,9 @@ struct Options {
   int every = 1;
 };
 
+// Steps of one simulate run: more would run for days (and overflow the count for a tiny step).
+constexpr double kMaxSteps = 1e9;
+
 int run_simulate(const Options& o) {
   auto desc = load_machine_desc(o.model);
   if (!desc) return 2;
@@ -78,7 +81,12 @@ int run_simulate(const Options& o) {
   // Whole steps of h, then one shorter step to land on the duration exactly (a remainder below
   // 1e-9 h is round-off of duration / h and is not stepped).
   const double ratio = o.duration / m.h;
-  long steps = static_cast<long>(std::floor(ratio + 1e-9));
+  if (!(ratio <= kMaxSteps)) {
+    std::fprintf(stderr, "hudsim simulate: error: --duration %g s at a step of %g s is %.3g steps; at most %.0g are allowed: "
+                 "give a larger --step or a shorter --duration\n", o.duration, m.h, ratio, kMaxSteps);
+    return 2;
+  }
+  const long steps = static_cast<long>(std::floor(ratio + 1e-9));
   const double rest = o.duration - static_cast<double>(steps) * m.h;
   const bool short_step = rest > 1e-9 * m.h;
   auto fail = [&](const physics::Status& st) {
@@ -110,7 +118,7 @@ const bool registered = register_command([](CLI::App& app) {
   sub->add_option("MODEL", opts->model, "machine file with a mechanism")->required();
   sub->add_option("--world", opts->world, "world file (default: flat rigid ground at z = 0)")->check(CLI::ExistingFile);
   sub->add_option("--duration", opts->duration, "simulated time (s)")->required()->check(number_in(0.0, 1e7));
-  sub->add_option("--step", opts->step, "integration step (s), default from the file")->check(number_in(0.0, 1.0, true));
+  sub->add_option("--step", opts->step, "integration step (s), default from the file")->check(number_in(1e-7, 1.0));
   sub->add_option("--integrator", opts->integrator, "rk4 or trapezoidal")->check(CLI::IsMember({"rk4", "trapezoidal"}));
   sub->add_option("--loop", opts->loop, "penalty, ali3p or lagrange")
       ->check(CLI::IsMember({"penalty", "ali3p", "lagrange"}));

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <limits>
 
 #include "dsl/dsl_lint.h"
 #include "tools/last_resort.h"
@@ -15,7 +16,8 @@ int run(int argc, char** argv) {
   hudsim::dsl::LintOptions options;
   app.add_option("PATH", paths, "files or folders to check")->required();
   app.add_flag("--strict", options.strict, "treat warnings as errors");
-  app.add_option("--max-warnings", options.max_warnings, "fail (exit 1) when there are more warnings than N");
+  app.add_option("--max-warnings", options.max_warnings, "fail (exit 1) when there are more warnings than N")
+      ->check(CLI::Range(0, std::numeric_limits<int>::max()));
   app.add_option("--format", options.format, "output format: text, json or sarif (SARIF 2.1.0)")
       ->check(CLI::IsMember({"text", "json", "sarif"}));
   app.add_option("--exclude", options.exclude,
