@@ -26,8 +26,13 @@ void SourceFile::line_col(uint32_t offset, int& line, int& col) const {
   const uint32_t from = index == 0 && std::string_view(text).starts_with(kUtf8Bom) && offset >= kUtf8Bom.size()
                             ? static_cast<uint32_t>(kUtf8Bom.size())
                             : line_starts[index];
-  for (uint32_t i = from; i < offset; ++i)
-    if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) ++col;
+  // A column per code point; each byte that is not UTF-8 counts as one (as the snippet shows it).
+  const std::string_view t(text);
+  for (uint32_t i = from; i < offset; ++col) {
+    uint32_t cp = 0;
+    const size_t n = utf8_sequence(t, i, cp);
+    i += n == 0 ? 1 : static_cast<uint32_t>(n);
+  }
 }
 
 std::string_view SourceFile::line_text(int line) const {
@@ -232,7 +237,6 @@ std::string printable(std::string_view text) {
     if (n == 0) {
       out += "\xef\xbf\xbd";
       ++i;
-      while (i < text.size() && (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80) ++i;  // counted as no column
       continue;
     }
     if (cp == '\t') out += ' ';
@@ -257,8 +261,11 @@ void render_snippet(std::string& out, const SourceFile& f, SourceRange r) {
   if (end_line == line && end_col > col) width = end_col - col;
   if (end_line > line) {
     int line_cols = 1;
-    for (char c : text)
-      if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) ++line_cols;
+    for (size_t i = 0; i < text.size(); ++line_cols) {
+      uint32_t cp = 0;
+      const size_t n = utf8_sequence(text, i, cp);
+      i += n == 0 ? 1 : n;
+    }
     width = std::max(1, line_cols - col);
   }
   // A very long line (a generated condition of thousands of terms) shows a window around the

@@ -49,16 +49,16 @@ TEST(SchemaMechanism, DuplicatesAndUnknownBodiesAreStillFound) {
 }
 
 TEST(SchemaMechanism, LoopsInAMechanismBeyondTheCoordinateLimitAreRefused) {
-  MachineDesc m;
-  EXPECT_EQ(load(chain(kMaxLoopCoordinates, true), m), "");
-  const std::string out = load(chain(kMaxLoopCoordinates + 1, true), m);
+  MachineDesc at_limit, over, tree;
+  EXPECT_EQ(load(chain(kMaxLoopCoordinates, true), at_limit), "");
+  const std::string out = load(chain(kMaxLoopCoordinates + 1, true), over);
   EXPECT_NE(out.find(fmt::format("chain.machine:{}:11: error[E026]: a mechanism with cut joints may have at most {} velocity "
                                  "coordinates, this one has {}",
                                  4 + 2 * (kMaxLoopCoordinates + 1), kMaxLoopCoordinates, kMaxLoopCoordinates + 1)),
             std::string::npos)
       << out.substr(0, 2000);
   // Without the cut joint the same tree is fine: open trees are solved in linear time.
-  EXPECT_EQ(load(chain(kMaxLoopCoordinates + 1, false), m), "");
+  EXPECT_EQ(load(chain(kMaxLoopCoordinates + 1, false), tree), "");
 }
 
 TEST(SchemaMechanism, MoreBodiesThanTheLimitAreRefused) {
