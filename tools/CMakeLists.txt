@@ -186,10 +186,10 @@ add_test(NAME hudsim.simulate.too_many_steps COMMAND sh -c
 set_tests_properties(hudsim.simulate.too_many_steps PROPERTIES LABELS tools TIMEOUT 20
   PASS_REGULAR_EXPRESSION "error: --duration 1e\\+06 s at a step of 1e-06 s is 1e\\+12 steps; at most 1e\\+09 are allowed.*exit=2")
 # hudlint's JSON and SARIF are valid JSON for any input: NUL bytes, control characters and invalid
-# UTF-8 in strings and outside them (parsed back by Python's json module).
+# UTF-8 in strings and outside them (decoded as strict UTF-8 and parsed back by Python's json module).
 foreach(fmt json sarif)
   add_test(NAME hudlint.${fmt}_is_valid_json_for_hostile_text COMMAND sh -c
-    "$<TARGET_FILE:hudlint> --format ${fmt} ${HUDSIM_SOURCE_DIR}/tests/dsl/golden/string_control_characters.in ${HUDSIM_SOURCE_DIR}/tests/dsl/golden/text_invalid_utf8_outside_strings.in | python3 -c 'import json,sys; d=json.load(sys.stdin); print(\"parsed\", len(d) if isinstance(d, list) else len(d[\"runs\"][0][\"results\"]))'")
+    "$<TARGET_FILE:hudlint> --format ${fmt} ${HUDSIM_SOURCE_DIR}/tests/dsl/golden/string_control_characters.in ${HUDSIM_SOURCE_DIR}/tests/dsl/golden/text_invalid_utf8_outside_strings.in | python3 -c 'import json,sys; d=json.loads(sys.stdin.buffer.read().decode(\"utf-8\")); print(\"parsed\", len(d) if isinstance(d, list) else len(d[\"runs\"][0][\"results\"]))'")
   set_tests_properties(hudlint.${fmt}_is_valid_json_for_hostile_text PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION "parsed [1-9]")
 endforeach()
 # The whole tractor: model-info counts the paper's structure; box_on_ground rests on its floor
