@@ -40,6 +40,17 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hudsnap.cpp)
   add_test(NAME hudsnap.unknown_signal
            COMMAND hudsnap ${HUDSIM_SOURCE_DIR}/content/hud/default.hud --signals ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_bad.csv
                    --out ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_frames)
+  # A signals file is read like content (never a device, never unbounded); a column's unit must have
+  # its signal's dimension (the machine's sensor: engine.speed is an angular velocity).
+  add_test(NAME hudsnap.signals_from_a_device COMMAND sh -c
+    "$<TARGET_FILE:hudsnap> ${HUDSIM_SOURCE_DIR}/content/hud/default.hud --signals /dev/zero --out ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_frames 2>&1; echo exit=$?")
+  set_tests_properties(hudsnap.signals_from_a_device PROPERTIES TIMEOUT 10
+    PASS_REGULAR_EXPRESSION "/dev/zero: error: cannot read the signals file: it is not a regular file \\(a device, a pipe or a socket\\)\nexit=2")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_kg.csv "time, engine.speed [kg]\n0, 1500\n")
+  add_test(NAME hudsnap.unit_of_another_dimension COMMAND sh -c
+    "$<TARGET_FILE:hudsnap> ${HUDSIM_SOURCE_DIR}/content/hud/default.hud --signals ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_kg.csv --out ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_frames 2>&1; echo exit=$?")
+  set_tests_properties(hudsnap.unit_of_another_dimension PROPERTIES
+    PASS_REGULAR_EXPRESSION "hudsnap_kg.csv:1:7: error: 'engine.speed' is angular velocity, but the unit 'kg' is mass\nexit=2")
   # The compact HUD's states: frames named by the CSV's time; a sensor the layout does not draw is a note.
   add_test(NAME hudsnap.compact_states COMMAND sh -c
     "rm -rf hudsnap_compact && $<TARGET_FILE:hudsnap> ${HUDSIM_SOURCE_DIR}/content/scenarios/compact.scenario --signals ${HUDSIM_SOURCE_DIR}/content/inputs/compact_states.csv --out hudsnap_compact --size 640x360 2>&1; echo exit=$?; ls hudsnap_compact"
