@@ -6,30 +6,12 @@
 
 #include "dsl/dsl.h"
 #include "dsl/dsl_condition.h"
+#include "dsl/dsl_editor.h"
 #include "dsl/lint_hud.h"
 
 namespace hudsim::dsl {
 
 namespace {
-
-std::string form_of(const Key& k) {
-  std::string f = std::string(k.name);
-  for (const auto& l : k.labels)
-    f += l.type.list ? fmt::format(" <{}>, ...", l.name) : l.optional ? fmt::format(" [{}]", l.name) : fmt::format(" <{}>", l.name);
-  if (k.has_value) f += " = <value>";
-  if (k.when == Key::When::Required) f += " when <condition>";
-  if (k.when == Key::When::Optional) f += " [when <condition>]";
-  if (k.section) f += k.block_optional ? " [{ ... }]" : " { ... }";
-  return f;
-}
-
-std::string card_of(const Key& k) {
-  switch (k.card) {
-    case Card::Required: return "required";
-    case Card::Many: return "any number";
-    default: return "optional";
-  }
-}
 
 std::string escape(std::string s) {
   std::string out;
@@ -57,7 +39,7 @@ void section(std::string& out, const Section& s, const std::string& title, std::
     for (const auto& l : k.labels)
       type += fmt::format("{}`{}`: {}", type.empty() ? "" : "; ", l.name, l.type.describe());
     if (k.section) type += fmt::format("{}block `{}`", type.empty() ? "" : "; ", child_title(title, k));
-    out += fmt::format("| `{}` | {} | {} | {} | {} |\n", escape(form_of(k)), escape(type), card_of(k),
+    out += fmt::format("| `{}` | {} | {} | {} | {} |\n", escape(key_form(k)), escape(type), key_cardinality(k),
                        k.default_text.empty() ? "" : "`" + escape(std::string(k.default_text)) + "`", escape(std::string(k.doc)));
   }
   for (const Key& k : s.keys)
