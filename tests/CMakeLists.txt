@@ -23,6 +23,9 @@ hudsim_test_area(report hudsim_report opencv_imgcodecs)
 hudsim_test_area(replay hudsim_replay)
 hudsim_test_area(results hudsim_results)
 hudsim_test_area(play hudsim_play)
+# The language server, in-process and through `hudlint --lsp` on pipes (so the program is built first).
+hudsim_test_area(lsp hudsim_lsp)
+add_dependencies(lsp_tests hudlint)
 
 # The scene view on the headless GL context (Mesa's llvmpipe through EGL; no X server, no GPU).
 file(GLOB scene_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scene/*_test.cpp)
@@ -48,6 +51,8 @@ foreach(src ${bench_sources})
   target_link_libraries(${name} PRIVATE hudsim_engine hudsim_physics_plugin hudsim_hud hudsim_dsl benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE HUDSIM_CONTENT_DIR="${HUDSIM_SOURCE_DIR}/content")
 endforeach()
+# The language server's benchmark drives tools/lsp/.
+target_link_libraries(lsp_bench PRIVATE hudsim_lsp)
 # The scene view's benchmark draws through tools/scene_view.cpp.
 target_sources(scene_bench PRIVATE ${HUDSIM_SOURCE_DIR}/tools/scene_view.cpp)
 target_link_libraries(scene_bench PRIVATE hudsim_scene hudsim_replay opencv_videoio)

@@ -2,6 +2,7 @@
 add_subdirectory(report)
 add_subdirectory(replay)
 add_subdirectory(results)
+add_subdirectory(lsp)
 # The play window: SDL2 (window, devices, audio), OpenGL through libepoxy, a physics thread.
 find_package(SDL2 REQUIRED CONFIG)
 find_package(Threads REQUIRED)
@@ -20,7 +21,7 @@ target_include_directories(hudsim PRIVATE ${HUDSIM_SOURCE_DIR})
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hudlint.cpp)
   add_executable(hudlint hudlint.cpp)
-  target_link_libraries(hudlint PRIVATE hudsim_dsl hudsim_hud CLI11::CLI11)
+  target_link_libraries(hudlint PRIVATE hudsim_dsl hudsim_hud hudsim_lsp CLI11::CLI11)
   target_compile_definitions(hudlint PRIVATE HUDSIM_CONTENT_DIR="${HUDSIM_SOURCE_DIR}/content")
   target_include_directories(hudlint PRIVATE ${HUDSIM_SOURCE_DIR})
 endif()

@@ -1,19 +1,26 @@
 // hudlint PATH...: checks content files and whole scenario trees (a scenario pulls in its
 // machine, world and HUD). Exit codes: 0 no errors, 1 errors (or more warnings than
 // --max-warnings), 2 could not run (unreadable input, bad usage).
+// hudlint --lsp: the same checks live in the author's editor, as a language server on stdin/stdout
+// (tools/lsp/lsp_server.h); exit code 0 after the client's shutdown, 1 without.
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <cstdio>
+#include <iostream>
 
 #include "dsl/dsl_lint.h"
 #include "tools/last_resort.h"
+#include "tools/lsp/lsp_server.h"
 
 namespace {
 int run(int argc, char** argv) {
   CLI::App app{"hudlint: check hudsim content (machines, worlds, HUD layouts, scenarios)"};
   std::vector<std::string> paths;
   hudsim::dsl::LintOptions options;
-  app.add_option("PATH", paths, "files or folders to check")->required();
+  bool lsp = false;
+  app.add_option("PATH", paths, "files or folders to check");
+  app.add_flag("--lsp", lsp, "run as a language server on stdin/stdout (live diagnostics, hover, completion in an editor)");
   app.add_flag("--strict", options.strict, "treat warnings as errors");
   app.add_option("--max-warnings", options.max_warnings, "fail (exit 1) when there are more warnings than N");
   app.add_option("--format", options.format, "output format: text, json or sarif (SARIF 2.1.0)")
@@ -26,6 +33,19 @@ int run(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     int code = app.exit(e);
     return code == 0 ? 0 : 2;
+  }
+  if (lsp) {
+    if (!paths.empty()) {
+      std::fprintf(stderr, "hudlint: --lsp takes no PATH (the editor sends the files it opens)\n");
+      return 2;
+    }
+    std::signal(SIGPIPE, SIG_IGN);  // an editor that goes away ends the input; writes then fail quietly
+    std::ios::sync_with_stdio(false);
+    return hudsim::lsp::serve(std::cin, std::cout);
+  }
+  if (paths.empty()) {
+    std::fprintf(stderr, "hudlint: no input (usage: hudlint [options] PATH..., or hudlint --lsp; --help lists the options)\n");
+    return 2;
   }
   std::string report, summary;
   int code = hudsim::dsl::run_hudlint(paths, options, report, summary);

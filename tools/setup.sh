@@ -17,14 +17,15 @@ case "$mode" in
   *) echo "setup.sh: unknown option '$mode' (expected --run or --test)" >&2; exit 2 ;;
 esac
 
-# The Debian 12 packages of DESIGN.md section 3 (plus spdlog/fmt for logging, clang for the fuzzer).
+# The Debian 12 packages of DESIGN.md section 3 (plus spdlog/fmt for logging, nlohmann-json for
+# hudlint's language server, clang for the fuzzer).
 # The scene view: OpenGL through libepoxy, headless through EGL on Mesa (llvmpipe); libepoxy loads
 # libGL.so.1 even for EGL, so libgl1 and Mesa's drivers (libgl1-mesa-dri) are named explicitly.
 # The play window's tests run under Xvfb (xvfb-run needs xauth).
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev libode-dev libassimp-dev libopencv-dev libopencv-contrib-dev
-  libcli11-dev libspdlog-dev libfmt-dev libsdl2-dev libsqlite3-dev fonts-dejavu-core
+  libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev libsdl2-dev libsqlite3-dev fonts-dejavu-core
   libepoxy-dev libegl-dev libegl1 libegl-mesa0 libgl1 libgl1-mesa-dri
   xvfb xauth
   libgtest-dev libgmock-dev libbenchmark-dev
