@@ -307,3 +307,55 @@ TEST(LspServer, AnswersBadMessagesWithJsonRpcErrorsAndKeepsGoing) {
 }
 
 }  // namespace
+
+namespace {
+
+// The shipped scenario as it is, opened in the editor: values of a choice key, gauge names after
+// `show`, units of the key's dimension replacing the unit typed so far; nothing in comments and strings.
+TEST(LspServer, CompletesChoicesGaugesAndUnitsOnTheShippedScenario) {
+  std::string text;
+  {
+    hudsim::dsl::Session s;
+    ASSERT_TRUE(s.read_file(kContent + "/scenarios/default.scenario", text));
+  }
+  Server server;
+  initialize(server, json::object());
+  const std::string uri = content_uri("scenarios/default.scenario");
+  json diags = published(send(server, open(uri, text)), uri);
+  EXPECT_EQ(diags["diagnostics"], json::array()) << diags.dump(2);
+  // The position of `word` in the first line holding `line_text` (ASCII lines: UTF-16 = bytes).
+  auto where = [&](const std::string& line_text, const std::string& word, int& line, int& character) {
+    line = 0;
+    for (size_t start = 0; start < text.size(); ++line) {
+      const size_t end = text.find('\n', start);
+      const std::string l = text.substr(start, end - start);
+      if (l.find(line_text) != std::string::npos) {
+        character = static_cast<int>(l.find(word));
+        return;
+      }
+      start = end + 1;
+    }
+    ADD_FAILURE() << "no line with " << line_text;
+  };
+  int line = 0, character = 0;
+  where("priority = warning", "warning", line, character);
+  EXPECT_EQ(labels(result_of(server.handle(request(2, "textDocument/completion", at(uri, line, character))), 2)),
+            (std::vector<std::string>{"info", "warning", "danger"}));
+  where("show tach, lift, tilt", "lift", line, character);
+  const std::vector<std::string> gauges = labels(result_of(server.handle(request(3, "textDocument/completion", at(uri, line, character))), 3));
+  EXPECT_TRUE(has(gauges, "tach") && has(gauges, "lift") && has(gauges, "load")) << ::testing::PrintToString(gauges);
+  // "10 m|in": the "m" typed so far is replaced by a unit of time.
+  where("time_limit = 10 min", "min", line, character);
+  json units = result_of(server.handle(request(4, "textDocument/completion", at(uri, line, character + 1))), 4);
+  EXPECT_TRUE(has(labels(units), "min") && !has(labels(units), "kg")) << units.dump();
+  for (const json& item : units["result"]["items"]) {
+    EXPECT_EQ(item["textEdit"]["range"], range(line, character, line, character + 1));
+  }
+  // Nothing inside a comment or a string.
+  where("// The score", "score", line, character);
+  EXPECT_TRUE(labels(result_of(server.handle(request(5, "textDocument/completion", at(uri, line, character))), 5)).empty());
+  where("message = \"OUT OF FUEL\"", "FUEL", line, character);
+  EXPECT_TRUE(labels(result_of(server.handle(request(6, "textDocument/completion", at(uri, line, character))), 6)).empty());
+}
+
+}  // namespace
