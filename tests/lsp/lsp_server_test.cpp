@@ -351,6 +351,20 @@ TEST(LspServer, CompletesChoicesGaugesAndUnitsOnTheShippedScenario) {
   for (const json& item : units["result"]["items"]) {
     EXPECT_EQ(item["textEdit"]["range"], range(line, character, line, character + 1));
   }
+  // Go to definition: a signal to its sensor, a gauge to the HUD, a named condition to its entry.
+  where("metric fuel {", "fuel.level", line, character);
+  json target = result_of(server.handle(request(7, "textDocument/definition", at(uri, line, character + 2))), 7)["result"];
+  EXPECT_EQ(target["uri"], content_uri("machines/tractor.machine")) << target.dump();
+  where("show tach, lift, tilt", "lift", line, character);
+  target = result_of(server.handle(request(8, "textDocument/definition", at(uri, line, character))), 8)["result"];
+  EXPECT_EQ(target["uri"], content_uri("hud/default.hud")) << target.dump();
+  int condition_line = 0;
+  where("condition at_marks =", "at_marks", condition_line, character);
+  const int name_at = character;
+  where("when at_marks {", "at_marks", line, character);
+  target = result_of(server.handle(request(9, "textDocument/definition", at(uri, line, character))), 9)["result"];
+  EXPECT_EQ(target["uri"], uri);
+  EXPECT_EQ(target["range"], range(condition_line, name_at, condition_line, name_at + 8));
   // Nothing inside a comment or a string.
   where("// The score", "score", line, character);
   EXPECT_TRUE(labels(result_of(server.handle(request(5, "textDocument/completion", at(uri, line, character))), 5)).empty());

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "tools/lsp/lsp_completion.h"
+#include "tools/lsp/lsp_definition.h"
 #include "tools/lsp/lsp_hover.h"
 #include "tools/lsp/lsp_transport.h"
 #include "tools/lsp/lsp_uri.h"
@@ -117,6 +118,7 @@ json Server::request(const std::string& method, const json& params) {
   }
   if (method == "textDocument/hover") return hover(params);
   if (method == "textDocument/completion") return completion(params);
+  if (method == "textDocument/definition") return definition(params);
   throw RpcError{kMethodNotFound, fmt::format("unknown method '{}'", method)};
 }
 
@@ -130,6 +132,7 @@ json Server::initialize(const json& params) {
            {{"positionEncoding", encoding_name(options_.encoding)},
             {"textDocumentSync", {{"openClose", true}, {"change", 2}, {"save", {{"includeText", false}}}}},
             {"hoverProvider", true},
+            {"definitionProvider", true},
             {"completionProvider", {{"triggerCharacters", {".", "="}}, {"resolveProvider", false}}}}},
           {"serverInfo", {{"name", "hudlint"}, {"version", "0.1"}}}};
 }
@@ -277,6 +280,17 @@ json Server::completion(const json& params) {
   if (!lint) return {{"isIncomplete", false}, {"items", json::array()}};
   const uint32_t offset = doc.text.offset(position_param(params.at("position")), options_.encoding);
   return completion_at(doc, *lint, offset, options_.encoding);
+}
+
+json Server::definition(const json& params) {
+  const Document& doc = document(params);
+  const LintResult* lint = workspace_.result(doc.uri);
+  if (!lint) return nullptr;
+  const uint32_t offset = doc.text.offset(position_param(params.at("position")), options_.encoding);
+  const auto target = definition_at(*lint, offset);
+  if (!target) return nullptr;
+  const dsl::SourceFile& file = lint->session.sources.file(target->file);
+  return {{"uri", workspace_.uri_of(file.path)}, {"range", range_json(file, target->begin, target->end, options_.encoding)}};
 }
 
 int serve(std::istream& in, std::ostream& out) {

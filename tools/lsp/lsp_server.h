@@ -8,7 +8,8 @@
 // open import's unsaved text wins over the disk). A change relints the open documents that read the
 // changed file, then publishDiagnostics goes to each file whose diagnostics changed (an import's
 // diagnostics go to the imported file's URI; a file linted by several open documents gets the union).
-// Requests: textDocument/hover, textDocument/completion (lsp_hover.h, lsp_completion.h).
+// Requests: textDocument/hover, textDocument/completion, textDocument/definition (lsp_hover.h,
+// lsp_completion.h, lsp_definition.h).
 // Robustness: malformed JSON answers -32700, a request without a method -32600, an unknown method
 // -32601, bad parameters -32602, a request before initialize -32002, and after shutdown -32600;
 // an exception in a handler answers -32603; nothing a client sends stops the server but `exit`.
@@ -50,6 +51,7 @@ class Server {
   json initialize(const json& params);
   json hover(const json& params);
   json completion(const json& params);
+  json definition(const json& params);
   void changed(const std::string& path);  // relint the open documents that read `path`
   void publish(const std::set<std::string>& roots, std::vector<json>& out);
   Document& document(const json& params);
