@@ -84,6 +84,7 @@ void BM_LspChange1000Lines(benchmark::State& state) {
   state.counters["lines"] = static_cast<double>(std::count(text.begin(), text.end(), '\n'));
   const lsp::LintResult* lint = server.workspace().result(uri);
   state.counters["files"] = lint ? static_cast<double>(lint->paths.size()) : 0.0;
+  state.counters["last_lint_ms"] = lint ? lint->milliseconds : 0.0;  // of the last change: the lint alone
 }
 BENCHMARK(BM_LspChange1000Lines)->Unit(benchmark::kMillisecond);
 

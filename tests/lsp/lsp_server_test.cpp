@@ -216,16 +216,21 @@ TEST(LspServer, ImportedFilesAreLintedFromTheEditorAndReportedAtTheirUri) {
   ASSERT_FALSE(own.is_null());
 
   // Fixing the HUD in the editor relints the scenario too (it read the HUD): both are clean.
-  const int line = static_cast<int>(std::count(broken.begin(), broken.begin() + static_cast<long>(at_source), '\n'));
   const auto fixed = send(server, notify("textDocument/didChange", {{"textDocument", {{"uri", hud_uri}, {"version", 2}}},
                                                                     {"contentChanges", {{{"text", hud}}}}}));
   EXPECT_EQ(published(fixed, hud_uri)["diagnostics"], json::array());
   EXPECT_EQ(published(fixed, scenario_uri)["diagnostics"], json::array());
-  EXPECT_GT(line, 0);
 
-  // Closing the HUD: the scenario now reads it from disk (clean), and the HUD's URI is cleared.
+  // Broken again, then closed unsaved: the scenario reads the HUD from disk (clean), so the HUD's
+  // diagnostics are withdrawn.
+  const auto again = send(server, notify("textDocument/didChange", {{"textDocument", {{"uri", hud_uri}, {"version", 3}}},
+                                                                    {"contentChanges", {{{"text", broken}}}}}));
+  EXPECT_EQ(published(again, hud_uri)["diagnostics"].size(), 1u);
   const auto closed = send(server, notify("textDocument/didClose", {{"textDocument", {{"uri", hud_uri}}}}));
-  EXPECT_TRUE(published(closed, hud_uri).is_null() || published(closed, hud_uri)["diagnostics"] == json::array());
+  ASSERT_FALSE(published(closed, hud_uri).is_null());
+  EXPECT_EQ(published(closed, hud_uri)["diagnostics"], json::array());
+  EXPECT_FALSE(published(closed, hud_uri).contains("version"));  // no longer open
+  EXPECT_EQ(published(closed, scenario_uri)["diagnostics"], json::array());
 }
 
 TEST(LspServer, NegotiatesUtf8AndOtherwiseCountsUtf16) {

@@ -184,20 +184,9 @@ void Server::notification(const std::string& method, const json& params, std::ve
     workspace_.close(uri);
     pending_.erase(uri);
     // Its diagnostics go, except those that documents importing it still find (in its saved text).
-    std::map<std::string, json> gone = std::move(contributions_[uri]);
+    for (const auto& [target, list] : contributions_[uri]) stale_.insert(target);
     contributions_.erase(uri);
     changed(path);
-    for (json& m : flush()) out.push_back(std::move(m));
-    for (const auto& [target, list] : gone) {
-      json merged = json::array();
-      for (const auto& [root, by_uri] : contributions_)
-        if (auto it = by_uri.find(target); it != by_uri.end())
-          for (const json& d : it->second) merged.push_back(d);
-      if (published_[target] != merged.dump()) {
-        published_[target] = merged.dump();
-        out.push_back(notification_message("textDocument/publishDiagnostics", {{"uri", target}, {"diagnostics", merged}}));
-      }
-    }
   } else if (method == "workspace/didChangeWatchedFiles") {
     for (const auto& [uri, d] : workspace_.documents()) pending_.insert(uri);
   }
@@ -212,54 +201,55 @@ void Server::changed(const std::string& path) {
 
 std::vector<json> Server::flush() {
   std::vector<json> out;
-  if (pending_.empty()) return out;
-  std::set<std::string> roots;
+  std::set<std::string> roots, targets;
   roots.swap(pending_);
+  targets.swap(stale_);
   for (const std::string& uri : roots) {
-    if (!workspace_.find(uri)) continue;
-    try {
-      workspace_.lint(uri);
-    } catch (const std::exception& e) {
-      // The previous lint (if any) stays; the server goes on.
-      out.push_back(log_message(1, fmt::format("{}: internal error while linting: {}", uri, e.what())));
+    const LintResult* lint = nullptr;
+    if (workspace_.find(uri)) {
+      try {
+        lint = &workspace_.lint(uri);
+      } catch (const std::exception& e) {
+        // The previous lint (if any) stays; the server goes on.
+        out.push_back(log_message(1, fmt::format("{}: internal error while linting: {}", uri, e.what())));
+        lint = workspace_.result(uri);
+      }
     }
-  }
-  publish(roots, out);
-  return out;
-}
-
-void Server::publish(const std::set<std::string>& roots, std::vector<json>& out) {
-  std::set<std::string> targets;
-  for (const std::string& root : roots) {
-    const LintResult* lint = workspace_.result(root);
     if (!lint) continue;
-    auto& slot = contributions_[root];
-    for (const auto& [uri, list] : slot) targets.insert(uri);
-    slot = diagnostics_by_uri(workspace_, root, *lint, options_);
-    for (const auto& [uri, list] : slot) targets.insert(uri);
+    auto& slot = contributions_[uri];
+    for (const auto& [target, list] : slot) targets.insert(target);
+    slot = diagnostics_by_uri(workspace_, uri, *lint, options_);
+    for (const auto& [target, list] : slot) targets.insert(target);
   }
   for (const std::string& target : targets) {
-    // The union over every open document's lint, without repeats, in position order.
-    std::vector<json> merged;
-    std::set<std::string> seen;
-    for (const auto& [root, by_uri] : contributions_)
-      if (auto it = by_uri.find(target); it != by_uri.end())
-        for (const json& d : it->second)
-          if (seen.insert(d.dump()).second) merged.push_back(d);
-    std::stable_sort(merged.begin(), merged.end(), [](const json& a, const json& b) {
-      const json &sa = a["range"]["start"], &sb = b["range"]["start"];
-      return std::pair(sa["line"].get<int>(), sa["character"].get<int>()) < std::pair(sb["line"].get<int>(), sb["character"].get<int>());
-    });
-    json list = json::array();
-    for (json& d : merged) list.push_back(std::move(d));
-    const std::string text = list.dump();
-    const bool linted_itself = roots.count(target) > 0;
-    if (!linted_itself && published_[target] == text) continue;
-    published_[target] = text;
+    json list = merged(target);
+    std::string text = list.dump();
+    // A relinted document is always answered (its version moved); other files only when they changed.
+    if (!roots.count(target) && published_[target] == text) continue;
+    published_[target] = std::move(text);
     json params = {{"uri", target}, {"diagnostics", std::move(list)}};
     if (const Document* doc = workspace_.find(target)) params["version"] = doc->version;
     out.push_back(notification_message("textDocument/publishDiagnostics", std::move(params)));
   }
+  return out;
+}
+
+json Server::merged(const std::string& target) const {
+  // The union over every open document's lint, without repeats, in position order.
+  std::vector<json> all;
+  std::set<std::string> seen;
+  for (const auto& [root, by_uri] : contributions_)
+    if (auto it = by_uri.find(target); it != by_uri.end())
+      for (const json& d : it->second)
+        if (seen.insert(d.dump()).second) all.push_back(d);
+  std::stable_sort(all.begin(), all.end(), [](const json& a, const json& b) {
+    const json &sa = a.at("range").at("start"), &sb = b.at("range").at("start");
+    return std::pair(sa.at("line").get<int>(), sa.at("character").get<int>()) <
+           std::pair(sb.at("line").get<int>(), sb.at("character").get<int>());
+  });
+  json list = json::array();
+  for (json& d : all) list.push_back(std::move(d));
+  return list;
 }
 
 json Server::hover(const json& params) {

@@ -37,7 +37,7 @@ class Server {
   std::vector<nlohmann::json> handle_text(const std::string& body);
   // Lints the documents changed since the last flush and returns their publishDiagnostics.
   std::vector<nlohmann::json> flush();
-  bool has_pending() const { return !pending_.empty(); }
+  bool has_pending() const { return !pending_.empty() || !stale_.empty(); }
 
   bool exit_requested() const { return exit_; }
   int exit_code() const { return shutdown_ ? 0 : 1; }
@@ -53,13 +53,14 @@ class Server {
   json completion(const json& params);
   json definition(const json& params);
   void changed(const std::string& path);  // relint the open documents that read `path`
-  void publish(const std::set<std::string>& roots, std::vector<json>& out);
+  json merged(const std::string& uri) const;  // the diagnostics of `uri` over every open document's lint
   Document& document(const json& params);
 
   Workspace workspace_;
   DiagnosticOptions options_;
   bool initialized_ = false, shutdown_ = false, exit_ = false;
   std::set<std::string> pending_;  // open documents to relint
+  std::set<std::string> stale_;    // URIs to publish again (a closed document's lint reported on them)
   // What each open document's lint says about each URI, and what was last published per URI.
   std::map<std::string, std::map<std::string, json>> contributions_;
   std::map<std::string, std::string> published_;
