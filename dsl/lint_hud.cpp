@@ -446,6 +446,9 @@ struct Linter {
         const auto &a = L.gauges[i], &b = L.gauges[j];
         // Hidden at the start: shown by a scenario, whose lint checks what each task shows.
         if (!a.visible || !b.visible) continue;
+        // Both findings below need the boxes to meet: test that first, the conditions only then
+        // (a layout of 200 gauges has 20,000 pairs; the interval analysis is the costly part).
+        if (!(intersect(boxes[i], boxes[j]).area() > 0)) continue;
         ConditionProgram sa, sb;
         std::vector<const ConditionProgram*> both = drawn_when(a, sa), wb = drawn_when(b, sb);
         both.insert(both.end(), wb.begin(), wb.end());
