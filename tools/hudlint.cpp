@@ -20,7 +20,7 @@ int run(int argc, char** argv) {
   hudsim::dsl::LintOptions options;
   bool lsp = false;
   app.add_option("PATH", paths, "files or folders to check");
-  app.add_flag("--lsp", lsp, "run as a language server on stdin/stdout (live diagnostics, hover, completion in an editor)");
+  app.add_flag("--lsp", lsp, "run as a language server on stdin/stdout (live diagnostics, hover, completion, go to definition in an editor)");
   app.add_flag("--strict", options.strict, "treat warnings as errors");
   app.add_option("--max-warnings", options.max_warnings, "fail (exit 1) when there are more warnings than N");
   app.add_option("--format", options.format, "output format: text, json or sarif (SARIF 2.1.0)")
