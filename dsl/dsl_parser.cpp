@@ -56,7 +56,6 @@ const std::vector<std::string_view>& content_kinds() {
 namespace {
 
 constexpr int kMaxDepth = kMaxNesting;
-constexpr int kMaxErrorsPerFile = 50;
 
 enum class Tok {
   Ident, Number, String, Colour,
@@ -120,7 +119,14 @@ class Lexer {
     bool newline = true;
     size_t i = 0;
     const size_t n = text_.size();
+    out.reserve(text_.size() / 4 + 1);
     while (true) {
+      if (stopped_) {  // the file's error budget is spent: the tokens end here
+        Token end;
+        end.begin = end.end = static_cast<uint32_t>(i);
+        out.push_back(std::move(end));
+        return out;
+      }
       // Whitespace and comments.
       while (i < n) {
         char c = text_[i];
@@ -256,15 +262,7 @@ class Lexer {
             case '^': t.kind = Tok::Caret; break;
             case '%': t.kind = Tok::Percent; break;
             default: {
-              // One diagnostic per run of unexpected bytes (a UTF-8 sequence counts as one).
-              size_t s = i;
-              ++i;
-              while (i < n && (static_cast<unsigned char>(text_[i]) & 0xC0) == 0x80) ++i;
-              unsigned char uc = static_cast<unsigned char>(c);
-              std::string shown = (uc >= 0x20 && uc < 0x7f) ? fmt::format("'{}'", c)
-                                  : uc >= 0x80 ? fmt::format("'{}'", text_.substr(s, i - s))
-                                               : fmt::format("byte 0x{:02x}", uc);
-              error("E005", static_cast<uint32_t>(s), static_cast<uint32_t>(i), fmt::format("unexpected character {}", shown));
+              unexpected(i);
               newline = t.newline_before;
               continue;
             }
@@ -277,22 +275,68 @@ class Lexer {
     }
   }
 
+ int errors() const { return errors_; }
+  bool stopped() const { return stopped_; }
+
  private:
+  // Reports the run of unexpected bytes at text_[i] as one diagnostic and moves i past it: one
+  // character, or a run of control bytes and non-ASCII characters (binary data, a pasted symbol).
+  void unexpected(size_t& i) {
+    const size_t n = text_.size(), s = i;
+    auto stray = [&](size_t k) {
+      const auto u = static_cast<unsigned char>(text_[k]);
+      return (u < 0x20 && u != '\t' && u != '\n' && u != '\r') || u >= 0x7f;
+    };
+    auto lead = [&](size_t k) { return (static_cast<unsigned char>(text_[k]) & 0xC0) != 0x80; };
+    ++i;
+    if (stray(s))
+      while (i < n && stray(i) && text_.compare(i, 3, "\xc2\xb0" "C") != 0) ++i;
+    size_t chars = 0;
+    bool binary = false;
+    for (size_t k = s; k < i; ++k) {
+      chars += lead(k) ? 1 : 0;
+      binary = binary || static_cast<unsigned char>(text_[k]) < 0x80;
+    }
+    const unsigned char uc = static_cast<unsigned char>(text_[s]);
+    std::string shown;
+    if (chars <= 1) {
+      shown = (uc >= 0x20 && uc < 0x7f) ? fmt::format("character '{}'", text_[s])
+              : uc >= 0x80            ? fmt::format("character '{}'", text_.substr(s, i - s))
+                                      : fmt::format("character byte 0x{:02x}", uc);
+    } else if (!binary) {
+      size_t cut = s;  // at most 16 characters shown
+      for (size_t c = 0; cut < i && (c < 16 || !lead(cut)); ++cut) c += lead(cut) ? 1 : 0;
+      shown = fmt::format("characters '{}{}' ({} characters)", text_.substr(s, cut - s), cut < i ? "..." : "", chars);
+    } else {
+      for (size_t k = s; k < i && k < s + 8; ++k) shown += fmt::format(" 0x{:02x}", static_cast<unsigned char>(text_[k]));
+      shown = fmt::format("bytes{}{} ({} bytes; a binary file?)", shown, i - s > 8 ? " ..." : "", i - s);
+    }
+    error("E005", static_cast<uint32_t>(s), static_cast<uint32_t>(i), "unexpected " + shown);
+  }
+  // Every error of the lexer counts against the file's budget, which it shares with the parser.
   Diagnostic& error(const char* code, uint32_t b, uint32_t e, std::string msg) {
-    return diags_.error(code, SourceRange{source_, b, e}, std::move(msg));
+    Diagnostic& d = diags_.error(code, SourceRange{source_, b, e}, std::move(msg));
+    if (++errors_ >= kMaxErrorsPerFile && !stopped_) {
+      d.note("too many errors in this file; stopping here");
+      stopped_ = true;
+    }
+    return d;
   }
   const SourceFile& f_;
   std::string_view text_;
   int source_;
   Diagnostics& diags_;
+  int errors_ = 0;
+  bool stopped_ = false;
 };
 
 struct ParseAbort {};  // thrown internally when the error budget of one file is exhausted
 
 class Parser {
  public:
-  Parser(std::vector<Token> toks, int source, Diagnostics& diags)
-      : toks_(std::move(toks)), source_(source), diags_(diags) {}
+  // `errors`: the lexer's errors in this file, which count against the same budget.
+  Parser(std::vector<Token> toks, int source, Diagnostics& diags, int errors = 0)
+      : toks_(std::move(toks)), source_(source), diags_(diags), errors_(errors) {}
 
   File parse_file(std::string_view file_text) {
     File file;
@@ -349,6 +393,7 @@ class Parser {
     }
   }
   Diagnostic& error(const char* code, SourceRange r, std::string msg) {
+    if (errors_ >= kMaxErrorsPerFile) throw ParseAbort{};  // the lexer spent the budget (and said so)
     Diagnostic& d = diags_.error(code, r, std::move(msg));
     if (++errors_ >= kMaxErrorsPerFile) {
       d.note("too many errors in this file; stopping here");
@@ -998,8 +1043,11 @@ File parse_file(const SourceManager& sources, int source, Diagnostics& diags) {
     return file;
   }
   Lexer lexer(f, source, diags);
-  Parser parser(lexer.run(), source, diags);
-  return parser.parse_file(f.text);
+  std::vector<Token> tokens = lexer.run();
+  Parser parser(std::move(tokens), source, diags, lexer.errors());
+  File file = parser.parse_file(f.text);
+  file.aborted = file.aborted || lexer.stopped();
+  return file;
 }
 
 bool parse_expr(const SourceManager& sources, int source, Diagnostics& diags, Expr& out) {

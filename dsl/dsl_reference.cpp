@@ -166,6 +166,8 @@ std::string generate_reference() {
   out += fmt::format("| nesting | {} levels | blocks in blocks; in one expression: parentheses, tuples, lists, `not`, unary `-` |\n",
                      kMaxNesting);
   out += fmt::format("| terms | {} | operands of `and` and `or` in one expression, all parentheses together |\n", kMaxTerms);
+  out += fmt::format("| errors per file | {} | syntax errors of one file, the lexer's and the parser's together: reading stops there, with a note, and the file is not checked further (a run of unexpected bytes is one error) |\n",
+                     kMaxErrorsPerFile);
   out += fmt::format("| condition depth | {} levels | nested sub-conditions of a compiled condition, through the bodies of the named conditions it uses |\n",
                      kMaxConditionDepth);
   out += fmt::format("| condition size | {} operations | operations of one compiled condition, its named conditions included (each named condition is compiled once and shared by its uses) |\n",

@@ -102,6 +102,7 @@ inline constexpr int kLanguageVersion = 1;
 inline constexpr size_t kMaxFileSize = 64u << 20;  // bytes of one source file
 inline constexpr int kMaxNesting = 64;             // blocks in blocks; parentheses, lists, `not`, `-` in an expression
 inline constexpr int kMaxTerms = 10000;            // operands of `and`/`or` in one expression (all levels together)
+inline constexpr int kMaxErrorsPerFile = 50;       // syntax errors (lexer and parser together) before reading stops
 const std::vector<std::string_view>& content_kinds();  // machine, world, hud, scenario, batch, controls
 
 // Parses one source file. Errors go to `diags`; the result holds whatever could be parsed.
