@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cctype>
+#include <cstdlib>
 
 #include <algorithm>
 
@@ -116,14 +117,13 @@ const std::vector<DiagCode>& diagnostic_codes() {
   return codes;
 }
 
+// A repeat of a reported diagnostic (same code, place and message) is discarded. A set keeps this
+// linear in the number of diagnostics (a scan of the list made a file of many errors quadratic).
 Diagnostic* Diagnostics::duplicate(const std::string& code, SourceRange where, const std::string& message) {
-  for (const auto& d : list_)
-    if (d.code == code && d.range.file == where.file && d.range.begin == where.begin && d.range.end == where.end &&
-        d.message == message) {
-      discarded_ = Diagnostic{};
-      return &discarded_;
-    }
-  return nullptr;
+  std::string key = fmt::format("{}\x1f{}\x1f{}\x1f{}\x1f{}", code, where.file, where.begin, where.end, message);
+  if (reported_.insert(std::move(key)).second) return nullptr;
+  discarded_ = Diagnostic{};
+  return &discarded_;
 }
 
 Diagnostic& Diagnostics::error(std::string code, SourceRange where, std::string message) {
@@ -386,35 +386,43 @@ std::string Diagnostics::render_sarif(std::string_view tool_name, std::string_vi
 }
 
 // Optimal string alignment distance: insertions, deletions, substitutions and transpositions of
-// adjacent characters cost 1 each ("wrold" is 1 away from "world").
+// adjacent characters cost 1 each ("wrold" is 1 away from "world"). Three rows on the stack: no
+// allocation (nearest() runs it over every candidate of every unknown name).
 int edit_distance(std::string_view a, std::string_view b) {
   const size_t n = a.size(), m = b.size();
   if (n > 64 || m > 64) return static_cast<int>(std::max(n, m));
-  std::vector<int> d((n + 1) * (m + 1));
-  auto at = [&](size_t i, size_t j) -> int& { return d[i * (m + 1) + j]; };
-  for (size_t i = 0; i <= n; ++i) at(i, 0) = static_cast<int>(i);
-  for (size_t j = 0; j <= m; ++j) at(0, j) = static_cast<int>(j);
-  for (size_t i = 1; i <= n; ++i)
+  int rows[3][65];
+  int *before = rows[0], *prev = rows[1], *cur = rows[2];  // rows i-2, i-1, i
+  for (size_t j = 0; j <= m; ++j) prev[j] = static_cast<int>(j);
+  for (size_t i = 1; i <= n; ++i) {
+    cur[0] = static_cast<int>(i);
     for (size_t j = 1; j <= m; ++j) {
       int cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      at(i, j) = std::min({at(i - 1, j) + 1, at(i, j - 1) + 1, at(i - 1, j - 1) + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-        at(i, j) = std::min(at(i, j), at(i - 2, j - 2) + 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) cur[j] = std::min(cur[j], before[j - 2] + 1);
     }
-  return at(n, m);
+    int* t = before;
+    before = prev;
+    prev = cur;
+    cur = t;
+  }
+  return prev[m];
 }
 
 std::string_view nearest(std::string_view word, const std::vector<std::string_view>& candidates) {
+  const int limit = std::max<int>(1, static_cast<int>(word.size()) / 3);
   std::string_view best;
   int best_distance = 1 << 30;
   for (auto c : candidates) {
+    // The distance is at least the difference in length: skip what cannot be near enough.
+    const int apart = std::abs(static_cast<int>(c.size()) - static_cast<int>(word.size()));
+    if (apart > limit || apart >= best_distance) continue;
     int d = edit_distance(word, c);
     if (d < best_distance) {
       best_distance = d;
       best = c;
     }
   }
-  int limit = std::max<int>(1, static_cast<int>(word.size()) / 3);
   return best_distance <= limit ? best : std::string_view{};
 }
 

@@ -13,6 +13,7 @@
 #include <deque>
 #include <string>
 #include <string_view>
+#include <unordered_set>
 #include <vector>
 
 namespace hudsim::dsl {
@@ -110,6 +111,7 @@ class Diagnostics {
   const SourceManager* sources_;
   Diagnostic* duplicate(const std::string& code, SourceRange where, const std::string& message);
   std::deque<Diagnostic> list_;
+  std::unordered_set<std::string> reported_;  // (code, place, message) of every diagnostic, for duplicate()
   Diagnostic discarded_;  // returned for a repeated diagnostic (same code, place and message)
   int errors_ = 0;
   int warnings_ = 0;
