@@ -11,15 +11,22 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(HUDSIM_PEERS "Build the side-by-side peer benchmark (MuJoCo, ODE dynamics, Simbody)" OFF)
-option(HUDSIM_FUZZ "Build the libFuzzer targets (needs clang-14 and libclang-rt-14-dev)" OFF)
+option(HUDSIM_FUZZ "Configure a build directory of the libFuzzer targets only (clang-14, libclang-rt-14-dev)" OFF)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 include(cmake/arch.cmake)
 
 # Every dependency is a Debian package found by CMake; nothing is downloaded.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+set(HUDSIM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+# A fuzzing build directory holds only the libFuzzer targets (tests/fuzz/CMakeLists.txt).
+if(HUDSIM_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs highgui videoio freetype)
 find_package(assimp REQUIRED)
@@ -28,7 +35,6 @@ pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 
-set(HUDSIM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(HUDSIM_FONT "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH "TrueType font of the HUD")
 
 enable_testing()

@@ -1,6 +1,5 @@
 # The declarative content language: lexer, parser, AST, diagnostics, units, schemas, descriptions.
 file(GLOB_RECURSE DSL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER DSL_SOURCES EXCLUDE REGEX ".*/fuzz/.*")
 list(FILTER DSL_SOURCES EXCLUDE REGEX ".*/tools/.*")
 # The objects are built once (hudsim_dsl_objects); `hudsim_dsl` links them whole into every
 # consumer so that schema fragments registering themselves from static initializers are kept.
@@ -18,8 +17,3 @@ add_custom_target(dsl_reference
   COMMAND dsl_reference_gen ${CMAKE_CURRENT_SOURCE_DIR}/REFERENCE.md
   DEPENDS dsl_reference_gen
   COMMENT "Generating dsl/REFERENCE.md from the schema tables")
-
-# libFuzzer target (clang++-14): -DHUDSIM_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++-14
-if(HUDSIM_FUZZ)
-  add_subdirectory(fuzz)
-endif()

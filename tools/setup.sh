@@ -2,7 +2,8 @@
 # hudsim set-up: installs the Debian packages that are missing, configures (Release) and builds.
 #   tools/setup.sh          install + configure + build
 #   tools/setup.sh --run    ... then run the main job (build/bin/hudsim, default scenario, headless)
-#   tools/setup.sh --test   ... then run every test through ctest
+#   tools/setup.sh --test   ... then run every test through ctest, then build the fuzz targets
+#                           (build-fuzz/, clang-14, ASan + UBSan) and run each for 60 s (ctest -L fuzz)
 #   HUDSIM_PEERS=1 tools/setup.sh   also installs MuJoCo/qhull/Simbody and configures -DHUDSIM_PEERS=ON
 #   HUDSIM_SLURM=1 tools/setup.sh   also installs Slurm and munge (hudsim batch --backend slurm; the batch.slurm test)
 # Idempotent and silent when nothing is missing. Nothing is downloaded at build time.
@@ -13,7 +14,7 @@ build="${HUDSIM_BUILD_DIR:-$root/build}"
 mode="${1:-}"
 case "$mode" in
   ""|--run|--test) ;;
-  -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+  -h|--help) sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
   *) echo "setup.sh: unknown option '$mode' (expected --run or --test)" >&2; exit 2 ;;
 esac
 
@@ -63,5 +64,16 @@ cmake --build "$build" --parallel "$jobs"
 
 case "$mode" in
   --run) exec "$build/bin/hudsim" ;;
-  --test) cd "$build" && exec ctest --no-tests=error --output-on-failure --parallel "$jobs" --timeout 600 ;;
+  --test)
+    status=0
+    (cd "$build" && ctest --no-tests=error --output-on-failure --parallel "$jobs" --timeout 600) || status=$?
+    # The libFuzzer targets (tests/fuzz/): a build directory of their own that holds only them.
+    fuzz="${HUDSIM_FUZZ_BUILD_DIR:-$root/build-fuzz}"
+    if [ ! -f "$fuzz/CMakeCache.txt" ]; then
+      cmake -S "$root" -B "$fuzz" -DHUDSIM_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=Release >/dev/null
+    fi
+    cmake --build "$fuzz" --parallel "$jobs"
+    (cd "$fuzz" && ctest --no-tests=error --output-on-failure --parallel "$jobs" -L fuzz) || status=$?
+    exit "$status"
+    ;;
 esac
