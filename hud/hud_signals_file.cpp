@@ -123,6 +123,9 @@ std::vector<SignalsRow> read_csv(const HudModel& model, const std::string& path,
       if (cell.empty() || *end != '\0' || !std::isfinite(v))
         throw SignalsFileError(fmt::format("{}:{}:{}: error: '{}' is not a number", path, line_no, cells[i].second, cell));
       v = v * cols[i].factor + cols[i].offset;
+      if (!std::isfinite(v))
+        throw SignalsFileError(fmt::format("{}:{}:{}: error: '{}' overflows in SI units (the column's unit makes it infinite)",
+                                           path, line_no, cells[i].second, cell));
       if (cols[i].slot == -1) r.time = v;
       else if (cols[i].slot >= 0) r.values[static_cast<std::size_t>(cols[i].slot)] = v;
     }
@@ -206,6 +209,7 @@ std::vector<SignalsRow> read_json(const HudModel& model, const std::string& path
                                               ? known.notes : nullptr;
         Column c = column_for(model, key, at, Known{known.names, notes});
         v = v * c.factor + c.offset;
+        if (!std::isfinite(v)) j.fail(fmt::format("the value of \"{}\" overflows in SI units", key));
         if (c.slot == -1) r.time = v, have_time = true;
         else if (c.slot >= 0) r.values[static_cast<std::size_t>(c.slot)] = v;
         else if (notes) ignored.push_back(key);
