@@ -48,7 +48,9 @@ add_custom_command(OUTPUT ${FUZZ_OUT}/content.dict ${FUZZ_OUT}/recording.dict ${
 add_custom_target(fuzz_corpus ALL DEPENDS ${FUZZ_OUT}/content.dict)
 
 # One target per format; each CI test runs 60 s from the seeds, the crash inputs fixed so far
-# (tests/fuzz/regressions/<name>/, run first) and the corpus grown by earlier runs.
+# (tests/fuzz/regressions/<name>/) and the corpus grown by earlier runs. Inputs up to 4 kB: the
+# median seed is 0.5 kB, every content file but the two tractors (about 20 kB) and compact.hud fits
+# whole, and the time per execution grows with the length (4 kB: 1.4x the executions of 8 kB).
 foreach(name content recording input signals)
   add_executable(${name}_fuzz fuzz_${name}.cpp fuzz_options.cpp)
   target_link_libraries(${name}_fuzz PRIVATE ${FUZZ_CODE})
@@ -62,7 +64,7 @@ foreach(name content recording input signals)
   endif()
   file(MAKE_DIRECTORY ${FUZZ_OUT}/corpus/${name})
   add_test(NAME fuzz_${name}
-    COMMAND $<TARGET_FILE:${name}_fuzz> -max_total_time=60 -timeout=5 -rss_limit_mb=1024 -max_len=8192
+    COMMAND $<TARGET_FILE:${name}_fuzz> -max_total_time=60 -timeout=5 -rss_limit_mb=1024 -max_len=4096
             -dict=${FUZZ_OUT}/${name}.dict -artifact_prefix=${FUZZ_OUT}/${name}_ ${corpora})
   set_tests_properties(fuzz_${name} PROPERTIES LABELS fuzz TIMEOUT 180)
 endforeach()
