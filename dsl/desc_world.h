@@ -39,6 +39,7 @@ struct TerrainDesc {
   double friction = 1.0;            // default surface (outside every region)
   double rolling_resistance = 1.0;
   std::vector<TerrainRegionDesc> regions;
+  SourceRef where;                  // the terrain block (builders' messages point at its keys)
 };
 
 // A flat ground plane (z = 0), centred on the origin.

@@ -95,11 +95,9 @@ int run_hudlint(const std::vector<std::string>& paths, const LintOptions& option
       unreadable = true;
       continue;
     }
-    // Lint trees that loaded cleanly (lints read the lowered descriptions).
-    if (session.diags.error_count() == before) {
-      LintContext context{session, *tree, index};
-      run_lints(context);
-    }
+    // Lint trees that loaded cleanly (lints read the lowered descriptions), then run the build
+    // check over those the lints left without errors: the one checking path (dsl_check.h).
+    if (session.diags.error_count() == before) check_tree(session, *tree, index, options.checks);
     trees.push_back(std::move(tree));
   }
   const int silenced = session.diags.apply_suppressions();

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "dsl/dsl_check.h"
 #include "dsl/dsl_session.h"
 
 namespace hudsim::dsl {
@@ -36,6 +37,9 @@ struct LintOptions {
   // Files a folder run leaves out: glob patterns (fnmatch) matched against the path below the
   // folder and against the file name ("drafts/*", "*_old.hud").
   std::vector<std::string> exclude;
+  // The build check the program injects (dsl/dsl_check.h): hudlint passes the physics and HUD
+  // builders' checks, so that what it passes loads and runs.
+  CheckOptions checks;
 };
 
 // Lints files and folders (folders: every *.machine, *.world, *.hud, *.scenario, *.controls inside).

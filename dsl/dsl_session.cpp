@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "dsl/dsl_check.h"
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -118,6 +120,7 @@ int Session::load(const std::string& path, SourceRange from) {
   int errors_before = diags.error_count();
   File ast = parse_file(sources, source, diags);
   if (!overrides.empty()) apply_overrides(*this, ast);
+  check_finite_numbers(diags, ast);
   files_[static_cast<size_t>(index)].ast = std::move(ast);
   files_[static_cast<size_t>(index)].parse_ok = diags.error_count() == errors_before;
 
@@ -281,15 +284,20 @@ ConditionScope Session::condition_scope() const {
 }
 
 // ---------------------------------------------------------------- per kind
+// Each load_* is good only when nothing at all went wrong: an error while following the imports (a
+// machine importing a world, E020) counts as much as one in the file's own lowering.
 bool load_machine(Session& session, const std::string& path, MachineDesc& out) {
+  const int before = session.diags.error_count();
   int index = session.load(path);
-  return session.lower(index, out);
+  return session.lower(index, out) && session.diags.error_count() == before;
 }
 bool load_world(Session& session, const std::string& path, WorldDesc& out) {
+  const int before = session.diags.error_count();
   int index = session.load(path);
-  return session.lower(index, out);
+  return session.lower(index, out) && session.diags.error_count() == before;
 }
 bool load_hud(Session& session, const std::string& path, HudLayout& out) {
+  const int before = session.diags.error_count();
   int index = session.load(path);
   if (index < 0) return false;
   bool ok = true;
@@ -300,12 +308,13 @@ bool load_hud(Session& session, const std::string& path, HudLayout& out) {
   }
   ok = session.lower(index, out) && ok;
   session.sensors = nullptr;
-  return ok;
+  return ok && session.diags.error_count() == before;
 }
 
 bool load_input_map(Session& session, const std::string& path, InputMapDesc& out) {
+  const int before = session.diags.error_count();
   int index = session.load(path);
-  return session.lower(index, out);
+  return session.lower(index, out) && session.diags.error_count() == before;
 }
 
 namespace {
@@ -339,18 +348,20 @@ bool lower_tree(Session& session, int index, ContentTree& out) {
 }  // namespace
 
 bool load_scenario(Session& session, const std::string& path, ContentTree& out) {
+  const int before = session.diags.error_count();
   int index = session.load(path);
   if (index < 0) return false;
   bool ok = lower_tree(session, index, out);
   session.sensors = nullptr;  // they point into `out`
   session.hud = nullptr;
   session.world = nullptr;
-  return ok;
+  return ok && session.diags.error_count() == before;
 }
 
 bool load_batch(Session& session, const std::string& path, BatchDesc& out) {
+  const int before = session.diags.error_count();
   int index = session.load(path);
-  return session.lower(index, out);
+  return session.lower(index, out) && session.diags.error_count() == before;
 }
 
 int load_any(Session& session, const std::string& path, ContentTree& out) {

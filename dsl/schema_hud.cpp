@@ -420,16 +420,32 @@ void lower_hud(Block& root, HudLayout& L) {
   for (const Key& k : gauge_section.keys) root.session().mark_queried(&k);
   L.name = root.label_text(0);
   L.source_file = root.session().sources.file(root.file()).path;
+  bool area_ok = true;  // the legibility checks below divide by the area
   if (Block v = root.child("viewing"); true) {
     L.viewing.eye_distance = v.number("eye_distance");
     auto area = v.vector("area");
     if (area.size() == 2) L.viewing.area_width = area[0], L.viewing.area_height = area[1];
+    // Every legibility check divides by the area: a zero or negative one is one error here, not a
+    // cascade of "size >= inf" and negative-pixel warnings.
+    area_ok = L.viewing.area_width > 0 && L.viewing.area_height > 0;
+    if (!area_ok)
+      v.error(v.where("area"),
+              fmt::format("the HUD area is {} m x {} m: its width and height must be positive", L.viewing.area_width,
+                          L.viewing.area_height),
+              "E045")
+          .help("the physical size of the HUD area on the windshield, e.g. `area = (1.10, 0.62) m`");
     L.viewing.pixels_per_degree = v.number("pixels_per_degree");
     L.viewing.reference_aspect = v.number("aspect");
     L.viewing.clutter_limit = v.number("clutter_limit");
     L.viewing.max_visible_gauges = static_cast<int>(v.number("max_visible_gauges"));
     auto in_view = v.vector("area_in_view");
     if (in_view.size() == 4) L.viewing.area_in_view = {in_view[0], in_view[1], in_view[2], in_view[3]};
+    if (in_view.size() == 4 && !(in_view[2] > 0 && in_view[3] > 0))
+      v.error(v.where("area_in_view"),
+              fmt::format("the HUD area in the view is {} x {} (fractions of the view): its width and height must be "
+                          "positive", in_view[2], in_view[3]),
+              "E045")
+          .help("(x, y, w, h) as fractions of the view image, e.g. `area_in_view = (0, 0, 1, 1)`");
     L.viewing.worst_backgrounds.clear();
     if (const Expr* bg = v.expr("backgrounds"); bg && bg->kind == ExprKind::List)
       for (const auto& c : bg->args) L.viewing.worst_backgrounds.push_back(rgb(colour_value(c)));
@@ -485,7 +501,7 @@ void lower_hud(Block& root, HudLayout& L) {
   }
   // Layout and legibility checks, on a layout that lowered without errors, reported at the gauge
   // they concern. Codes the lowering already reports itself (missing source, duplicates) are left out.
-  if (root.session().diags.error_count() > errors_before) return;
+  if (root.session().diags.error_count() > errors_before || !area_ok) return;
   HudLintLimits limits;
   limits.max_coverage = L.viewing.clutter_limit;
   limits.max_visible_gauges = L.viewing.max_visible_gauges;

@@ -51,6 +51,7 @@ void lower_terrain(Block& root, WorldDesc& w) {
   if (!t.present()) return;
   TerrainDesc& d = w.terrain;
   d = TerrainDesc{};
+  d.where = source_ref(t);
   const std::string kind = t.text("kind");
   d.kind = kind == "slope" ? TerrainDesc::Kind::slope
            : kind == "bumps" ? TerrainDesc::Kind::bumps

@@ -181,6 +181,11 @@ void lower_world(Block& root, WorldDesc& w) {
   w.ground.size_x = size.size() == 2 ? size[0] : 0.0;
   w.ground.size_y = size.size() == 2 ? size[1] : 0.0;
   w.ground.friction = ground.number("friction");
+  if (ground.present() && !(w.ground.size_x > 0 && w.ground.size_y > 0))
+    ground.error(ground.where("size"),
+                 fmt::format("the ground is {} m x {} m: its extent must be positive along x and y", w.ground.size_x,
+                             w.ground.size_y),
+                 "E045");
   for (Block z : root.all("zone")) {
     ZoneDesc d;
     d.name = z.label_text(0);
@@ -188,6 +193,19 @@ void lower_world(Block& root, WorldDesc& w) {
     auto sz = z.vector("size");
     if (at.size() == 2) d.x = at[0], d.y = at[1];
     if (sz.size() == 2) d.size_x = sz[0], d.size_y = sz[1];
+    // A zone of no area can never be entered (`in zone`, sand delivery): an error, not a silent never.
+    if (!(d.size_x > 0 && d.size_y > 0))
+      z.error(z.where("size"),
+              fmt::format("zone '{}' is {} m x {} m: its size must be positive along x and y", d.name, d.size_x,
+                          d.size_y),
+              "E045")
+          .help("give the zone's extent, e.g. `size = (4, 3) m`");
+    // Scenarios and the sand's delivery name zones: two of one name would be ambiguous.
+    for (const auto& other : w.zones)
+      if (other.name == d.name) {
+        z.error(z.label(0)->range, fmt::format("zone '{}' is declared twice", d.name), "E027");
+        break;
+      }
     w.zones.push_back(d);
   }
   lower_sand(root.child("sand"), w);

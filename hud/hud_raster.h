@@ -14,6 +14,11 @@
 
 namespace hudsim::hud {
 
+// Why a HUD image cannot be drawn ("no such file", "not an image OpenCV can decode", ...), or
+// empty when it can: the one reading of HUD images, used by Rasterizer::preload_image and by the
+// programs' content check (tools/content_check.cpp), so that hudlint finds what hudsnap would.
+std::string image_problem(const std::string& path);
+
 class Rasterizer {
  public:
   // Throws std::runtime_error when the font cannot be loaded.

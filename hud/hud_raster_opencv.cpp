@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <list>
 #include <map>
 #include <tuple>
@@ -356,10 +357,44 @@ Rasterizer::Rasterizer(std::string font_path) : impl_(std::make_unique<Impl>()) 
 }
 Rasterizer::~Rasterizer() = default;
 
+namespace {
+// Reads a HUD image; empty with `why` set when it cannot be read.
+cv::Mat read_hud_image(const std::string& path, std::string& why) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    why = "no such file";
+    return {};
+  }
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    why = "not a regular file";
+    return {};
+  }
+  if (std::filesystem::file_size(path, ec) == 0) {
+    why = "the file is empty";
+    return {};
+  }
+  cv::Mat img;
+  try {
+    img = cv::imread(path, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception&) {
+    img.release();
+  }
+  if (img.empty()) why = "not an image OpenCV can decode (PNG, JPEG, BMP, ...)";
+  return img;
+}
+}  // namespace
+
+std::string image_problem(const std::string& path) {
+  std::string why;
+  read_hud_image(path, why);
+  return why;
+}
+
 void Rasterizer::preload_image(const std::string& path) {
   if (impl_->images.count(path)) return;
-  cv::Mat img = cv::imread(path, cv::IMREAD_UNCHANGED);
-  if (img.empty()) throw std::runtime_error("cannot read HUD image '" + path + "'");
+  std::string why;
+  cv::Mat img = read_hud_image(path, why);
+  if (img.empty()) throw std::runtime_error("cannot read HUD image '" + path + "': " + why);
   if (img.channels() == 1) cv::cvtColor(img, img, cv::COLOR_GRAY2BGRA);
   if (img.channels() == 3) cv::cvtColor(img, img, cv::COLOR_BGR2BGRA);
   if (img.depth() != CV_8U) img.convertTo(img, CV_8U, 1.0 / 257.0);

@@ -2,6 +2,7 @@
 // with its force elements. A plain library: it never includes engine/.
 #pragma once
 
+#include "physics/physics_build_error.h"
 #include "physics/physics_element.h"
 #include "physics/hydraulics/hydraulic_circuit.h"
 #include "physics/multibody/mb_assembly.h"

@@ -112,3 +112,7 @@ add_test(NAME results.survives_kill_9 COMMAND sh -c
   "rm -f killed.db*; ${hs} run --until 1 --quiet --trainee k --results killed.db; ${hs} run --until 1 --quiet --trainee k --results killed.db; ${hs} run --until 600 --quiet --trainee k --results killed.db & pid=$!; sleep 2; kill -9 $pid; wait $pid; echo killed=$?; python3 -c 'import sqlite3, sys; d = sqlite3.connect(sys.argv[1]); print(d.execute(\"PRAGMA integrity_check\").fetchone()[0], d.execute(\"SELECT count(*) FROM runs\").fetchone()[0], \"runs\", d.execute(\"SELECT count(*) FROM score_parts\").fetchone()[0] > 0)' killed.db"
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/batch_tests)
 set_tests_properties(results.survives_kill_9 PROPERTIES LABELS batch PASS_REGULAR_EXPRESSION "killed=137\nok 2 runs True")
+
+# The one checking path with the builders' check injected (tools/content_check.h): the build-check
+# goldens (tests/dsl/golden_build) and the programs' agreement with hudlint.
+hudsim_test_area(checks hudsim_content_check)

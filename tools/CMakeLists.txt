@@ -7,12 +7,17 @@ find_package(SDL2 REQUIRED CONFIG)
 find_package(Threads REQUIRED)
 pkg_check_modules(PLAY_EPOXY REQUIRED IMPORTED_TARGET epoxy)
 add_subdirectory(play)
+# The one content check of every program (tools/content_check.h): dsl's checks plus the physics
+# builders' and the HUD's, injected into the load.
+add_library(hudsim_content_check STATIC content_check.cpp)
+target_link_libraries(hudsim_content_check PUBLIC hudsim_physics hudsim_hud hudsim_dsl fmt::fmt)
+target_include_directories(hudsim_content_check PUBLIC ${HUDSIM_SOURCE_DIR})
 # hudsim = hudsim.cpp + one file per subcommand (cmd_*.cpp).
 file(GLOB HUDSIM_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 file(GLOB HUDSIM_BATCH CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/batch/*.cpp)
 add_executable(hudsim hudsim.cpp scenario_job.cpp scene_view.cpp ${HUDSIM_COMMANDS} ${HUDSIM_BATCH}
                ${HUDSIM_PLAY_WINDOW_SOURCES})
-target_link_libraries(hudsim PRIVATE hudsim_engine hudsim_physics_plugin hudsim_hud hudsim_scene hudsim_dsl hudsim_report hudsim_replay
+target_link_libraries(hudsim PRIVATE hudsim_content_check hudsim_engine hudsim_physics_plugin hudsim_hud hudsim_scene hudsim_dsl hudsim_report hudsim_replay
                       hudsim_results hudsim_play SDL2::SDL2 PkgConfig::PLAY_EPOXY opencv_videoio CLI11::CLI11 spdlog::spdlog
                       Threads::Threads)
 target_compile_definitions(hudsim PRIVATE HUDSIM_CONTENT_DIR="${HUDSIM_SOURCE_DIR}/content")
@@ -20,13 +25,13 @@ target_include_directories(hudsim PRIVATE ${HUDSIM_SOURCE_DIR})
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hudlint.cpp)
   add_executable(hudlint hudlint.cpp)
-  target_link_libraries(hudlint PRIVATE hudsim_dsl hudsim_hud CLI11::CLI11)
+  target_link_libraries(hudlint PRIVATE hudsim_content_check hudsim_dsl hudsim_hud CLI11::CLI11)
   target_compile_definitions(hudlint PRIVATE HUDSIM_CONTENT_DIR="${HUDSIM_SOURCE_DIR}/content")
   target_include_directories(hudlint PRIVATE ${HUDSIM_SOURCE_DIR})
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hudsnap.cpp)
   add_executable(hudsnap hudsnap.cpp scene_view.cpp)
-  target_link_libraries(hudsnap PRIVATE hudsim_engine hudsim_physics_plugin hudsim_replay hudsim_dsl hudsim_hud hudsim_scene
+  target_link_libraries(hudsnap PRIVATE hudsim_content_check hudsim_engine hudsim_physics_plugin hudsim_replay hudsim_dsl hudsim_hud hudsim_scene
                         opencv_highgui opencv_videoio CLI11::CLI11)
   target_compile_definitions(hudsnap PRIVATE HUDSIM_CONTENT_DIR="${HUDSIM_SOURCE_DIR}/content")
   target_include_directories(hudsnap PRIVATE ${HUDSIM_SOURCE_DIR})
@@ -285,3 +290,28 @@ add_test(NAME hudsim.play.no_display COMMAND sh -c
   "env -u DISPLAY -u WAYLAND_DISPLAY SDL_VIDEODRIVER=x11 $<TARGET_FILE:hudsim> play --input-script ${HUDSIM_SOURCE_DIR}/tests/play/play_session.script 2>&1; echo exit=$?")
 set_tests_properties(hudsim.play.no_display PROPERTIES LABELS play
   PASS_REGULAR_EXPRESSION "hudsim play: error: SDL cannot open the video subsystem.*xvfb-run -a hudsim play.*xvfb and xauth.*\nexit=2")
+
+# One checking path: on a file hudlint rejects, model-info, simulate and hudsnap exit 2 and print
+# exactly hudlint's diagnostics (then one summary line); a machine that imports a world is refused
+# by all of them.
+set(checks_dir ${CMAKE_CURRENT_BINARY_DIR}/checks)
+file(MAKE_DIRECTORY ${checks_dir})
+file(WRITE ${checks_dir}/bad_inertia.machine "hudsim 1 machine\nmachine \"m\" {\n  mechanism {\n    body plate { mass = 1 kg  inertia = (1, 1, 5) kg m^2 }\n    joint pin revolute { parent = ground  child = plate }\n  }\n  sensors {\n    sensor plate.angle { unit = \"deg\"  range = -180..180 deg  measure joint { joint = pin } }\n  }\n}\n")
+file(WRITE ${checks_dir}/bad_inertia.hud "hudsim 1 hud\nimport \"bad_inertia.machine\"\nhud \"h\" {\n  gauge a digital { source = plate.angle  at = (0.5, 0.5)  size = 0.05 }\n}\n")
+file(WRITE ${checks_dir}/yard.world "hudsim 1 world\nworld \"w\" { }\n")
+file(WRITE ${checks_dir}/imports_world.machine "hudsim 1 machine\nimport \"yard.world\"\nmachine \"m\" {\n  mechanism {\n    body b { mass = 1 kg  inertia = (1, 1, 1) kg m^2 }\n    joint pin revolute { parent = ground  child = b }\n  }\n}\n")
+set(same "head -n -1 prog.txt | diff lint.txt - && echo same-diagnostics")
+foreach(case "model_info;bad_inertia.machine;$<TARGET_FILE:hudsim> model-info"
+             "simulate;bad_inertia.machine;$<TARGET_FILE:hudsim> simulate --duration 1"
+             "hudsnap;bad_inertia.hud;$<TARGET_FILE:hudsnap> --signals ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_ok.csv --out snap"
+             "model_info_import;imports_world.machine;$<TARGET_FILE:hudsim> model-info"
+             "simulate_import;imports_world.machine;$<TARGET_FILE:hudsim> simulate --duration 1")
+  list(GET case 0 name)
+  list(GET case 1 file)
+  list(GET case 2 program)
+  add_test(NAME checks.refused_like_hudlint.${name} COMMAND sh -c
+    "$<TARGET_FILE:hudlint> ${file} > lint.txt 2>/dev/null; echo lint=$?; ${program} ${file} > /dev/null 2> prog.txt; echo program=$?; ${same}; tail -n 1 prog.txt"
+    WORKING_DIRECTORY ${checks_dir})
+  set_tests_properties(checks.refused_like_hudlint.${name} PROPERTIES LABELS "tools;checks"
+    PASS_REGULAR_EXPRESSION "lint=1\nprogram=2\nsame-diagnostics\n[a-z -]+: 1 error in ${file} \\(hudlint reports the same\\)\n$")
+endforeach()

@@ -44,11 +44,9 @@ struct Info {
 };
 
 int run_model_info(const Options& o) {
-  auto desc = load_machine_desc(o.model);
-  if (!desc) return 2;
-  auto world = load_world_desc(o.world);
-  if (!world) return 2;
-  auto machine = assemble(*desc, *world);
+  auto input = load_machine_input(o.model, o.world, "hudsim model-info");
+  if (!input) return 2;
+  auto machine = assemble(*input, input->machine(), input->world(), "hudsim model-info");
   if (!machine) return 2;
   const physics::Machine& mc = *machine;
   const physics::Model& m = mc.model;
@@ -63,8 +61,8 @@ int run_model_info(const Options& o) {
   in.joints = in.tree_joints - in.floating_bases + in.cuts;
   in.rank = physics::constraint_rank(m, s, ws);
   in.dof = m.nv - in.rank;
-  const dsl::HydraulicsDesc& h = desc->hydraulics;
-  const dsl::VehicleDesc& v = desc->vehicle;
+  const dsl::HydraulicsDesc& h = input->machine().hydraulics;
+  const dsl::VehicleDesc& v = input->machine().vehicle;
   const auto names = [](const auto& list) { return json_list(list, [](const auto& x) { return js(x.name); }); };
 
   if (o.json) {
@@ -107,12 +105,12 @@ int run_model_info(const Options& o) {
     const int points = mc.contact ? static_cast<int>(mc.contact->model().points.size()) : 0;
     j += fmt::format("  \"contact\": {{\"boxes\": {}, \"force_points\": {}, \"visual_meshes\": {}}},\n", boxes, points,
                      mc.visuals.size());
-    j += "  \"servos\": " + names(desc->controls.servos) + ",\n";
+    j += "  \"servos\": " + names(input->machine().controls.servos) + ",\n";
     j += "  \"controls\": " + json_list(mc.controls.routes(), [](const auto& r) { return js(r.describe); }) + ",\n";
     std::vector<std::size_t> sensor_ids;
     for (std::size_t i = 0; mc.sensors && i < mc.sensors->size(); ++i) sensor_ids.push_back(i);
     j += "  \"sensors\": " + json_list(sensor_ids, [&](std::size_t i) {
-           const dsl::SensorDesc& x = desc->sensors.sensors[i];
+           const dsl::SensorDesc& x = input->machine().sensors.sensors[i];
            return fmt::format("{{\"name\": {}, \"unit\": {}, \"measured\": {}, \"placeholder\": {}, \"describe\": {}}}",
                               js(x.name), js(x.unit), mc.sensors->measured(i) ? "true" : "false",
                               mc.sensors->placeholder(i) ? "true" : "false", js(mc.sensors->describe(i)));
@@ -154,7 +152,7 @@ int run_model_info(const Options& o) {
     std::printf("contact: %zu boxes, %zu force points\n", mc.contact->model().boxes.size(),
                 mc.contact->model().points.size());
   if (!mc.visuals.empty()) std::printf("visual meshes: %zu\n", mc.visuals.size());
-  for (const auto& s2 : desc->controls.servos) std::printf("servo %s on joint %s\n", s2.name.c_str(), s2.joint.c_str());
+  for (const auto& s2 : input->machine().controls.servos) std::printf("servo %s on joint %s\n", s2.name.c_str(), s2.joint.c_str());
   for (const auto& r : mc.controls.routes()) std::printf("control %s\n", r.describe.c_str());
   if (mc.sensors && mc.sensors->size()) {
     std::printf("sensors (%zu):\n", mc.sensors->size());

@@ -22,11 +22,9 @@ struct Options {
 };
 
 int run_simulate(const Options& o) {
-  auto desc = load_machine_desc(o.model);
-  if (!desc) return 2;
-  auto world = load_world_desc(o.world);
-  if (!world) return 2;
-  dsl::MechanismDesc& d = desc->mechanism;
+  auto input = load_machine_input(o.model, o.world, "hudsim simulate");
+  if (!input) return 2;
+  dsl::MechanismDesc& d = input->machine().mechanism;
   if (o.step > 0) d.step = o.step;
   if (o.integrator == "rk4") d.integrator = dsl::IntegratorType::kRk4;
   if (o.integrator == "trapezoidal") d.integrator = dsl::IntegratorType::kTrapezoidal;
@@ -45,7 +43,7 @@ int run_simulate(const Options& o) {
                  loop.c_str(), integ.c_str());
     return 2;
   }
-  auto machine = assemble(*desc, *world);
+  auto machine = assemble(*input, input->machine(), input->world(), "hudsim simulate");
   if (!machine) return 2;
   const physics::Model& m = machine->model;
   physics::State& s = machine->state;
@@ -63,18 +61,28 @@ int run_simulate(const Options& o) {
   std::fputs("t", out);
   for (const auto& n : m.coordinate_names()) std::fprintf(out, ",%s", n.c_str());
   std::fputs(",energy,closure_error\n", out);
-  auto row = [&] {
+  // A row is written only for a state the step's own check passes (physics::check_state) and
+  // whose energy and closure error are finite: a blow-up is a numerical failure (exit 3), never an
+  // inf or NaN in the CSV.
+  auto row = [&]() -> physics::Status {
+    physics::Status st = physics::check_state(m, s);
+    if (!st.ok()) return st;
     const double E = physics::mechanical_energy(m, s, ws);
     double err = 0.0;
     if (!m.rows.empty()) {
       physics::closure_terms(m, ws);  // kinematics are current after mechanical_energy
       err = physics::closure_norm(m, ws);
     }
+    if (!std::isfinite(E) || !std::isfinite(err)) {
+      st.code = physics::Status::kNonFinite;
+      st.t = s.t;
+      return st;
+    }
     std::fprintf(out, "%.9g", s.t);
     for (double q : s.q) std::fprintf(out, ",%.12g", q);
     std::fprintf(out, ",%.12g,%.6g\n", E, err);
+    return st;
   };
-  row();
   // Whole steps of h, then one shorter step to land on the duration exactly (a remainder below
   // 1e-9 h is round-off of duration / h and is not stepped).
   const double ratio = o.duration / m.h;
@@ -86,10 +94,12 @@ int run_simulate(const Options& o) {
     std::fprintf(stderr, "%s: numerical failure: %s\n", o.model.c_str(), physics::describe_failure(*machine, st).c_str());
     return 3;
   };
+  if (const physics::Status st = row(); !st.ok()) return fail(st);
   for (long i = 1; i <= steps; ++i) {
     const physics::Status st = physics::step_machine(*machine);
     if (!st.ok()) return fail(st);
-    if (i % o.every == 0 || (i == steps && !short_step)) row();
+    if (i % o.every == 0 || (i == steps && !short_step))
+      if (const physics::Status bad = row(); !bad.ok()) return fail(bad);
   }
   if (short_step) {
     // The same model with the last step's size; ALI3-P keeps h^2/4 alpha (its conditioning).
@@ -99,7 +109,7 @@ int run_simulate(const Options& o) {
     const physics::Status st = physics::step(last, s, ws);
     if (!st.ok()) return fail(st);
     s.t = o.duration;  // the sum of the steps, up to round-off
-    row();
+    if (const physics::Status bad = row(); !bad.ok()) return fail(bad);
   }
   return 0;
 }

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "dsl/dsl_lint.h"
+#include "tools/content_check.h"
 #include "tools/last_resort.h"
 
 namespace {
@@ -27,6 +28,7 @@ int run(int argc, char** argv) {
     int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  options.checks = hudsim::tools::content_checks();  // the builders' checks: what hudlint passes, runs
   std::string report, summary;
   int code = hudsim::dsl::run_hudlint(paths, options, report, summary);
   std::fputs(report.c_str(), stdout);

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "dsl/dsl.h"
+#include "tools/content_check.h"
 #include "engine/engine.h"
 #include "physics/plugin/physics_plugin.h"
 #include "tools/replay/replay_check.h"
@@ -56,7 +57,15 @@ inline JobContent load_job_content(const std::string& scenario, std::int64_t see
   }
   if (session.diags.has_errors()) throw std::invalid_argument(session.diags.render_text());
   session.machine_replacement = machine;
-  if (!dsl::load_scenario(session, scenario, tree)) throw std::invalid_argument(session.diags.render_text());
+  // The one content check (tools/content_check.h): what hudlint refuses, every run refuses, with the
+  // same diagnostics.
+  const int index = dsl::load_and_check(session, scenario, tree, content_checks());
+  if (index >= 0 && !session.diags.has_errors() && tree.scenario_file != index)
+    session.diags.error("E020", session.loaded(index).ast.header_range,
+                        fmt::format("expected a scenario file, got a {} file", session.loaded(index).ast.kind));
+  if (index < 0 && !session.diags.has_errors())
+    session.diags.error("E001", {}, fmt::format("cannot read file '{}'", scenario)).file = scenario;
+  if (session.diags.has_errors()) throw std::invalid_argument(session.diags.render_text());
   tree.machine.vehicle.fuel.initial_level = tree.scenario.fuel_start;
   if (seed >= 0) tree.machine.sensors.seed = static_cast<std::uint64_t>(seed);
   JobContent c{tree.machine, tree.world, tree.scenario.name, scenario, content_files(session, tree.machine, scenario),

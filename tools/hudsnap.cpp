@@ -109,11 +109,8 @@ cv::Mat background(const std::string& spec, cv::Size size) {
 
 bool load_layout(const std::string& path, dsl::ContentTree& tree) {
   dsl::Session session;
-  int index = dsl::load_any(session, path, tree);
-  bool ok = index >= 0 && !session.diags.has_errors();
-  if (session.diags.error_count() + session.diags.warning_count() > 0)
-    std::fputs(session.diags.render_text().c_str(), stderr);
-  if (!ok) return false;
+  if (!tools::load_checked(session, path, tree, "hudsnap")) return false;  // refuses what hudlint refuses
+  if (session.diags.warning_count() > 0) std::fputs(session.diags.render_text().c_str(), stderr);
   if (tree.hud_file < 0) {
     std::fprintf(stderr, "%s: error: neither a scenario nor a hud layout (it has no HUD to draw)\n", path.c_str());
     return false;

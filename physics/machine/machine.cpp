@@ -13,6 +13,7 @@
 #include "physics/multibody/mb_kinematics.h"
 #include "physics/multibody/mb_forces.h"
 #include "physics/multibody/mb_step.h"
+#include "physics/physics_build_error.h"
 
 namespace hudsim::physics {
 
@@ -57,6 +58,8 @@ struct Assembly {
     if (desc.mechanism.empty()) fail("the machine has no mechanism (bodies and joints)");
     try {
       m.model = build_model(desc.mechanism);
+    } catch (const BuildError&) {
+      throw;
     } catch (const std::invalid_argument& e) {
       const std::string msg = e.what();
       throw MachineError(msg.find(".machine:") != std::string::npos ? msg : file() + ": " + msg);
@@ -66,6 +69,8 @@ struct Assembly {
   void ground() {
     try {
       m.terrain = std::shared_ptr<const vehicle::Terrain>(vehicle::make_terrain(world.terrain));
+    } catch (const BuildError&) {
+      throw;
     } catch (const std::exception& e) {
       throw MachineError(world.source_file + ": terrain: " + e.what());
     }
@@ -91,6 +96,8 @@ struct Assembly {
       sand::SandModel sm = sand::make_sand_model(field, world, tool, b, tool ? com(b) : Vec3::Zero(), m.model.h, m.terrain);
       sand::FieldState fs = sand::make_field_state(sm, field, world.source_file);
       m.sand = std::make_shared<sand::SandElement>(std::move(sm), std::move(fs));
+    } catch (const BuildError&) {
+      throw;
     } catch (const std::invalid_argument& e) {
       const std::string msg = e.what();
       throw MachineError(msg.find(".world:") != std::string::npos ? msg : at(world.source_file, world.sand.where) + msg);
@@ -250,6 +257,23 @@ struct Assembly {
     }
   }
 
+  // The loops cannot be closed: the error points at the cut joint, with the joints the assembly
+  // kept at their initial values as notes (their `position` is the usual culprit).
+  [[noreturn]] void assembly_failed(const AssemblyResult& a) const {
+    dsl::BuildFinding f;
+    f.code = "E043";
+    f.file = file();
+    f.message = a.message;
+    for (const auto& j : desc.mechanism.joints) {
+      if (j.name == a.cut_joint) f.where = j.where;
+      if (j.locked_for_assembly && !j.cut)
+        f.notes.push_back({j.where, "position", "joint '" + j.name + "' is locked at this initial position"});
+    }
+    f.help = "the initial assembly solves the loop-closure equations with the locked joints held; check the link "
+             "lengths, the attachment points and the locked positions";
+    throw BuildError(std::move(f));
+  }
+
   void finish() {
     Model& model = m.model;
     set_elements(model, elements);
@@ -257,7 +281,7 @@ struct Assembly {
     m.ws = make_workspace(model);
     if (m.terrain) place_machine(model, m.state, world.start, *m.terrain);
     const AssemblyResult a = assemble(model, m.state, m.ws);
-    if (!a.ok) fail(a.message);
+    if (!a.ok) assembly_failed(a);
     // Signals of every element, "<element>.<signal>".
     std::vector<ElementSignal> local;
     m.signal_start.push_back(0);
@@ -300,6 +324,14 @@ struct Assembly {
 };
 
 }  // namespace
+
+void check_world(const dsl::WorldDesc& world) {
+  const dsl::MachineDesc none;
+  Machine m;
+  Assembly a{none, world, m, {}, 0};
+  a.ground();
+  a.sand_field();
+}
 
 int Machine::find_signal(std::string_view n) const {
   for (std::size_t i = 0; i < signals.size(); ++i)

@@ -72,6 +72,10 @@ struct Machine {
 // The loops are assembled (Phi = 0) before it returns; the state is at t = 0.
 std::unique_ptr<Machine> assemble_machine(const dsl::MachineDesc& machine, const dsl::WorldDesc& world);
 
+// Builds what a world file alone describes (the terrain with its height map, the sand field with
+// its piles) and throws as assemble_machine does: the check of a lone world file.
+void check_world(const dsl::WorldDesc& world);
+
 // Sets the driver's controls (copied; the control map applies them at the next step).
 void set_driver_controls(Machine& m, const ActuatorInputs& driver);
 // One step of h = model.h: control map, multibody step with all elements, then the element signals

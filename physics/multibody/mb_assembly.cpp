@@ -64,6 +64,7 @@ AssemblyResult assemble(const Model& m, State& s, Workspace& ws, double toleranc
     for (int r = 0; r < nc; ++r)
       if (std::abs(ws.phi[r]) > std::abs(ws.phi[worst])) worst = r;
     res.ok = false;
+    res.cut_joint = m.cuts[m.rows[worst].cut].name;
     res.message = fmt::format(
         "no consistent assembly: the loop closed by cut joint '{}' cannot be closed (max |Phi| = {:.3g} after {} "
         "iterations); check the link lengths and the locked initial coordinates",

@@ -14,6 +14,7 @@ struct AssemblyResult {
   double closure_error = 0.0;  // max |Phi| after the solve
   int iterations = 0;
   std::string message;         // why no consistent assembly exists (names the cut joint)
+  std::string cut_joint;       // the cut joint whose loop could not be closed (empty when ok)
 };
 
 AssemblyResult assemble(const Model& m, State& s, Workspace& ws, double tolerance = 1e-12, int max_iterations = 100);

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "physics/physics_build_error.h"
+
 namespace hudsim::physics {
 
 namespace {
@@ -23,6 +25,37 @@ ModelBuilder::Frame frame(const dsl::FrameDesc& f, const std::string& who) {
   const Quat qt(e[0] / n, e[1] / n, e[2] / n, e[3] / n);
   return ModelBuilder::Frame{vec(f.position), qt.toRotationMatrix()};
 }
+// A refusal of the ModelBuilder located in the description: the entry of its first body, joint or
+// spring at the key it names; the other names (the rest of a loop) become notes at their entries.
+BuildError located(const dsl::MechanismDesc& d, const ModelError& e) {
+  auto where_of = [&](const std::string& name) -> dsl::SourceRef {
+    switch (e.subject) {
+      case ModelError::Subject::kBody:
+        for (const auto& b : d.bodies)
+          if (b.name == name) return b.where;
+        break;
+      case ModelError::Subject::kJoint:
+        for (const auto& j : d.joints)
+          if (j.name == name) return j.where;
+        break;
+      case ModelError::Subject::kSpring:
+        for (const auto& s : d.springs)
+          if (s.name == name) return s.where;
+        break;
+    }
+    return {};
+  };
+  dsl::BuildFinding f;
+  f.code = e.names.size() > 1 || e.key == "parent" ? "E042" : "E041";
+  f.where = e.names.empty() ? dsl::SourceRef{} : where_of(e.names.front());
+  f.key = e.key;
+  f.message = e.what();
+  const char* what = e.subject == ModelError::Subject::kBody ? "body" : e.subject == ModelError::Subject::kJoint ? "joint" : "spring";
+  for (std::size_t i = 1; i < e.names.size(); ++i)
+    f.notes.push_back({where_of(e.names[i]), e.key, std::string(what) + " '" + e.names[i] + "' is part of it"});
+  return BuildError(std::move(f));
+}
+
 JointType type(dsl::JointType t) {
   switch (t) {
     case dsl::JointType::kRevolute: return JointType::kRevolute;
@@ -53,6 +86,8 @@ Model build_model(const dsl::MechanismDesc& d) {
   for (const auto& bd : d.bodies) {
     try {
       b.add_body(bd.name, bd.mass, vec(bd.com), mat(bd.inertia));
+    } catch (const ModelError& e) {
+      throw located(d, e);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(where(bd.where) + e.what());
     }
@@ -66,6 +101,8 @@ Model build_model(const dsl::MechanismDesc& d) {
       else
         b.add_joint(jd.name, type(jd.type), p, frame(jd.frame_on_parent, who), c, frame(jd.frame_on_child, who),
                     jd.initial_position, jd.initial_velocity, jd.locked_for_assembly);
+    } catch (const ModelError& e) {
+      throw located(d, e);
     } catch (const std::invalid_argument& e) {
       const std::string msg = e.what(), at = where(jd.where);
       throw std::invalid_argument(!at.empty() && msg.rfind(at, 0) == 0 ? msg : at + msg);
@@ -76,6 +113,8 @@ Model build_model(const dsl::MechanismDesc& d) {
     try {
       b.add_spring(s.name, body(s.body_a, s.where, who), vec(s.point_a), body(s.body_b, s.where, who), vec(s.point_b),
                    s.stiffness, s.damping, s.rest_length);
+    } catch (const ModelError& e) {
+      throw located(d, e);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(where(s.where) + e.what());
     }
@@ -95,7 +134,11 @@ Model build_model(const dsl::MechanismDesc& d) {
              d.penalty_xi, d.penalty_omega);
   b.set_step(d.step);
   b.set_newton(d.max_newton_iterations, d.newton_tolerance);
-  return b.build();
+  try {
+    return b.build();
+  } catch (const ModelError& e) {
+    throw located(d, e);
+  }
 }
 
 }  // namespace hudsim::physics

@@ -87,14 +87,14 @@ int ModelBuilder::add_body(std::string name, double mass, const Vec3& com_B, con
   for (const Body& b : m_.bodies)
     if (b.name == name) throw std::invalid_argument("body '" + name + "' is defined twice");
   if (!(mass > 0.0) || !std::isfinite(mass))
-    throw std::invalid_argument("body '" + name + "': mass must be positive and finite");
+    throw ModelError(ModelError::Subject::kBody, {name}, "mass", "body '" + name + "': mass must be positive and finite");
   if (!I_Bcm_B.allFinite() || (I_Bcm_B - I_Bcm_B.transpose()).norm() > 1e-9 * (1.0 + I_Bcm_B.norm()))
-    throw std::invalid_argument("body '" + name + "': inertia must be a finite symmetric matrix");
+    throw ModelError(ModelError::Subject::kBody, {name}, "inertia", "body '" + name + "': inertia must be a finite symmetric matrix");
   Eigen::SelfAdjointEigenSolver<Mat3> es(I_Bcm_B);
   const Vec3 ev = es.eigenvalues();
   if (ev.minCoeff() < -1e-12 * (1.0 + ev.maxCoeff()) ||
       ev(0) + ev(1) < ev(2) * (1 - 1e-9) - 1e-12)
-    throw std::invalid_argument("body '" + name + "': inertia is not physically possible (principal moments " +
+    throw ModelError(ModelError::Subject::kBody, {name}, "inertia", "body '" + name + "': inertia is not physically possible (principal moments " +
                                 std::to_string(ev(0)) + ", " + std::to_string(ev(1)) + ", " + std::to_string(ev(2)) +
                                 " violate the triangle inequality)");
   m_.bodies.push_back(Body{std::move(name), mass, I_Bcm_B, com_B});
@@ -110,8 +110,9 @@ int ModelBuilder::add_joint(std::string name, JointType type, int parent, const 
                             std::vector<double> q0, std::vector<double> v0, bool locked) {
   check_body(m_, parent, "joint '" + name + "'");
   check_body(m_, child, "joint '" + name + "'");
-  if (child == 0) throw std::invalid_argument("joint '" + name + "': the ground cannot be a child");
-  if (parent == child) throw std::invalid_argument("joint '" + name + "': parent and child are the same body");
+  if (child == 0) throw ModelError(ModelError::Subject::kJoint, {name}, "child", "joint '" + name + "': the ground cannot be a child");
+  if (parent == child)
+    throw ModelError(ModelError::Subject::kJoint, {name}, "child", "joint '" + name + "': parent and child are the same body");
   for (const auto& j : joints_)
     if (j.name == name) throw std::invalid_argument("joint '" + name + "' is defined twice");
   joints_.push_back(PendingJoint{std::move(name), type, parent, child, F, M, std::move(q0), std::move(v0), locked, false});
@@ -121,8 +122,9 @@ int ModelBuilder::add_joint(std::string name, JointType type, int parent, const 
 void ModelBuilder::add_cut_joint(std::string name, JointType type, int a, const Frame& F, int b, const Frame& M) {
   check_body(m_, a, "cut joint '" + name + "'");
   check_body(m_, b, "cut joint '" + name + "'");
-  if (a == b) throw std::invalid_argument("cut joint '" + name + "': both sides are the same body");
-  if (type == JointType::kFloating) throw std::invalid_argument("cut joint '" + name + "': a floating joint closes no loop");
+  if (a == b) throw ModelError(ModelError::Subject::kJoint, {name}, "child", "cut joint '" + name + "': both sides are the same body");
+  if (type == JointType::kFloating)
+    throw ModelError(ModelError::Subject::kJoint, {name}, "cut", "cut joint '" + name + "': a floating joint closes no loop");
   for (const auto& j : joints_)
     if (j.name == name) throw std::invalid_argument("joint '" + name + "' is defined twice");
   joints_.push_back(PendingJoint{std::move(name), type, a, b, F, M, {}, {}, false, true});
@@ -133,7 +135,9 @@ void ModelBuilder::add_spring(std::string name, int a, const Vec3& p_A, int b, c
   check_body(m_, a, "spring '" + name + "'");
   check_body(m_, b, "spring '" + name + "'");
   if (k < 0 || c < 0 || rest < 0 || !std::isfinite(k + c + rest))
-    throw std::invalid_argument("spring '" + name + "': stiffness, damping and rest length must be >= 0");
+    throw ModelError(ModelError::Subject::kSpring, {name},
+                     !(k >= 0 && std::isfinite(k)) ? "stiffness" : !(c >= 0 && std::isfinite(c)) ? "damping" : "rest_length",
+                     "spring '" + name + "': stiffness, damping and rest length must be finite and >= 0");
   Spring s;
   s.name = std::move(name);
   s.body_a = a;
@@ -191,15 +195,16 @@ Model ModelBuilder::build() const {
     const PendingJoint& j = joints_[i];
     if (j.cut) continue;
     if (joint_of[j.child] >= 0)
-      throw std::invalid_argument("body '" + m.bodies[j.child].name + "' is the child of two tree joints ('" +
-                                  joints_[joint_of[j.child]].name + "' and '" + j.name +
-                                  "'): declare one of them a cut joint to close the loop");
+      throw ModelError(ModelError::Subject::kJoint, {j.name, joints_[joint_of[j.child]].name}, "child",
+                       "body '" + m.bodies[j.child].name + "' is the child of two tree joints ('" +
+                           joints_[joint_of[j.child]].name + "' and '" + j.name +
+                           "'): declare one of them a cut joint to close the loop");
     joint_of[j.child] = i;
   }
   for (int b = 1; b < nb; ++b)
     if (joint_of[b] < 0)
-      throw std::invalid_argument("body '" + m.bodies[b].name +
-                                  "' has no joint to a parent (use a floating joint for a free body)");
+      throw ModelError(ModelError::Subject::kBody, {m.bodies[b].name}, "",
+                       "body '" + m.bodies[b].name + "' has no joint to a parent (use a floating joint for a free body)");
   // Order parent-before-child (depth first from the ground); detects loops of tree joints.
   std::vector<int> order;  // new index -> old index
   order.push_back(0);
@@ -213,10 +218,29 @@ Model ModelBuilder::build() const {
   };
   visit(0);
   if (static_cast<int>(order.size()) != nb) {
-    for (int b = 1; b < nb; ++b)
-      if (std::find(order.begin(), order.end(), b) == order.end())
-        throw std::invalid_argument("body '" + m.bodies[b].name +
-                                    "' is in a loop of tree joints not connected to the ground: declare a cut joint");
+    // A body the walk from the ground missed hangs below a cycle of tree joints: follow its
+    // parents until one repeats and name the cycle's joints.
+    std::vector<char> reached(nb, 0);
+    for (int b : order) reached[b] = 1;
+    for (int b = 1; b < nb; ++b) {
+      if (reached[b]) continue;
+      std::vector<int> path;
+      int c = b;
+      while (std::find(path.begin(), path.end(), c) == path.end()) {
+        path.push_back(c);
+        c = joints_[joint_of[c]].parent;
+      }
+      std::vector<std::string> cycle;
+      std::string bodies;
+      for (auto it = std::find(path.begin(), path.end(), c); it != path.end(); ++it) {
+        cycle.push_back(joints_[joint_of[*it]].name);
+        bodies += (bodies.empty() ? "'" : ", '") + m.bodies[*it].name + "'";
+      }
+      throw ModelError(ModelError::Subject::kJoint, cycle, "parent",
+                       "joint '" + cycle.front() + "' is in a cycle of tree joints (bodies " + bodies +
+                           ") that does not reach the ground: no body of it has a path to the ground; declare one "
+                           "joint of the cycle a cut joint and connect the bodies to the ground");
+    }
   }
   std::vector<int> new_of(nb);
   for (int i = 0; i < nb; ++i) new_of[order[i]] = i;
@@ -252,7 +276,7 @@ Model ModelBuilder::build() const {
     J.locked_for_assembly = pj.locked;
     for (const Mat3* R : {&pj.F.R, &pj.M.R})
       if (((*R) * R->transpose() - Mat3::Identity()).norm() > 1e-9 || R->determinant() < 0)
-        throw std::invalid_argument("joint '" + pj.name + "': frame orientation is not a rotation");
+        throw ModelError(ModelError::Subject::kJoint, {pj.name}, "", "joint '" + pj.name + "': frame orientation is not a rotation");
     // Initial coordinates.
     std::vector<double> q0 = pj.q0, v0 = pj.v0;
     if (q0.empty()) {
@@ -262,21 +286,28 @@ Model ModelBuilder::build() const {
     }
     if (v0.empty()) v0.assign(J.nv, 0.0);
     if (static_cast<int>(q0.size()) != J.nq)
-      throw std::invalid_argument("joint '" + pj.name + "' (" + joint_type_name(J.type) + ") needs " +
-                                  std::to_string(J.nq) + " initial position values, got " + std::to_string(q0.size()));
+      throw ModelError(ModelError::Subject::kJoint, {pj.name}, "position",
+                       "joint '" + pj.name + "' (" + joint_type_name(J.type) + ") needs " + std::to_string(J.nq) +
+                           " initial position values, got " + std::to_string(q0.size()));
     if (static_cast<int>(v0.size()) != J.nv)
-      throw std::invalid_argument("joint '" + pj.name + "' (" + joint_type_name(J.type) + ") needs " +
-                                  std::to_string(J.nv) + " initial velocity values, got " + std::to_string(v0.size()));
+      throw ModelError(ModelError::Subject::kJoint, {pj.name}, "velocity",
+                       "joint '" + pj.name + "' (" + joint_type_name(J.type) + ") needs " + std::to_string(J.nv) +
+                           " initial velocity values, got " + std::to_string(v0.size()));
     if (J.type == JointType::kSpherical || J.type == JointType::kFloating) {
       double* e = q0.data() + (J.type == JointType::kFloating ? 3 : 0);
       const double n = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3]);
-      if (!(n > 1e-9)) throw std::invalid_argument("joint '" + pj.name + "': Euler parameters must not be all zero");
+      if (!(n > 1e-9))
+        throw ModelError(ModelError::Subject::kJoint, {pj.name}, "position",
+                         "joint '" + pj.name + "': Euler parameters must not be all zero (the identity is " +
+                             (J.type == JointType::kFloating ? "[0, 0, 0, 1, 0, 0, 0]" : "[1, 0, 0, 0]") + ")");
       for (int k = 0; k < 4; ++k) e[k] /= n;
     }
     for (double x : q0)
-      if (!std::isfinite(x)) throw std::invalid_argument("joint '" + pj.name + "': non-finite initial position");
+      if (!std::isfinite(x))
+        throw ModelError(ModelError::Subject::kJoint, {pj.name}, "position", "joint '" + pj.name + "': non-finite initial position");
     for (double x : v0)
-      if (!std::isfinite(x)) throw std::invalid_argument("joint '" + pj.name + "': non-finite initial velocity");
+      if (!std::isfinite(x))
+        throw ModelError(ModelError::Subject::kJoint, {pj.name}, "velocity", "joint '" + pj.name + "': non-finite initial velocity");
     m.q0.insert(m.q0.end(), q0.begin(), q0.end());
     m.v0.insert(m.v0.end(), v0.begin(), v0.end());
     q += J.nq;

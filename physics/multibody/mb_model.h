@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -159,6 +160,20 @@ class Model {
 
 // Replaces the model's force elements (in evaluation order) and lays out their states in State::x.
 void set_elements(Model& m, std::vector<std::shared_ptr<ForceElement>> elements);
+
+// What ModelBuilder refuses, with the bodies or joints it is about (in order: the first is the
+// subject, the others are related, e.g. the other joints of a loop) and the property concerned
+// ("mass", "inertia", "child", "cut", "position", "velocity", "stiffness"; empty: the whole entry).
+// build_model() locates them in the content text.
+class ModelError : public std::invalid_argument {
+ public:
+  enum class Subject { kBody, kJoint, kSpring };
+  ModelError(Subject subject_, std::vector<std::string> names_, std::string key_, const std::string& message)
+      : std::invalid_argument(message), subject(subject_), names(std::move(names_)), key(std::move(key_)) {}
+  Subject subject;
+  std::vector<std::string> names;
+  std::string key;
+};
 
 // Builds a model in C++ (the API build_model() uses for descriptions). Poses of frames are given
 // in the author's body frames (origin anywhere; centre of mass at `com`).

@@ -1,4 +1,5 @@
 #include "physics/sand/sand_field.h"
+#include "physics/physics_build_error.h"
 
 #include <fmt/format.h>
 
@@ -55,8 +56,10 @@ FieldState make_field_state(const SandModel& m, const dsl::SandFieldDesc& desc, 
     if (p.shape == dsl::SandPileDesc::Shape::heightmap) {
       cv::Mat img = cv::imread(p.heightmap_file, cv::IMREAD_GRAYSCALE | cv::IMREAD_ANYDEPTH);
       if (img.empty())
-        throw std::invalid_argument(at(world_file, p.where) + fmt::format("pile '{}': cannot read the height map '{}'",
-                                                                          p.name, p.heightmap_file));
+        throw physics::build_error(p.where, "heightmap",
+                                   fmt::format("pile '{}': cannot read the height map '{}': missing, unreadable or not "
+                                               "an image", p.name, p.heightmap_file),
+                                   "E044");
       const double white = img.depth() == CV_16U ? 65535.0 : 255.0;
       img.convertTo(shape.image, CV_64F, 1.0 / white);
     }

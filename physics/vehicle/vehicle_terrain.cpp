@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include "physics/physics_build_error.h"
 #include "physics/vehicle/vehicle_trig.h"
 
 namespace hudsim::physics::vehicle {
@@ -176,9 +177,11 @@ void HeightFieldTerrain::sample(double x, double y, double& h, Eigen::Vector3d& 
 std::unique_ptr<Terrain> make_terrain(const dsl::TerrainDesc& desc) {
   if (desc.kind != dsl::TerrainDesc::Kind::heightmap) return std::make_unique<AnalyticTerrain>(desc);
   const cv::Mat image = cv::imread(desc.heightmap_file, cv::IMREAD_ANYDEPTH | cv::IMREAD_GRAYSCALE);
-  if (image.empty()) {
-    throw std::runtime_error(fmt::format("{}: cannot read the height map (missing file or not an image)", desc.heightmap_file));
-  }
+  if (image.empty())
+    throw build_error(desc.where, "heightmap",
+                      fmt::format("terrain: cannot read the height map '{}': missing, unreadable or not an image",
+                                  desc.heightmap_file),
+                      "E044");
   if (image.cols < 2 || image.rows < 2) {
     throw std::runtime_error(fmt::format("{}: a height map needs at least 2x2 pixels, got {}x{}", desc.heightmap_file,
                                          image.cols, image.rows));

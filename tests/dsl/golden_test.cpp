@@ -13,41 +13,14 @@
 
 #include "dsl/dsl.h"
 #include "dsl/dsl_lint.h"
+#include "dsl/golden_case.h"
 
 namespace fs = std::filesystem;
 using namespace hudsim::dsl;
+using hudsim::golden::slurp;
+using hudsim::golden::split_case;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// Splits a case into (path, text) files.
-std::vector<std::pair<std::string, std::string>> split_case(const std::string& text) {
-  std::vector<std::pair<std::string, std::string>> files;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("--- ", 0) == 0) {
-      files.emplace_back(line.substr(4), "");
-      continue;
-    }
-    if (files.empty()) {
-      // Without a `--- path` line the file is named after its header's kind: case.<kind>.
-      std::string kind = "scenario";
-      std::istringstream header(line);
-      std::string word, version;
-      if (!(header >> word >> version >> kind) || word != "hudsim") kind = "scenario";  // NOLINT
-      files.emplace_back("case." + kind, "");
-    }
-    files.back().second += line + "\n";
-  }
-  return files;
-}
 
 // A deliberately incomplete fragment (test binary only, name starts with "test_" so the reference
 // leaves it out): its lowering reads `probe.kept` but never `probe.legacy`.
@@ -78,13 +51,10 @@ std::string run_golden_case(const std::string& text) {
   }
   for (const auto& [path, body] : files) session.add_virtual_file(path, body);
   ContentTree tree;
-  int index = load_any(session, first, tree);
-  // Like hudlint: the lint checks run over a tree that loaded without errors.
-  if (index >= 0 && !session.diags.has_errors()) {
-    LintContext context{session, tree, index};
-    run_lints(context);
-  }
-  session.diags.apply_suppressions();  // `// hudlint: allow W...` comments, as hudlint applies them
+  // The one load-and-check path of every program (dsl/dsl_check.h), here without the builders'
+  // check (it needs the physics: tests/checks/build_golden_test.cpp). The lints run over a tree
+  // that loaded without errors, and `// hudlint: allow W...` comments apply, as in hudlint.
+  load_and_check(session, first, tree, CheckOptions{});
   return session.diags.render_text();
 }
 
@@ -121,11 +91,13 @@ TEST(Golden, AllCases) {
     }
     ASSERT_TRUE(fs::exists(out)) << out;
     EXPECT_EQ(slurp(out), actual) << "golden case " << in.filename();
-    for (size_t p = actual.find("error["); p != std::string::npos; p = actual.find("error[", p + 1))
-      codes_seen.insert(actual.substr(p + 6, 4));
-    for (size_t p = actual.find("warning["); p != std::string::npos; p = actual.find("warning[", p + 1))
-      codes_seen.insert(actual.substr(p + 8, 4));
+    for (const auto& c : hudsim::golden::codes_in(actual)) codes_seen.insert(c);
   }
+  // The builders' codes (E041-E046) need the physics: their cases are tests/dsl/golden_build/,
+  // run by checks_tests (tests/checks/build_golden_test.cpp) with the injected build check.
+  for (const auto& e : fs::directory_iterator(fs::path(HUDSIM_TESTS_DIR) / "dsl" / "golden_build"))
+    if (e.path().extension() == ".out")
+      for (const auto& c : hudsim::golden::codes_in(slurp(e.path()))) codes_seen.insert(c);
   EXPECT_GE(cases, 40);
   if (update) GTEST_SKIP() << "HUDSIM_UPDATE_GOLDENS=1 rewrote " << cases << " golden files; run again without it";
   // Every error code the loader can report has at least one golden case (W1xx: hudlint tests).

@@ -10,5 +10,5 @@ add_custom_target(hudsim_build_info COMMAND ${CMAKE_COMMAND} ${build_info_args} 
 add_library(hudsim_replay STATIC replay_check.cpp)
 add_dependencies(hudsim_replay hudsim_build_info)
 target_include_directories(hudsim_replay PUBLIC ${HUDSIM_SOURCE_DIR} PRIVATE ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(hudsim_replay PUBLIC hudsim_engine hudsim_physics_plugin hudsim_dsl hudsim_report fmt::fmt)
+target_link_libraries(hudsim_replay PUBLIC hudsim_content_check hudsim_engine hudsim_physics_plugin hudsim_dsl hudsim_report fmt::fmt)
 target_compile_definitions(hudsim_replay PRIVATE HUDSIM_CONTENT_DIR="${HUDSIM_SOURCE_DIR}/content")
