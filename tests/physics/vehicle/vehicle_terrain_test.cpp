@@ -1,5 +1,6 @@
 // Rigid terrain: analytic shapes vs their closed forms, normals vs finite differences of the
 // height, PNG height maps (written here with OpenCV) and friction regions.
+#include "physics/physics_build_error.h"
 #include "physics/vehicle/vehicle_terrain.h"
 #include "physics/vehicle/vehicle_trig.h"
 
@@ -126,11 +127,16 @@ TEST(Terrain, MissingHeightMapIsAClearError) {
   dsl::TerrainDesc d;
   d.kind = dsl::TerrainDesc::Kind::heightmap;
   d.heightmap_file = "/nonexistent/yard.png";
+  d.where = {"w.world", 3, 3};
   try {
     make_terrain(d);
     FAIL() << "no error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/yard.png: cannot read the height map (missing file or not an image)");
+  } catch (const BuildError& e) {
+    // Located at the terrain's `heightmap` key (hudlint prints it there, E044).
+    EXPECT_STREQ(e.what(), "w.world:3:3: terrain: cannot read the height map '/nonexistent/yard.png': missing, "
+                           "unreadable or not an image");
+    EXPECT_EQ(e.finding().key, "heightmap");
+    EXPECT_EQ(e.finding().code, "E044");
   }
 }
 
