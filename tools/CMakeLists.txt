@@ -296,22 +296,25 @@ set_tests_properties(hudsim.play.no_display PROPERTIES LABELS play
 # by all of them.
 set(checks_dir ${CMAKE_CURRENT_BINARY_DIR}/checks)
 file(MAKE_DIRECTORY ${checks_dir})
-file(WRITE ${checks_dir}/bad_inertia.machine "hudsim 1 machine\nmachine \"m\" {\n  mechanism {\n    body plate { mass = 1 kg  inertia = (1, 1, 5) kg m^2 }\n    joint pin revolute { parent = ground  child = plate }\n  }\n  sensors {\n    sensor plate.angle { unit = \"deg\"  range = -180..180 deg  measure joint { joint = pin } }\n  }\n}\n")
+file(WRITE ${checks_dir}/bad_inertia.machine "hudsim 1 machine\nmachine \"m\" {\n  mechanism {\n    body plate { mass = 1 kg  inertia = (1, 1, 5) kg m^2 }\n    joint pin revolute { parent = ground  child = plate }\n  }\n  sensors {\n    sensor plate.angle { unit = \"deg\"  doc = \"plate angle\"  range = -180..180 deg  measure joint { joint = pin } }\n  }\n}\n")
 file(WRITE ${checks_dir}/bad_inertia.hud "hudsim 1 hud\nimport \"bad_inertia.machine\"\nhud \"h\" {\n  gauge a digital { source = plate.angle  at = (0.5, 0.5)  size = 0.05 }\n}\n")
+file(WRITE ${checks_dir}/bad_inertia.scenario "hudsim 1 scenario\nimport \"bad_inertia.machine\"\nimport \"bad_inertia.hud\"\nscenario \"s\" {\n  goal = plate.angle >= 10 deg\n  task turn \"Turn\" { done when plate.angle >= 10 deg }\n}\n")
 file(WRITE ${checks_dir}/yard.world "hudsim 1 world\nworld \"w\" { }\n")
 file(WRITE ${checks_dir}/imports_world.machine "hudsim 1 machine\nimport \"yard.world\"\nmachine \"m\" {\n  mechanism {\n    body b { mass = 1 kg  inertia = (1, 1, 1) kg m^2 }\n    joint pin revolute { parent = ground  child = b }\n  }\n}\n")
-set(same "head -n -1 prog.txt | diff lint.txt - && echo same-diagnostics")
+
 foreach(case "model_info;bad_inertia.machine;$<TARGET_FILE:hudsim> model-info"
              "simulate;bad_inertia.machine;$<TARGET_FILE:hudsim> simulate --duration 1"
-             "hudsnap;bad_inertia.hud;$<TARGET_FILE:hudsnap> --signals ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_ok.csv --out snap"
+             "hudsnap;bad_inertia.hud;$<TARGET_FILE:hudsnap> --signals ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_ok.csv --out snap_checks"
+             "run;bad_inertia.scenario;$<TARGET_FILE:hudsim> run"
+             "hudsnap_scenario;bad_inertia.scenario;$<TARGET_FILE:hudsnap> --signals ${CMAKE_CURRENT_BINARY_DIR}/hudsnap_ok.csv --out snap_checks"
              "model_info_import;imports_world.machine;$<TARGET_FILE:hudsim> model-info"
              "simulate_import;imports_world.machine;$<TARGET_FILE:hudsim> simulate --duration 1")
   list(GET case 0 name)
   list(GET case 1 file)
   list(GET case 2 program)
   add_test(NAME checks.refused_like_hudlint.${name} COMMAND sh -c
-    "$<TARGET_FILE:hudlint> ${file} > lint.txt 2>/dev/null; echo lint=$?; ${program} ${file} > /dev/null 2> prog.txt; echo program=$?; ${same}; tail -n 1 prog.txt"
+    "$<TARGET_FILE:hudlint> ${file} > lint_${name}.txt 2>/dev/null; lint=$?; grep -o 'error.E0[0-9][0-9].: .*' lint_${name}.txt; echo lint=$lint; ${program} ${file} > /dev/null 2> prog_${name}.txt; echo program=$?; head -n -1 prog_${name}.txt | diff lint_${name}.txt - && echo same-diagnostics; tail -n 1 prog_${name}.txt"
     WORKING_DIRECTORY ${checks_dir})
   set_tests_properties(checks.refused_like_hudlint.${name} PROPERTIES LABELS "tools;checks"
-    PASS_REGULAR_EXPRESSION "lint=1\nprogram=2\nsame-diagnostics\n[a-z -]+: 1 error in ${file} \\(hudlint reports the same\\)\n$")
+    PASS_REGULAR_EXPRESSION "^error\\[E0(20|41)\\][^\n]*\nlint=1\nprogram=2\nsame-diagnostics\n[a-z -]+: 1 error in ${file} \\(hudlint reports the same\\)\n$")
 endforeach()

@@ -64,12 +64,15 @@ dsl::CheckOptions content_checks() {
   return o;
 }
 
-bool print_if_errors(const dsl::Session& session, std::string_view program, const std::string& path) {
+std::string render_refusal(const dsl::Session& session, std::string_view program, const std::string& path) {
   const int errors = session.diags.error_count();
-  if (errors == 0) return true;
-  std::fputs(session.diags.render_text().c_str(), stderr);
-  std::fprintf(stderr, "%.*s: %d error%s in %s (hudlint reports the same)\n", static_cast<int>(program.size()),
-               program.data(), errors, errors == 1 ? "" : "s", path.c_str());
+  return session.diags.render_text() + fmt::format("{}: {} error{} in {} (hudlint reports the same)\n", program, errors,
+                                                   errors == 1 ? "" : "s", path);
+}
+
+bool print_if_errors(const dsl::Session& session, std::string_view program, const std::string& path) {
+  if (!session.diags.has_errors()) return true;
+  std::fputs(render_refusal(session, program, path).c_str(), stderr);
   return false;
 }
 

@@ -25,7 +25,9 @@ bool load_checked(dsl::Session& session, const std::string& path, dsl::ContentTr
 // A builder's exception (physics::BuildError or a text message) as the build check reports it.
 dsl::BuildFinding finding_of(const std::exception& e);
 
-// Prints the session's diagnostics (and the summary line) when it has errors; true when it has none.
+// The session's diagnostics as hudlint prints them, then `<program>: N errors in PATH ...`.
+std::string render_refusal(const dsl::Session& session, std::string_view program, const std::string& path);
+// Prints render_refusal() to stderr when the session has errors; true when it has none.
 bool print_if_errors(const dsl::Session& session, std::string_view program, const std::string& path);
 
 }  // namespace hudsim::tools

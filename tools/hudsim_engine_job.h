@@ -65,7 +65,7 @@ inline JobContent load_job_content(const std::string& scenario, std::int64_t see
                         fmt::format("expected a scenario file, got a {} file", session.loaded(index).ast.kind));
   if (index < 0 && !session.diags.has_errors())
     session.diags.error("E001", {}, fmt::format("cannot read file '{}'", scenario)).file = scenario;
-  if (session.diags.has_errors()) throw std::invalid_argument(session.diags.render_text());
+  if (session.diags.has_errors()) throw std::invalid_argument(render_refusal(session, "hudsim", scenario));
   tree.machine.vehicle.fuel.initial_level = tree.scenario.fuel_start;
   if (seed >= 0) tree.machine.sensors.seed = static_cast<std::uint64_t>(seed);
   JobContent c{tree.machine, tree.world, tree.scenario.name, scenario, content_files(session, tree.machine, scenario),
