@@ -318,3 +318,11 @@ foreach(case "model_info;bad_inertia.machine;$<TARGET_FILE:hudsim> model-info"
   set_tests_properties(checks.refused_like_hudlint.${name} PROPERTIES LABELS "tools;checks"
     PASS_REGULAR_EXPRESSION "^error\\[E0(20|41)\\][^\n]*\nlint=1\nprogram=2\nsame-diagnostics\n[a-z -]+: 1 error in ${file} \\(hudlint reports the same\\)\n$")
 endforeach()
+# A blow-up is a numerical failure (exit 3), never inf or NaN in the CSV: a finite 1e300 kg block at
+# 1e10 m/s has an energy beyond a double (main wrote `0,0,inf,0`); the state check stops it at t = 0.
+file(WRITE ${checks_dir}/huge_energy.machine "hudsim 1 machine\nmachine \"m\" {\n  mechanism {\n    gravity = (0, 0, 0) m/s^2\n    body block { mass = 1e300 kg  inertia = (1e300, 1e300, 1e300) kg m^2 }\n    joint rail prismatic { parent = ground  child = block  velocity = [1e10 m/s] }\n  }\n}\n")
+add_test(NAME checks.simulate_blow_up_is_not_written COMMAND sh -c
+  "$<TARGET_FILE:hudsim> simulate huge_energy.machine --duration 0.01 --csv huge_energy.csv; echo exit=$?; grep -ci 'inf\\|nan' huge_energy.csv"
+  WORKING_DIRECTORY ${checks_dir})
+set_tests_properties(checks.simulate_blow_up_is_not_written PROPERTIES LABELS "tools;checks"
+  PASS_REGULAR_EXPRESSION "numerical failure: t = 0 s: divergence .* at joint 'rail' \\(body 'block'\\)\nexit=3\n0\n$")
