@@ -481,3 +481,26 @@ TEST(Rasterizer, MissingImageIsAClearError) {
 
 }  // namespace
 }  // namespace hudsim::hud::testing
+
+namespace hudsim::hud::testing {
+// The one reading of HUD images names why one cannot be drawn (hudlint reports it at the `image`
+// key, E044, before hudsnap would fail on it); a shipped PNG reads.
+TEST(HudImage, ProblemsAreNamed) {
+  const std::filesystem::path dir = std::filesystem::path(HUDSIM_BUILD_DIR) / "hud_image_problems";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "text.png") << "not a PNG";
+  std::ofstream(dir / "empty.png").flush();
+  EXPECT_EQ(image_problem((dir / "text.png").string()), "not an image OpenCV can decode (PNG, JPEG, BMP, ...)");
+  EXPECT_EQ(image_problem((dir / "empty.png").string()), "the file is empty");
+  EXPECT_EQ(image_problem((dir / "missing.png").string()), "no such file");
+  EXPECT_EQ(image_problem(dir.string()), "not a regular file");
+  EXPECT_EQ(image_problem(std::string(HUDSIM_CONTENT_DIR) + "/images/fuel.png"), "");
+  Rasterizer r;
+  try {
+    r.preload_image((dir / "text.png").string());
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("not an image OpenCV can decode"), std::string::npos) << e.what();
+  }
+}
+}  // namespace hudsim::hud::testing
