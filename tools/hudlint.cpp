@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "dsl/dsl_lint.h"
+#include "tools/content_check.h"
 #include "tools/last_resort.h"
 #include "tools/lsp/lsp_server.h"
 
@@ -49,6 +50,7 @@ int run(int argc, char** argv) {
     std::fprintf(stderr, "hudlint: no input (usage: hudlint [options] PATH..., or hudlint --lsp; --help lists the options)\n");
     return 2;
   }
+  options.checks = hudsim::tools::content_checks();  // the builders' checks: what hudlint passes, runs
   std::string report, summary;
   int code = hudsim::dsl::run_hudlint(paths, options, report, summary);
   std::fputs(report.c_str(), stdout);
