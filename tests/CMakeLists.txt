@@ -24,7 +24,7 @@ hudsim_test_area(replay hudsim_replay)
 hudsim_test_area(results hudsim_results)
 hudsim_test_area(play hudsim_play)
 # The language server, in-process and through `hudlint --lsp` on pipes (so the program is built first).
-hudsim_test_area(lsp hudsim_lsp)
+hudsim_test_area(lsp hudsim_lsp hudsim_content_check)
 add_dependencies(lsp_tests hudlint)
 
 # The scene view on the headless GL context (Mesa's llvmpipe through EGL; no X server, no GPU).

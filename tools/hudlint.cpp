@@ -44,7 +44,8 @@ int run(int argc, char** argv) {
     }
     std::signal(SIGPIPE, SIG_IGN);  // an editor that goes away ends the input; writes then fail quietly
     std::ios::sync_with_stdio(false);
-    return hudsim::lsp::serve(std::cin, std::cout);
+    // The builders' checks on open and save; the language's on every change.
+    return hudsim::lsp::serve(std::cin, std::cout, hudsim::tools::content_checks());
   }
   if (paths.empty()) {
     std::fprintf(stderr, "hudlint: no input (usage: hudlint [options] PATH..., or hudlint --lsp; --help lists the options)\n");

@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "dsl/dsl.h"
+#include "tools/content_check.h"
 #include "tools/lsp/lsp_uri.h"
 
 using namespace hudsim::lsp;
@@ -375,6 +376,37 @@ TEST(LspServer, CompletesChoicesGaugesAndUnitsOnTheShippedScenario) {
   EXPECT_TRUE(labels(result_of(server.handle(request(5, "textDocument/completion", at(uri, line, character))), 5)).empty());
   where("message = \"OUT OF FUEL\"", "FUEL", line, character);
   EXPECT_TRUE(labels(result_of(server.handle(request(6, "textDocument/completion", at(uri, line, character))), 6)).empty());
+}
+
+// The builders' checks (tools/content_check.h, as hudlint runs them) reach the editor when a
+// document is opened or saved; while typing, only the language's checks run (a machine is
+// assembled for them: ~80 ms). An impossible inertia is E041 at its key.
+TEST(LspServer, BuildersChecksOnOpenAndSave) {
+  Server server(hudsim::tools::content_checks());
+  initialize(server, editor_capabilities());
+  const std::string text = "hudsim 1 machine\nmachine \"m\" {\n  mechanism {\n"
+                           "    body a { mass = 1 kg  inertia = (1, 1, 5) kg m^2 }\n"
+                           "    joint j revolute { parent = ground  child = a }\n  }\n}\n";
+  const std::string uri = content_uri("mechanisms/lsp_inertia.machine");
+  const auto codes = [&](const json& diags) {
+    std::vector<std::string> out;
+    for (const json& d : diags["diagnostics"]) out.push_back(d["code"].get<std::string>());
+    return out;
+  };
+  json diags = published(send(server, open(uri, text)), uri);
+  ASSERT_FALSE(diags.is_null());
+  EXPECT_TRUE(has(codes(diags), "E041")) << diags.dump(2);
+  // A change (a comment added at the end): the language's checks alone.
+  json change = notify("textDocument/didChange",
+                       {{"textDocument", {{"uri", uri}, {"version", 2}}},
+                        {"contentChanges", {{{"range", range(7, 0, 7, 0)}, {"text", "// edited\n"}}}}});
+  diags = published(send(server, change), uri);
+  ASSERT_FALSE(diags.is_null());
+  EXPECT_FALSE(has(codes(diags), "E041")) << diags.dump(2);
+  // Saved: the builders' checks again.
+  diags = published(send(server, notify("textDocument/didSave", {{"textDocument", {{"uri", uri}}}})), uri);
+  ASSERT_FALSE(diags.is_null());
+  EXPECT_TRUE(has(codes(diags), "E041")) << diags.dump(2);
 }
 
 }  // namespace

@@ -155,6 +155,7 @@ void Server::notification(const std::string& method, const json& params, std::ve
     const std::string uri = td.at("uri").get<std::string>();
     workspace_.open(uri, td.at("text").get<std::string>(), td.value("version", 0));
     pending_.insert(uri);
+    pending_build_.insert(uri);
     changed(workspace_.find(uri)->path);
   } else if (method == "textDocument/didChange") {
     Document& doc = document(params);
@@ -175,7 +176,7 @@ void Server::notification(const std::string& method, const json& params, std::ve
     Document& doc = document(params);
     if (params.contains("text") && params["text"].is_string()) doc.text.assign(params["text"].get<std::string>());
     // Files on disk may have changed with it (an editor saves all): every open document is relinted.
-    for (const auto& [uri, d] : workspace_.documents()) pending_.insert(uri);
+    for (const auto& [uri, d] : workspace_.documents()) pending_.insert(uri), pending_build_.insert(uri);
   } else if (method == "textDocument/didClose") {
     const std::string uri = params.at("textDocument").at("uri").get<std::string>();
     const Document* doc = workspace_.find(uri);
@@ -183,12 +184,13 @@ void Server::notification(const std::string& method, const json& params, std::ve
     const std::string path = doc->path;
     workspace_.close(uri);
     pending_.erase(uri);
+    pending_build_.erase(uri);
     // Its diagnostics go, except those that documents importing it still find (in its saved text).
     for (const auto& [target, list] : contributions_[uri]) stale_.insert(target);
     contributions_.erase(uri);
     changed(path);
   } else if (method == "workspace/didChangeWatchedFiles") {
-    for (const auto& [uri, d] : workspace_.documents()) pending_.insert(uri);
+    for (const auto& [uri, d] : workspace_.documents()) pending_.insert(uri), pending_build_.insert(uri);
   }
   // initialized, $/cancelRequest, $/setTrace, workspace/didChangeConfiguration and the like: nothing to do.
 }
@@ -201,14 +203,15 @@ void Server::changed(const std::string& path) {
 
 std::vector<json> Server::flush() {
   std::vector<json> out;
-  std::set<std::string> roots, targets;
+  std::set<std::string> roots, targets, build;
   roots.swap(pending_);
+  build.swap(pending_build_);
   targets.swap(stale_);
   for (const std::string& uri : roots) {
     const LintResult* lint = nullptr;
     if (workspace_.find(uri)) {
       try {
-        lint = &workspace_.lint(uri);
+        lint = &workspace_.lint(uri, build.count(uri) > 0);
       } catch (const std::exception& e) {
         // The previous lint (if any) stays; the server goes on.
         out.push_back(log_message(1, fmt::format("{}: internal error while linting: {}", uri, e.what())));
@@ -283,8 +286,8 @@ json Server::definition(const json& params) {
   return {{"uri", workspace_.uri_of(file.path)}, {"range", range_json(file, target->begin, target->end, options_.encoding)}};
 }
 
-int serve(std::istream& in, std::ostream& out) {
-  Server server;
+int serve(std::istream& in, std::ostream& out, dsl::CheckOptions checks) {
+  Server server(std::move(checks));
   auto send = [&](const std::vector<json>& messages) {
     for (const json& m : messages) write_message(out, m.dump(-1, ' ', false, json::error_handler_t::replace));
   };

@@ -30,6 +30,8 @@ namespace hudsim::lsp {
 
 class Server {
  public:
+  // `checks`: the builders' checks (tools/content_check.h), run when a document is opened or saved.
+  explicit Server(dsl::CheckOptions checks = {}) { workspace_.set_checks(std::move(checks)); }
   // Handles one message; returns what to send, in order. Lints caused by document notifications
   // wait for flush() (a request flushes first), so that a burst of changes is linted once.
   std::vector<nlohmann::json> handle(const nlohmann::json& message);
@@ -60,6 +62,7 @@ class Server {
   DiagnosticOptions options_;
   bool initialized_ = false, shutdown_ = false, exit_ = false;
   std::set<std::string> pending_;  // open documents to relint
+  std::set<std::string> pending_build_;  // ... of them, those to check with the builders too (opened, saved)
   std::set<std::string> stale_;    // URIs to publish again (a closed document's lint reported on them)
   // What each open document's lint says about each URI, and what was last published per URI.
   std::map<std::string, std::map<std::string, json>> contributions_;
@@ -68,6 +71,6 @@ class Server {
 
 // Reads framed messages from `in` and writes the answers to `out` until `exit` or the end of the
 // input; returns the exit code (0 after shutdown, 1 otherwise).
-int serve(std::istream& in, std::ostream& out);
+int serve(std::istream& in, std::ostream& out, dsl::CheckOptions checks = {});
 
 }  // namespace hudsim::lsp

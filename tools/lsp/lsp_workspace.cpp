@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-#include "dsl/dsl_editor.h"
+#include "dsl/dsl_check.h"
 #include "tools/lsp/lsp_uri.h"
 
 namespace hudsim::lsp {
@@ -30,12 +30,12 @@ bool Workspace::close(const std::string& uri) {
   return documents_.erase(uri) > 0;
 }
 
-const LintResult& Workspace::lint(const std::string& uri) {
+const LintResult& Workspace::lint(const std::string& uri, bool build) {
   const auto start = std::chrono::steady_clock::now();
   auto result = std::make_unique<LintResult>();
   const Document& doc = documents_.at(uri);
   for (const auto& [other_uri, other] : documents_) result->session.add_virtual_file(other.path, other.text.str());
-  result->index = dsl::lint_one_file(result->session, doc.path, result->tree);
+  result->index = dsl::load_and_check(result->session, doc.path, result->tree, build ? checks_ : dsl::CheckOptions{});
   for (int i = 0; i < result->session.sources.size(); ++i) result->paths.insert(result->session.sources.file(i).path);
   result->paths.insert(doc.path);
   result->milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

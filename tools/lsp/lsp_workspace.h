@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "dsl/dsl_check.h"
 #include "dsl/dsl_session.h"
 #include "tools/lsp/lsp_text.h"
 
@@ -39,8 +40,11 @@ class Workspace {
   bool close(const std::string& uri);
   const std::map<std::string, Document>& documents() const { return documents_; }
 
-  // Lints an open document afresh (from the open documents' text, the rest from disk).
-  const LintResult& lint(const std::string& uri);
+  // Lints an open document afresh (from the open documents' text, the rest from disk) as hudlint
+  // does; with `build`, the builders' checks too (set_checks; they assemble the machine and read the
+  // images, ~80 ms a tree: the server runs them when a document is opened or saved, not per keystroke).
+  const LintResult& lint(const std::string& uri, bool build = false);
+  void set_checks(dsl::CheckOptions checks) { checks_ = std::move(checks); }
   // The last lint of an open document (null before the first).
   const LintResult* result(const std::string& uri) const;
   // The open documents whose last lint read `path` (the document itself included).
@@ -52,6 +56,7 @@ class Workspace {
  private:
   std::map<std::string, Document> documents_;             // by URI
   std::map<std::string, std::unique_ptr<LintResult>> results_;  // by URI
+  dsl::CheckOptions checks_;
 };
 
 }  // namespace hudsim::lsp
