@@ -372,7 +372,6 @@ class Lexer {
     }
     return d;
   }
-  int errors_ = 0;
   const SourceFile& f_;
   std::string_view text_;
   int source_;
