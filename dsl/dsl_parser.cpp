@@ -221,7 +221,19 @@ class Lexer {
             continue;
           }
           // Strings hold printable UTF-8 text: a NUL, another control character or a byte that is
-          // not UTF-8 would reach the HUD's text, file names and JSON output.
+          // not UTF-8 would reach the HUD's text, file names and JSON output. Printable ASCII runs
+          // are taken whole (most strings are nothing else).
+          {
+            size_t e = i;
+            while (e < n && static_cast<unsigned char>(text_[e]) >= 0x20 && static_cast<unsigned char>(text_[e]) < 0x7f &&
+                   text_[e] != '"' && text_[e] != '\\')
+              ++e;
+            if (e > i) {
+              value.append(text_.substr(i, e - i));
+              i = e;
+              continue;
+            }
+          }
           std::uint32_t cp = 0;
           const size_t len = utf8_sequence(text_, i, cp);
           if (len == 0) {
