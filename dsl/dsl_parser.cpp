@@ -363,15 +363,16 @@ class Lexer {
       return;
     }
     const std::string run(text_.substr(s, i - s));
-    binary = binary || valid_utf8(run) != run;  // invalid UTF-8 is shown as bytes
+    const bool not_utf8 = valid_utf8(run) != run;  // shown as bytes too
     std::string shown;
-    if (!binary) {
+    if (!binary && !not_utf8) {
       size_t cut = s;  // at most 16 characters shown
       for (size_t c = 0; cut < i && (c < 16 || !lead(cut)); ++cut) c += lead(cut) ? 1 : 0;
       shown = fmt::format("characters '{}{}' ({} characters)", text_.substr(s, cut - s), cut < i ? "..." : "", chars);
     } else {
       for (size_t k = s; k < i && k < s + 8; ++k) shown += fmt::format(" 0x{:02x}", static_cast<unsigned char>(text_[k]));
-      shown = fmt::format("bytes{}{} ({} bytes; a binary file?)", shown, i - s > 8 ? " ..." : "", i - s);
+      shown = fmt::format("bytes{}{} ({} bytes{})", shown, i - s > 8 ? " ..." : "", i - s,
+                          binary ? "; a binary file?" : ", not UTF-8");
     }
     error("E005", static_cast<uint32_t>(s), static_cast<uint32_t>(i), "unexpected " + shown);
   }

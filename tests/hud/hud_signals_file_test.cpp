@@ -154,13 +154,13 @@ TEST(SignalsFile, BadRowsAreErrors) {
 TEST(SignalsFile, AValueThatOverflowsInSiUnitsIsAnError) {
   HudModel m = model();
   EXPECT_EQ(error_of(m, "time [h], engine.speed\n0, 5\n1e306, 5\n"),
-            "s.csv:3:1: error: '1e306' overflows in SI units (the column's unit makes it infinite)");
+            "s.csv:3:1: error: '1e306' overflows when converted to SI (the largest value is about 1.8e308)");
   try {
     read_signals(m, "s.json", "[{\"time\": 0, \"engine.speed [rpm]\": 1e308}]");
     read_signals(m, "s.json", "[{\"time [h]\": 1e306}]");
     ADD_FAILURE() << "no error";
   } catch (const SignalsFileError& e) {
-    EXPECT_EQ(std::string(e.what()), "s.json:1:20: error: the value of \"time [h]\" overflows in SI units");
+    EXPECT_EQ(std::string(e.what()), "s.json:1:3: error: 'time [h]' overflows when converted to SI (the largest value is about 1.8e308)");
   }
 }
 
