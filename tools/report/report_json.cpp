@@ -10,29 +10,7 @@ namespace hudsim::report {
 // One UTF-8 check for the language and the reports (dsl/dsl_utf8.h).
 std::string valid_utf8(std::string_view s) { return dsl::valid_utf8(s); }
 
-std::string json_string(std::string_view raw) {
-  const std::string s = valid_utf8(raw);
-  std::string out;
-  out.reserve(s.size() + 2);
-  out += '"';
-  for (char ch : s) {
-    const auto c = static_cast<unsigned char>(ch);
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      case '\b': out += "\\b"; break;
-      case '\f': out += "\\f"; break;
-      default:
-        if (c < 0x20 || c == 0x7f) out += fmt::format("\\u{:04x}", c);
-        else out += ch;
-    }
-  }
-  out += '"';
-  return out;
-}
+std::string json_string(std::string_view raw) { return '"' + dsl::json_escape(raw) + '"'; }
 
 void JsonWriter::newline() {
   out_ += '\n';
