@@ -18,6 +18,7 @@
 #include <unordered_map>
 
 #include "hud/hud_raster.h"
+#include "hud/image/image_file.h"
 
 namespace hudsim::hud {
 namespace {
@@ -375,7 +376,7 @@ cv::Mat read_hud_image(const std::string& path, std::string& why) {
   }
   cv::Mat img;
   try {
-    img = cv::imread(path, cv::IMREAD_UNCHANGED);
+    img = hudsim::image::read(path, cv::IMREAD_UNCHANGED);
   } catch (const cv::Exception&) {
     img.release();
   }

@@ -33,7 +33,7 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hudsnap.cpp)
   add_executable(hudsnap hudsnap.cpp scene_view.cpp)
   target_link_libraries(hudsnap PRIVATE hudsim_content_check hudsim_engine hudsim_physics_plugin hudsim_replay hudsim_dsl hudsim_hud hudsim_scene
-                        opencv_highgui opencv_videoio CLI11::CLI11)
+                        opencv_imgcodecs opencv_highgui opencv_videoio CLI11::CLI11)
   target_compile_definitions(hudsnap PRIVATE HUDSIM_CONTENT_DIR="${HUDSIM_SOURCE_DIR}/content")
   target_include_directories(hudsnap PRIVATE ${HUDSIM_SOURCE_DIR})
   # Command-line checks: frames are written; an unknown signal is a file:line:col error (exit 2).
@@ -355,3 +355,11 @@ add_test(NAME checks.simulate_blow_up_is_not_written COMMAND sh -c
   WORKING_DIRECTORY ${checks_dir})
 set_tests_properties(checks.simulate_blow_up_is_not_written PROPERTIES LABELS "tools;checks"
   PASS_REGULAR_EXPRESSION "numerical failure: t = 0 s: divergence .* at joint 'rail' \\(body 'block'\\)\nexit=3\n0\n$")
+
+# Start-up: hudlint opens OpenCV's image decoders (and through them GDAL's ~140 libraries) only
+# when content reads an image (hud/image/image_file.h): not for a machine, yes for the default
+# scenario, whose HUD shows the fuel pump image.
+add_test(NAME hudlint.loads_the_image_decoders_only_for_images COMMAND sh -c
+  "echo machine $(LD_DEBUG=files $<TARGET_FILE:hudlint> ${HUDSIM_SOURCE_DIR}/content/machines/tractor.machine 2>&1 >/dev/null | grep -c 'file=.*imgcodecs') scenario $(LD_DEBUG=files $<TARGET_FILE:hudlint> ${HUDSIM_SOURCE_DIR}/content/scenarios/default.scenario 2>&1 >/dev/null | grep -c 'file=.*hudsim_imgcodecs.so .*dynamically loaded')")
+set_tests_properties(hudlint.loads_the_image_decoders_only_for_images PROPERTIES LABELS tools
+  PASS_REGULAR_EXPRESSION "^machine 0 scenario [1-9]")

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
+
+#include "hud/image/image_file.h"
 #include <stdexcept>
 
 namespace hudsim::physics::sand {
@@ -54,7 +56,7 @@ FieldState make_field_state(const SandModel& m, const dsl::SandFieldDesc& desc, 
   for (const auto& p : desc.piles) {
     PileShape shape{p, {}};
     if (p.shape == dsl::SandPileDesc::Shape::heightmap) {
-      cv::Mat img = cv::imread(p.heightmap_file, cv::IMREAD_GRAYSCALE | cv::IMREAD_ANYDEPTH);
+      cv::Mat img = hudsim::image::read(p.heightmap_file, cv::IMREAD_GRAYSCALE | cv::IMREAD_ANYDEPTH);
       if (img.empty())
         throw physics::build_error(p.where, "heightmap",
                                    fmt::format("pile '{}': cannot read the height map '{}': missing, unreadable or not "

@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include "hud/image/image_file.h"
+
 #include "physics/physics_build_error.h"
 #include "physics/vehicle/vehicle_trig.h"
 
@@ -176,7 +178,7 @@ void HeightFieldTerrain::sample(double x, double y, double& h, Eigen::Vector3d& 
 
 std::unique_ptr<Terrain> make_terrain(const dsl::TerrainDesc& desc) {
   if (desc.kind != dsl::TerrainDesc::Kind::heightmap) return std::make_unique<AnalyticTerrain>(desc);
-  const cv::Mat image = cv::imread(desc.heightmap_file, cv::IMREAD_ANYDEPTH | cv::IMREAD_GRAYSCALE);
+  const cv::Mat image = hudsim::image::read(desc.heightmap_file, cv::IMREAD_ANYDEPTH | cv::IMREAD_GRAYSCALE);
   if (image.empty())
     throw build_error(desc.where, "heightmap",
                       fmt::format("terrain: cannot read the height map '{}': missing, unreadable or not an image",
