@@ -6,6 +6,9 @@
 #include <stdexcept>
 #include <thread>
 
+#include <sys/resource.h>
+#include <time.h>
+
 namespace hudsim::engine {
 
 PacingClock::PacingClock(double h, std::chrono::nanoseconds spin_margin) : spin_margin_(spin_margin) {
@@ -47,9 +50,32 @@ DurationStats duration_stats(const std::vector<std::int64_t>& samples_ns) {
   return s;
 }
 
+ThreadUsage thread_usage() {
+  rusage ru{};
+  ThreadUsage u;
+  if (getrusage(RUSAGE_THREAD, &ru) != 0) return u;
+  // getrusage's utime and stime are sampled at the scheduler's tick (4 ms here): the CPU time comes
+  // from the thread's CPU clock, which the kernel keeps to the nanosecond.
+  timespec ts{};
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) == 0) u.cpu_ns = std::int64_t{ts.tv_sec} * 1000000000 + ts.tv_nsec;
+  u.minor_faults = ru.ru_minflt;
+  u.major_faults = ru.ru_majflt;
+  u.involuntary_switches = ru.ru_nivcsw;
+  u.voluntary_switches = ru.ru_nvcsw;
+  return u;
+}
+
+const char* SlowStep::cause() const {
+  if (in_process()) return "computing";
+  if (voluntary_switches > 0) return "blocked";
+  if (involuntary_switches > 0) return "preempted";
+  return "lost";
+}
+
 void StepTimer::reserve(std::int64_t steps) {
   samples_.clear();
   lateness_.clear();
+  slow_.clear();
   // The first kMaxTimedSteps steps are timed (memory stays bounded whatever a run or a recording claims).
   const auto n = static_cast<std::size_t>(std::clamp<std::int64_t>(steps, 0, kMaxTimedSteps));
   samples_.reserve(n);
@@ -59,6 +85,7 @@ void StepTimer::reserve(std::int64_t steps) {
 void StepTimer::clear() {
   samples_.clear();
   lateness_.clear();
+  slow_.clear();
 }
 
 TimingSummary StepTimer::summarize(ClockMode mode, double h, double wall_s, double sim_s) const {
@@ -74,6 +101,7 @@ TimingSummary StepTimer::summarize(ClockMode mode, double h, double wall_s, doub
     if (v > h_ns / 10) ++t.late_starts;
   t.wall_s = wall_s;
   t.sim_s = sim_s;
+  t.slow = slow_;
   return t;
 }
 
@@ -87,6 +115,11 @@ std::string TimingSummary::format() const {
                      step.count, h * 1e3, us(step.min_ns), us(step.median_ns), us(step.p99_ns), us(step.max_ns),
                      us(static_cast<std::int64_t>(step.mean_ns)));
   out += fmt::format("overruns of h: {} of {} steps\n", overruns, step.count);
+  for (const SlowStep& s : slow)
+    out += fmt::format("  step {} (t = {:.3f} s): {} wall, {} on the CPU, {} page faults ({} major), switches {} "
+                       "voluntary and {} involuntary: {}\n", s.step, static_cast<double>(s.step) * h, us(s.wall_ns),
+                       us(s.cpu_ns), s.minor_faults + s.major_faults, s.major_faults, s.voluntary_switches,
+                       s.involuntary_switches, s.cause());
   if (frame_work_s > 0)
     out += fmt::format("HUD and recording systems (timed apart from the steps): {:.3f} s in all\n", frame_work_s);
   if (mode == ClockMode::kRealTime) {

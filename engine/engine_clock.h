@@ -44,6 +44,32 @@ struct DurationStats {
 // Sorts a copy; p99 is the nearest-rank 99th percentile.
 DurationStats duration_stats(const std::vector<std::int64_t>& samples_ns);
 
+// What one thread has used so far: CPU time (its CPU clock), page faults and context switches
+// (getrusage(RUSAGE_THREAD)). About 4 us on this VM, so only runs that account slow steps read it.
+struct ThreadUsage {
+  std::int64_t cpu_ns = 0;
+  std::int64_t minor_faults = 0, major_faults = 0;
+  std::int64_t involuntary_switches = 0;
+  std::int64_t voluntary_switches = 0;  // the thread blocked (sleep, lock, I/O)
+};
+ThreadUsage thread_usage();
+
+// A step whose compute time exceeded h, with what the thread did meanwhile: a step that used about
+// as much CPU as wall time was slow in itself (work, page faults); one that used little CPU and
+// was not switched out by the scheduler lost its time outside the process (the host of a virtual
+// machine, interrupts).
+struct SlowStep {
+  std::int64_t step = 0;
+  std::int64_t wall_ns = 0, cpu_ns = 0;
+  std::int64_t minor_faults = 0, major_faults = 0, involuntary_switches = 0, voluntary_switches = 0;
+  bool in_process() const { return cpu_ns * 2 > wall_ns; }  // at least half of its wall time on the CPU
+  // One word for the report: "computing" (slow in itself), "blocked" (it waited: a sleep, a lock,
+  // I/O), "preempted" (the guest's scheduler ran something else), "lost" (none of these: the time
+  // went outside the guest, e.g. the host of the virtual machine ran another guest).
+  const char* cause() const;
+};
+inline constexpr std::size_t kMaxSlowSteps = 256;  // slow steps a run keeps the details of
+
 struct TimingSummary {
   ClockMode mode = ClockMode::kHeadless;
   double h = 0.0;                 // s
@@ -54,6 +80,7 @@ struct TimingSummary {
   double frame_work_s = 0.0;      // time in the HUD and recording systems (not part of the step time)
   double wall_s = 0.0;            // wall time of the whole run
   double sim_s = 0.0;             // simulated time
+  std::vector<SlowStep> slow;     // accounted runs (SimulationConfig::account_slow_steps): the first overruns
   // Multi-line human-readable summary.
   std::string format() const;
 };
@@ -71,6 +98,10 @@ class StepTimer {
   void record(std::chrono::nanoseconds d) {
     if (samples_.size() < samples_.capacity()) samples_.push_back(d.count());
   }
+  void reserve_slow() { slow_.reserve(kMaxSlowSteps); }
+  void record_slow(const SlowStep& s) {
+    if (slow_.size() < slow_.capacity()) slow_.push_back(s);
+  }
   void record_lateness(std::chrono::nanoseconds d) {
     if (lateness_.size() < lateness_.capacity()) lateness_.push_back(d.count());
   }
@@ -81,6 +112,7 @@ class StepTimer {
  private:
   std::vector<std::int64_t> samples_;
   std::vector<std::int64_t> lateness_;
+  std::vector<SlowStep> slow_;
 };
 
 }  // namespace hudsim::engine

@@ -101,6 +101,7 @@ void Simulation::prepare(std::int64_t steps) {
   if (failed_) throw std::logic_error("simulation: cannot continue after a failed run (" + failure_ + ")");
   bus_.freeze();
   timer_.reserve(steps);
+  if (config_.account_slow_steps) timer_.reserve_slow();
   if (config_.record_controls) recorder_.reserve(steps);
   prepared_ = steps;
   run_start_ = step_;
@@ -133,9 +134,17 @@ void Simulation::step_loop() {
     ctx.t = static_cast<double>(step_) * config_.h;
     // The step time is the loop integration (input, physics, sensors, scenario: the paper's Fig. 11);
     // the HUD and recording systems are timed apart (in `play` they run on the drawing thread).
+    const ThreadUsage before = config_.account_slow_steps ? thread_usage() : ThreadUsage{};
     scheduler_.run_step_until(ctx, Stage::kScenario);
     const auto integrated = MonoClock::now();
     timer_.record(integrated - began);
+    if (config_.account_slow_steps && integrated - began > clock_.h_ns()) {
+      const ThreadUsage after = thread_usage();
+      timer_.record_slow({step_, (integrated - began).count(), after.cpu_ns - before.cpu_ns,
+                          after.minor_faults - before.minor_faults, after.major_faults - before.major_faults,
+                          after.involuntary_switches - before.involuntary_switches,
+                          after.voluntary_switches - before.voluntary_switches});
+    }
     scheduler_.run_step_after(ctx, Stage::kScenario);
     const auto ended = MonoClock::now();
     frame_work_ += ended - integrated;

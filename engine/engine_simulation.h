@@ -36,6 +36,9 @@ struct SimulationConfig {
   double pose_rate_hz = 60.0;         // rate of the 'poses' system
   bool record_controls = true;
   std::chrono::nanoseconds spin_margin = std::chrono::microseconds(200);  // real-time: spin this long before a boundary
+  // Reads the thread's usage around every step (~4 us a step) and keeps the details of each step
+  // over h (TimingSummary::slow): why a step was slow, in the process or outside it.
+  bool account_slow_steps = false;
 };
 
 struct RunResult {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <new>
+#include <thread>
 
 #include "engine/engine_driver.h"
 #include "engine/engine_signal_log.h"
@@ -248,6 +249,54 @@ TEST(Simulation, TheDriverMustFindItsSignals) {
     FAIL();
   } catch (const SignalBindError& e) {
     EXPECT_STREQ(e.what(), "built-in driver: unknown signal 'vehicle.speed' (no signals are registered)");
+  }
+}
+
+}  // namespace
+}  // namespace hudsim::engine
+
+namespace hudsim::engine {
+namespace {
+
+// With slow steps accounted, each step over h says why: one that computes for 4 ms used its wall
+// time on the CPU ("computing"); one that sleeps 4 ms used almost none and blocked ("blocked").
+// Without the accounting, the same overruns are counted but not explained.
+TEST(Simulation, SlowStepsSayWhyTheyWereSlow) {
+  for (bool accounted : {true, false}) {
+    SimulationConfig config;
+    config.account_slow_steps = accounted;
+    auto sim = make_sim(std::make_unique<ScriptedDriver>(), config);
+    sim->add_system({"slow", Stage::kSensors, Rate::every(1)}, [](const StepContext& ctx) {
+      if (ctx.step == 10) {  // compute: spin on the clock
+        const auto until = MonoClock::now() + std::chrono::milliseconds(4);
+        while (MonoClock::now() < until) {
+        }
+      }
+      if (ctx.step == 20) std::this_thread::sleep_for(std::chrono::milliseconds(4));
+    });
+    const RunResult r = sim->run_steps(40);
+    ASSERT_TRUE(r.ok) << r.message;
+    EXPECT_GE(r.timing.overruns, 2);
+    if (!accounted) {
+      EXPECT_TRUE(r.timing.slow.empty());
+      continue;
+    }
+    const SlowStep* computing = nullptr;
+    const SlowStep* blocked = nullptr;
+    for (const SlowStep& s : r.timing.slow) {
+      if (s.step == 10) computing = &s;
+      if (s.step == 20) blocked = &s;
+    }
+    ASSERT_NE(computing, nullptr);
+    ASSERT_NE(blocked, nullptr);
+    EXPECT_GE(computing->wall_ns, 4'000'000);
+    EXPECT_STREQ(computing->cause(), "computing");
+    EXPECT_GT(computing->cpu_ns, 2'000'000);
+    EXPECT_GE(blocked->wall_ns, 4'000'000);
+    EXPECT_STREQ(blocked->cause(), "blocked");
+    EXPECT_LT(blocked->cpu_ns, 2'000'000);
+    EXPECT_GE(blocked->voluntary_switches, 1);
+    EXPECT_NE(r.timing.format().find("step 20 (t = 0.026 s)"), std::string::npos) << r.timing.format();
   }
 }
 

@@ -7,6 +7,15 @@
 namespace hudsim::play {
 
 std::string PlayStats::format() const {
+  std::string why;
+  for (const engine::SlowStep& st : slow)
+    why += fmt::format("\n  overrun at step {}: {:.1f} us wall, {:.1f} us on the CPU, {} page faults, switches {} voluntary "
+                       "and {} involuntary: {}", st.step, st.wall_ns * 1e-3, st.cpu_ns * 1e-3,
+                       st.minor_faults + st.major_faults, st.voluntary_switches, st.involuntary_switches, st.cause());
+  return why.empty() ? base() : base() + why;
+}
+
+std::string PlayStats::base() const {
   return fmt::format(
       "step time over {} steps of h = {:.0f} us: median {:.1f} us, p99 {:.1f} us, max {:.1f} us; overruns of h: {}; "
       "steps started more than h/10 late: {}\nframes: {} at {:.1f} frames per second (frame time median {:.1f} ms, p99 {:.1f} ms)",

@@ -17,9 +17,12 @@ struct PlayStats {
   double step_median_us = 0, step_p99_us = 0, step_max_us = 0;
   std::int64_t steps = 0, overruns = 0, late_starts = 0;
   double h_us = 0;
+  std::vector<engine::SlowStep> slow;  // the overruns' details (thread CPU time, faults, switches)
   std::int64_t frames = 0;
   double fps = 0, frame_median_ms = 0, frame_p99_ms = 0;
-  std::string format() const;  // one paragraph
+  std::string format() const;  // one paragraph, then a line per overrun
+ private:
+  std::string base() const;
 };
 
 class PlayScreens {

@@ -176,6 +176,13 @@ void PlaySession::start_attempt() {
   paused_.store(false);
   ended_.store(false);
   result_ = PlayResult{};
+  // The memory is locked before the attempt is built, present and future mappings alike, so the
+  // build's own allocations are resident and still in the caches at step 0. Locking later, in the
+  // physics thread just before the first step, faulted in the whole process (the software
+  // rasteriser's LLVM among it) and left the caches cold: step 0 took 1.1-1.5 ms in 2 of 4
+  // attempts (h = 1.3 ms) against 0.41-0.58 ms in 4 of 4 locked first. Best effort: without the
+  // permission (CAP_IPC_LOCK or a large RLIMIT_MEMLOCK) nothing changes.
+  if (!memory_locked_) memory_locked_ = mlockall(MCL_CURRENT | MCL_FUTURE) == 0;
   build_attempt();
   thread_ = std::thread([this] { run_attempt(); });
 }
@@ -201,6 +208,7 @@ void PlaySession::build_attempt() {
   // the software rasteriser on a 2-core machine (at the engine's default of 200 us it spun ~15 %
   // of a core). A late start delays a step, it does not lengthen it (no overrun).
   config.spin_margin = std::chrono::microseconds(50);
+  config.account_slow_steps = true;  // the end of a session says why each overrun was slow
   double duration = options_.until > 0.0 ? options_.until : sc.time_limit > 0.0 ? sc.time_limit + 1.0 : 1800.0;
   if (script_ && script_->quit_time() >= 0.0) duration = std::min(duration, script_->quit_time());
   steps_ = std::max<std::int64_t>(1, std::llround(duration / config.h));
@@ -254,11 +262,9 @@ void PlaySession::run_attempt() {
   sched_param sp{};
   sp.sched_priority = 10;
   realtime_ = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp) == 0;
-  // With real-time scheduling, the memory mapped so far is locked too (the attempt is built, its
-  // buffers allocated): a page fault in a step, or a page the kernel reclaimed, costs tens of
-  // microseconds on a virtual machine and more when the kernel must find the page (5-minute
-  // session: 28 overruns without, 6 with). Best effort: without the permission nothing changes.
-  if (realtime_) mlockall(MCL_CURRENT);
+  // The memory is locked (start_attempt): a page fault in a step, or a page the kernel reclaimed,
+  // costs tens of microseconds on a virtual machine and more when the kernel must find the page
+  // (5-minute session: 28 overruns without the lock, 6 with it).
   engine::Simulation& sim = *sim_;
   AttemptSystems& a = *systems_;
   bool restarted = false;

@@ -81,6 +81,8 @@ class PlaySession {
   void join();
   const PlayResult& result() const { return result_; }
   std::uint64_t attempt() const { return attempt_; }
+  // The process's memory is locked in RAM (start_attempt locks it before the first attempt's build).
+  bool memory_locked() const { return memory_locked_; }
   // The last attempt's physics thread ran with real-time scheduling (SCHED_FIFO).
   bool realtime() const { return realtime_.load(); }
 
@@ -107,6 +109,7 @@ class PlaySession {
   std::thread thread_;
   std::atomic<int> command_{0};
   std::atomic<bool> paused_{false}, ended_{false}, realtime_{false};
+  bool memory_locked_ = false;  // mlockall(MCL_CURRENT | MCL_FUTURE) succeeded (once a session)
   std::uint64_t attempt_ = 0;
   std::string attempt_started_;  // UTC, for the results database
   PlayResult result_;

@@ -206,6 +206,7 @@ PlayStats make_stats(const PlayResult& r, const std::vector<double>& frame_ms, d
   s.step_p99_us = t.step.p99_ns * 1e-3;
   s.step_max_us = t.step.max_ns * 1e-3;
   s.overruns = t.overruns;
+  s.slow = t.slow;
   s.late_starts = t.late_starts;
   s.h_us = t.h * 1e6;
   s.frames = static_cast<std::int64_t>(frame_ms.size());
@@ -380,8 +381,10 @@ int run_play(const PlayOptions& options_in) {
         exit_code = r.exit_code;
         fmt::print("hudsim play: {}\n", r.outcome_line);
         fmt::print("{}\n", stats.format());
-        fmt::print("physics thread: {}\n", session.realtime() ? "real-time scheduling (SCHED_FIFO, priority 10)"
-                                                               : "normal scheduling (no permission for SCHED_FIFO)");
+        fmt::print("physics thread: {}; memory {}\n",
+                   session.realtime() ? "real-time scheduling (SCHED_FIFO, priority 10)"
+                                      : "normal scheduling (no permission for SCHED_FIFO)",
+                   session.memory_locked() ? "locked (mlockall)" : "not locked (no permission for mlockall)");
         if (map.motion.present && o.motion)
           fmt::print("motion platform: {} datagrams to {}:{} ({} not sent)\n", r.motion_sent, map.motion.host,
                      map.motion.port, r.motion_dropped);
