@@ -258,8 +258,24 @@ TEST(Simulation, TheDriverMustFindItsSignals) {
 namespace hudsim::engine {
 namespace {
 
+// The cause of a slow step from what its thread did.
+TEST(SlowStep, TheCauseFollowsTheThreadsUsage) {
+  auto cause = [](std::int64_t wall, std::int64_t cpu, std::int64_t voluntary, std::int64_t involuntary) {
+    SlowStep s;
+    s.wall_ns = wall, s.cpu_ns = cpu, s.voluntary_switches = voluntary, s.involuntary_switches = involuntary;
+    return std::string(s.cause());
+  };
+  EXPECT_EQ(cause(3'000'000, 2'900'000, 0, 0), "computing");
+  EXPECT_EQ(cause(3'000'000, 2'900'000, 1, 3), "computing");  // most of it on the CPU whatever else happened
+  EXPECT_EQ(cause(3'000'000, 100'000, 1, 0), "blocked");
+  EXPECT_EQ(cause(3'000'000, 100'000, 0, 2), "preempted");
+  EXPECT_EQ(cause(3'000'000, 100'000, 0, 0), "lost");
+  EXPECT_EQ(cause(3'000'000, 1'500'000, 0, 0), "lost");  // exactly half is not "most"
+}
+
 // With slow steps accounted, each step over h says why: one that computes for 4 ms used its wall
-// time on the CPU ("computing"); one that sleeps 4 ms used almost none and blocked ("blocked").
+// time on the CPU ("computing", unless others ran meanwhile); one that sleeps 4 ms used almost none
+// and blocked ("blocked").
 // Without the accounting, the same overruns are counted but not explained.
 TEST(Simulation, SlowStepsSayWhyTheyWereSlow) {
   for (bool accounted : {true, false}) {
@@ -267,9 +283,9 @@ TEST(Simulation, SlowStepsSayWhyTheyWereSlow) {
     config.account_slow_steps = accounted;
     auto sim = make_sim(std::make_unique<ScriptedDriver>(), config);
     sim->add_system({"slow", Stage::kSensors, Rate::every(1)}, [](const StepContext& ctx) {
-      if (ctx.step == 10) {  // compute: spin on the clock
-        const auto until = MonoClock::now() + std::chrono::milliseconds(4);
-        while (MonoClock::now() < until) {
+      if (ctx.step == 10) {  // compute: spin until the thread has used 4 ms of CPU
+        const std::int64_t until = thread_usage().cpu_ns + 4'000'000;
+        while (thread_usage().cpu_ns < until) {
         }
       }
       if (ctx.step == 20) std::this_thread::sleep_for(std::chrono::milliseconds(4));
@@ -290,8 +306,9 @@ TEST(Simulation, SlowStepsSayWhyTheyWereSlow) {
     ASSERT_NE(computing, nullptr);
     ASSERT_NE(blocked, nullptr);
     EXPECT_GE(computing->wall_ns, 4'000'000);
-    EXPECT_STREQ(computing->cause(), "computing");
-    EXPECT_GT(computing->cpu_ns, 2'000'000);
+    EXPECT_GE(computing->cpu_ns, 4'000'000);
+    // On a busy machine the scheduler may also have run others for more than half the step.
+    EXPECT_STREQ(computing->cause(), computing->involuntary_switches > 0 && !computing->in_process() ? "preempted" : "computing");
     EXPECT_GE(blocked->wall_ns, 4'000'000);
     EXPECT_STREQ(blocked->cause(), "blocked");
     EXPECT_LT(blocked->cpu_ns, 2'000'000);
