@@ -247,6 +247,32 @@ std::vector<std::string> schema_problems() {
 // ---------------------------------------------------------------- checking
 namespace {
 
+// What a checked value belongs to, as messages name it: a key and, for its labels and its `when`,
+// the part ("joint type", "alarm when"). Written out only when a message is: checking the labels
+// of a file of 40,000 entries formats no string.
+struct Subject {
+  std::string_view key;
+  std::string_view part;
+  bool has_part = false;
+};
+
+}  // namespace
+}  // namespace hudsim::dsl
+
+template <>
+struct fmt::formatter<hudsim::dsl::Subject> : fmt::formatter<std::string_view> {
+  template <class Context>
+  auto format(const hudsim::dsl::Subject& s, Context& ctx) const {
+    auto out = std::copy(s.key.begin(), s.key.end(), ctx.out());
+    if (!s.has_part) return out;
+    *out++ = ' ';
+    return std::copy(s.part.begin(), s.part.end(), out);
+  }
+};
+
+namespace hudsim::dsl {
+namespace {
+
 bool is_condition_kind(ExprKind k) {
   switch (k) {
     case ExprKind::Compare: case ExprKind::In: case ExprKind::Not: case ExprKind::And: case ExprKind::Or:
@@ -268,7 +294,7 @@ std::string got(const Expr& x) {
   }
 }
 
-bool check_number(Session& s, const Expr& x, const Type& t, std::string_view what) {
+bool check_number(Session& s, const Expr& x, const Type& t, const Subject& what) {
   if (x.kind != ExprKind::Number) {
     s.diags.error("E015", x.range, fmt::format("'{}' expects {}, got {}", what, t.describe(), got(x)));
     return false;
@@ -293,18 +319,16 @@ bool check_number(Session& s, const Expr& x, const Type& t, std::string_view wha
   return true;
 }
 
-}  // namespace
-
-bool check_value(Session& s, const Expr& x, const Type& type, std::string_view what) {
+bool check_value_of(Session& s, const Expr& x, const Type& type, const Subject& what) {
   if (type.list) {
     Type element = type;
     element.list = false;
     if (x.kind != ExprKind::List) {
       // A single element stands for a one-element list.
-      return check_value(s, x, element, what);
+      return check_value_of(s, x, element, what);
     }
     bool ok = true;
-    for (const auto& e : x.args) ok = check_value(s, e, element, what) && ok;
+    for (const auto& e : x.args) ok = check_value_of(s, e, element, what) && ok;
     return ok;
   }
   auto wrong = [&] {
@@ -401,9 +425,21 @@ bool check_value(Session& s, const Expr& x, const Type& type, std::string_view w
   return true;
 }
 
+}  // namespace
+
+bool check_value(Session& s, const Expr& x, const Type& type, std::string_view what) {
+  return check_value_of(s, x, type, Subject{what, {}, false});
+}
+
 void check_entries(Session& s, const std::vector<Entry>& entries, const Section& section, SourceRange owner,
                    std::string_view owner_name) {
-  std::map<std::string_view, const Entry*> first_seen;
+  // The first entry of each key that may be given once, by the key's place in the section: a
+  // section has a few dozen keys, a block of a file often a few entries (a body's mass and
+  // inertia), and the blocks are many.
+  constexpr size_t kInline = 64;
+  const Entry* inline_seen[kInline] = {};
+  std::vector<const Entry*> more_seen(section.keys.size() > kInline ? section.keys.size() : 0, nullptr);
+  const Entry** first_seen = section.keys.size() > kInline ? more_seen.data() : inline_seen;
   for (const Entry& e : entries) {
     const Key* key = section.find(e.key);
     if (!key) {
@@ -418,12 +454,13 @@ void check_entries(Session& s, const std::vector<Entry>& entries, const Section&
     }
     if (e.broken) continue;  // its syntax error was reported; it still counts as present
     if (key->card != Card::Many) {
-      auto [it, inserted] = first_seen.emplace(key->name, &e);
-      if (!inserted) {
+      const Entry*& first = first_seen[static_cast<size_t>(key - section.keys.data())];
+      if (first) {
         s.diags.error("E014", e.key_range, fmt::format("duplicate key '{}' in '{}'", e.key, owner_name))
-            .note("first given here", it->second->key_range);
+            .note("first given here", first->key_range);
         continue;
       }
+      first = &e;
     }
     // Form: value, labels, when, block.
     if (key->has_value && !e.has_value) {
@@ -480,12 +517,16 @@ void check_entries(Session& s, const std::vector<Entry>& entries, const Section&
     bool ok = true;
     for (size_t i = 0; i < e.labels.size(); ++i) {
       const Label& l = key->labels[std::min(i, key->labels.size() - 1)];
-      Type t = l.type;
-      t.list = false;
-      ok = check_value(s, e.labels[i], t, fmt::format("{} {}", e.key, l.name)) && ok;
+      // Each label is one element of a list label (a copy of the type only then).
+      Type element;
+      if (l.type.list) {
+        element = l.type;
+        element.list = false;
+      }
+      ok = check_value_of(s, e.labels[i], l.type.list ? element : l.type, Subject{e.key, l.name, true}) && ok;
     }
-    if (e.has_value) ok = check_value(s, e.value, key->value, e.key) && ok;
-    if (e.has_when) ok = check_value(s, e.when, condition(), fmt::format("{} when", e.key)) && ok;
+    if (e.has_value) ok = check_value_of(s, e.value, key->value, Subject{e.key, {}, false}) && ok;
+    if (e.has_when) ok = check_value_of(s, e.when, condition(), Subject{e.key, "when", true}) && ok;
     if (key->section && e.has_block) check_entries(s, e.children, *key->section, e.key_range, e.key);
   }
   for (const Key& k : section.keys) {
@@ -528,8 +569,7 @@ const Key* Block::spec(std::string_view key) const {
   if (k && session_) session_->mark_queried(k);
   return k;
 }
-const Entry* Block::find(std::string_view key) const {
-  spec(key);
+const Entry* Block::child_entry(std::string_view key) const {
   if (!entry_) return nullptr;
   for (const auto& c : entry_->children)
     if (c.key == key) {
@@ -538,15 +578,19 @@ const Entry* Block::find(std::string_view key) const {
     }
   return nullptr;
 }
+const Entry* Block::find(std::string_view key) const {
+  spec(key);
+  return child_entry(key);
+}
 bool Block::has(std::string_view key) const { return find(key) != nullptr; }
 SourceRange Block::where(std::string_view key) const {
   const Entry* e = find(key);
   return e ? e->range : range();
 }
 const Expr* Block::expr(std::string_view key) const {
-  const Entry* e = find(key);
-  if (e && e->has_value) return &e->value;
   const Key* k = spec(key);
+  const Entry* e = child_entry(key);
+  if (e && e->has_value) return &e->value;
   if (k && !k->default_text.empty() && session_) return session_->default_expr(*k);
   return nullptr;
 }
@@ -615,7 +659,7 @@ std::vector<Block> Block::all(std::string_view key) const {
 }
 Block Block::child(std::string_view key) const {
   const Key* k = spec(key);
-  const Entry* e = find(key);
+  const Entry* e = child_entry(key);
   return Block(session_, e, k ? k->section : nullptr, k, file_);
 }
 std::string Block::resolve(std::string_view relative) const {

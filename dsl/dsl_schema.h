@@ -181,8 +181,9 @@ class Block {
   Session& session() const { return *session_; }
 
  private:
-  const Entry* find(std::string_view key) const;
-  const Key* spec(std::string_view key) const;
+  const Entry* find(std::string_view key) const;   // spec() and child_entry()
+  const Key* spec(std::string_view key) const;      // the key's schema (marked as queried)
+  const Entry* child_entry(std::string_view key) const;  // the first child entry of the key (marked as used)
   Session* session_ = nullptr;
   const Entry* entry_ = nullptr;
   const Section* section_ = nullptr;

@@ -242,20 +242,31 @@ const Expr* Session::default_expr(const Key& key) {
 }
 
 void Session::report_unread(const Entry& e, const Section* section) {
+  std::unordered_map<const Section*, std::vector<const Key*>> unread;
+  report_unread(e, section, unread);
+}
+
+void Session::report_unread(const Entry& e, const Section* section,
+                            std::unordered_map<const Section*, std::vector<const Key*>>& unread) {
   if (!e.used) {
     diags.error("E017", e.key_range, fmt::format("'{}' is accepted by the schema but no loader reads it", e.key))
         .note("this is a bug in hudsim's schema tables: the entry would be silently ignored");
     return;
   }
   if (!section || !e.has_block) return;
-  for (const Key& k : section->keys)
-    if (!queried_.count(&k))
-      diags.error("E017", e.key_range,
-                  fmt::format("key '{}' of '{}' is declared in the schema but its loader never reads it", k.name, e.key))
-          .note("this is a bug in hudsim's schema tables or lowering functions");
+  // The keys of a section that no getter asked for are the same for each of its blocks (the
+  // lowering is over): looked up once per section, not once per block (a chain has 40,000).
+  auto [it, first] = unread.try_emplace(section);
+  if (first)
+    for (const Key& k : section->keys)
+      if (!queried_.count(&k)) it->second.push_back(&k);
+  for (const Key* k : it->second)
+    diags.error("E017", e.key_range,
+                fmt::format("key '{}' of '{}' is declared in the schema but its loader never reads it", k->name, e.key))
+        .note("this is a bug in hudsim's schema tables or lowering functions");
   for (const Entry& c : e.children) {
     const Key* k = section->find(c.key);
-    report_unread(c, k ? k->section : nullptr);
+    report_unread(c, k ? k->section : nullptr, unread);
   }
 }
 

@@ -7,6 +7,8 @@
 #include <map>
 #include <set>
 #include <string>
+#include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "dsl/dsl_desc.h"
@@ -92,13 +94,16 @@ class Session {
 
  private:
   void report_unread(const Entry& e, const Section* section);
+  // `unread`: per section already seen, its keys that no getter asked for.
+  void report_unread(const Entry& e, const Section* section,
+                     std::unordered_map<const Section*, std::vector<const Key*>>& unread);
   std::deque<LoadedFile> files_;
   std::map<std::string, int> by_canonical_;
   std::vector<std::string> stack_;  // canonical paths being loaded (cycle detection)
   std::map<std::string, std::string> virtual_files_;
   bool filesystem_ = true;
   std::map<const Key*, Expr> defaults_;
-  std::set<const Key*> queried_;
+  std::unordered_set<const Key*> queried_;  // every Block getter marks its key: hashed, not ordered
   SourceManager default_sources_;
 };
 

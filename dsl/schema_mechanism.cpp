@@ -124,7 +124,24 @@ const Section mechanism_section{
         block("load", {label("name", name(), "name")}, load_section, "a point force / torque").many(),
     }};
 
-Vec3d vec3(const std::vector<double>& v) { return {v.size() > 0 ? v[0] : 0, v.size() > 1 ? v[1] : 0, v.size() > 2 ? v[2] : 0}; }
+// A 3-tuple value as Block::vector reads it (a component that is not a number reads 0; absent
+// components are 0), without the vector: lowering 20,000 bodies and joints reads 100,000 of them.
+Vec3d vec3(const Block& b, std::string_view key) {
+  Vec3d v{0, 0, 0};
+  const Expr* x = b.expr(key);
+  if (x && x->kind == ExprKind::Tuple)
+    for (std::size_t i = 0; i < 3 && i < x->args.size(); ++i)
+      v[i] = x->args[i].kind == ExprKind::Number ? x->args[i].number : 0.0;
+  return v;
+}
+
+// A name value as Block::text reads it, without the copy.
+std::string_view text_view(const Block& b, std::string_view key) {
+  const Expr* x = b.expr(key);
+  return x && (x->kind == ExprKind::String || x->kind == ExprKind::Name || x->kind == ExprKind::Bool)
+             ? std::string_view(x->text)
+             : std::string_view();
+}
 
 SourceRef where(const Block& b) { return source_ref(b); }
 
@@ -148,8 +165,8 @@ std::vector<double> numbers(const Block& b, std::string_view key) {
 
 // Frame orientation: z along `axis`, x along `ref` projected (any perpendicular when ref is zero).
 bool frame(const Block& b, std::string_view at, std::string_view axis, std::string_view ref, FrameDesc& f) {
-  f.position = vec3(b.vector(at));
-  const auto z3 = b.vector(axis), x3 = b.vector(ref);
+  f.position = vec3(b, at);
+  const Vec3d z3 = vec3(b, axis), x3 = vec3(b, ref);
   Eigen::Vector3d z(z3[0], z3[1], z3[2]), x(x3[0], x3[1], x3[2]);
   if (z.norm() < 1e-12) {
     b.error(b.where(axis), "the joint axis must not be zero");
@@ -174,7 +191,7 @@ void lower_mechanism(Block& root, MachineDesc& machine) {
   if (!mech.present()) return;
   MechanismDesc& d = machine.mechanism;
   d.name = machine.name;
-  d.gravity = vec3(mech.vector("gravity"));
+  d.gravity = vec3(mech, "gravity");
   d.integrator = mech.text("integrator") == "trapezoidal" ? IntegratorType::kTrapezoidal : IntegratorType::kRk4;
   const std::string loop = mech.text("loop_closure");
   d.loop_method = loop == "ali3p" ? LoopMethod::kAli3p : loop == "lagrange" ? LoopMethod::kLagrange : LoopMethod::kPenalty;
@@ -196,28 +213,33 @@ void lower_mechanism(Block& root, MachineDesc& machine) {
     d.penalty_xi = pen.number("xi");
     d.penalty_omega = pen.number("omega");
   }
-  // Names by hash: a machine of tens of thousands of bodies lowers in linear time.
-  std::unordered_map<std::string, std::size_t> body_index, joint_index;
-  for (Block b : mech.all("body")) {
-    BodyDesc bd;
+  // Names by hash: a machine of tens of thousands of bodies lowers in linear time. The keys view
+  // the names in d.bodies and d.joints, which are reserved to their counts and so never move.
+  const std::vector<Block> bodies = mech.all("body"), joints = mech.all("joint");
+  d.bodies.reserve(bodies.size());
+  d.joints.reserve(joints.size());
+  std::unordered_map<std::string_view, std::size_t> body_index, joint_index;
+  body_index.reserve(bodies.size());
+  joint_index.reserve(joints.size());
+  for (const Block& b : bodies) {
+    BodyDesc& bd = d.bodies.emplace_back();
     bd.name = b.label_text(0);
     bd.mass = b.number("mass");
-    bd.com = vec3(b.vector("com"));
-    const auto I = b.vector("inertia"), P = b.vector("products");
+    bd.com = vec3(b, "com");
+    const Vec3d I = vec3(b, "inertia"), P = vec3(b, "products");
     bd.inertia = {I[0], P[0], P[1], P[0], I[1], P[2], P[1], P[2], I[2]};
     bd.where = where(b);
     if (!(bd.mass > 0)) b.error(b.where("mass"), fmt::format("body '{}' needs a positive mass", bd.name));
-    if (!body_index.emplace(bd.name, d.bodies.size()).second)
+    if (!body_index.emplace(bd.name, d.bodies.size() - 1).second)
       b.error(b.label(0)->range, fmt::format("body '{}' defined twice", bd.name), "E027");
-    d.bodies.push_back(std::move(bd));
   }
   auto known_body = [&](const Block& b, std::string_view key) {
-    const std::string n = b.text(key);
+    const std::string_view n = text_view(b, key);
     if (n == "ground" || n == "world" || body_index.count(n)) return;
     b.error(b.where(key), fmt::format("unknown body '{}'", n));
   };
-  for (Block j : mech.all("joint")) {
-    JointDesc jd;
+  for (const Block& j : joints) {
+    JointDesc& jd = d.joints.emplace_back();
     jd.name = j.label_text(0);
     const std::string t = j.label_text(1);
     jd.type = t == "prismatic" ? JointType::kPrismatic
@@ -239,13 +261,11 @@ void lower_mechanism(Block& root, MachineDesc& machine) {
     jd.cut = j.boolean("cut");
     jd.locked_for_assembly = j.boolean("locked");
     jd.where = where(j);
-    if (!joint_index.emplace(jd.name, d.joints.size()).second)
+    if (!joint_index.emplace(jd.name, d.joints.size() - 1).second)
       j.error(j.label(0)->range, fmt::format("joint '{}' defined twice", jd.name), "E027");
-    d.joints.push_back(std::move(jd));
   }
   // Size limits (in the reference): bodies, and the coordinates of a mechanism with loops.
   {
-    const std::vector<Block> bodies = mech.all("body");
     if (bodies.size() > static_cast<std::size_t>(kMaxBodies))
       bodies[kMaxBodies].error(bodies[kMaxBodies].label(0)->range,
                                fmt::format("too many bodies: {}, limit {} in one mechanism", bodies.size(), kMaxBodies),
@@ -267,7 +287,7 @@ void lower_mechanism(Block& root, MachineDesc& machine) {
       }
     }
     if (first_cut < d.joints.size() && coordinates > kMaxLoopCoordinates) {
-      const Block cut = mech.all("joint")[first_cut];
+      const Block& cut = joints[first_cut];
       cut.error(cut.label(0)->range,
                 fmt::format("a mechanism with cut joints may have at most {} velocity coordinates, this one has {}",
                             kMaxLoopCoordinates, coordinates),
@@ -284,8 +304,8 @@ void lower_mechanism(Block& root, MachineDesc& machine) {
     sd.body_b = s.text("b");
     known_body(s, "a");
     known_body(s, "b");
-    sd.point_a = vec3(s.vector("a_at"));
-    sd.point_b = vec3(s.vector("b_at"));
+    sd.point_a = vec3(s, "a_at");
+    sd.point_b = vec3(s, "b_at");
     sd.stiffness = s.number("stiffness");
     sd.damping = s.number("damping");
     sd.rest_length = s.number("rest_length");
@@ -309,9 +329,9 @@ void lower_mechanism(Block& root, MachineDesc& machine) {
     p.name = l.label_text(0);
     p.body = l.text("body");
     known_body(l, "body");
-    p.point = vec3(l.vector("at"));
-    p.force = vec3(l.vector("force"));
-    p.torque = vec3(l.vector("torque"));
+    p.point = vec3(l, "at");
+    p.force = vec3(l, "force");
+    p.torque = vec3(l, "torque");
     p.where = where(l);
     d.point_loads.push_back(p);
   }
