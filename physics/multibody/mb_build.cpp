@@ -20,10 +20,13 @@ std::string where(const dsl::SourceRef& w) {
   if (w.file.empty() && w.line == 0) return "";
   return w.file + ":" + std::to_string(w.line) + ":" + std::to_string(w.column) + ": ";
 }
-ModelBuilder::Frame frame(const dsl::FrameDesc& f, const std::string& who) {
+// The name of what is built, "joint 'j1'", for a message: written only when there is one.
+std::string who(const char* what, const std::string& name) { return std::string(what) + " '" + name + "'"; }
+ModelBuilder::Frame frame(const dsl::FrameDesc& f, const std::string& joint) {
   const auto& e = f.orientation;
   const double n = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3]);
-  if (!(n > 1e-12)) throw std::invalid_argument(who + ": frame orientation (Euler parameters) must not be zero");
+  if (!(n > 1e-12))
+    throw std::invalid_argument(who("joint", joint) + ": frame orientation (Euler parameters) must not be zero");
   const Quat qt(e[0] / n, e[1] / n, e[2] / n, e[3] / n);
   return ModelBuilder::Frame{vec(f.position), qt.toRotationMatrix()};
 }
@@ -79,12 +82,15 @@ Model build_model(const dsl::MechanismDesc& d) {
                                 "loop_closure = ali3p needs integrator = trapezoidal (the solver has no ALI3-P with "
                                 "rk4); with rk4 use lagrange or penalty");
   ModelBuilder b(d.name.empty() ? "mechanism" : d.name);
+  b.reserve(d.bodies.size(), d.joints.size());
   std::unordered_map<std::string_view, int> index_of;  // body name -> builder index (first declaration)
+  index_of.reserve(d.bodies.size());
   for (std::size_t i = 0; i < d.bodies.size(); ++i) index_of.emplace(d.bodies[i].name, static_cast<int>(i) + 1);
-  auto body = [&](const std::string& name, const dsl::SourceRef& w, const std::string& who) {
+  // `what` and `owner` name the entry in the message ("joint 'j1': unknown body 'b9'").
+  auto body = [&](const std::string& name, const dsl::SourceRef& w, const char* what, const std::string& owner) {
     if (name.empty() || name == "ground" || name == "world") return 0;
     if (auto it = index_of.find(name); it != index_of.end()) return it->second;
-    throw std::invalid_argument(where(w) + who + ": unknown body '" + name + "'");
+    throw std::invalid_argument(where(w) + who(what, owner) + ": unknown body '" + name + "'");
   };
   for (const auto& bd : d.bodies) {
     try {
@@ -96,13 +102,13 @@ Model build_model(const dsl::MechanismDesc& d) {
     }
   }
   for (const auto& jd : d.joints) {
-    const std::string who = "joint '" + jd.name + "'";
     try {
-      const int p = body(jd.parent, jd.where, who), c = body(jd.child, jd.where, who);
+      const int p = body(jd.parent, jd.where, "joint", jd.name), c = body(jd.child, jd.where, "joint", jd.name);
       if (jd.cut)
-        b.add_cut_joint(jd.name, type(jd.type), p, frame(jd.frame_on_parent, who), c, frame(jd.frame_on_child, who));
+        b.add_cut_joint(jd.name, type(jd.type), p, frame(jd.frame_on_parent, jd.name), c,
+                        frame(jd.frame_on_child, jd.name));
       else
-        b.add_joint(jd.name, type(jd.type), p, frame(jd.frame_on_parent, who), c, frame(jd.frame_on_child, who),
+        b.add_joint(jd.name, type(jd.type), p, frame(jd.frame_on_parent, jd.name), c, frame(jd.frame_on_child, jd.name),
                     jd.initial_position, jd.initial_velocity, jd.locked_for_assembly);
     } catch (const ModelError& e) {
       throw located(d, e);
@@ -112,10 +118,9 @@ Model build_model(const dsl::MechanismDesc& d) {
     }
   }
   for (const auto& s : d.springs) {
-    const std::string who = "spring '" + s.name + "'";
     try {
-      b.add_spring(s.name, body(s.body_a, s.where, who), vec(s.point_a), body(s.body_b, s.where, who), vec(s.point_b),
-                   s.stiffness, s.damping, s.rest_length);
+      b.add_spring(s.name, body(s.body_a, s.where, "spring", s.name), vec(s.point_a),
+                   body(s.body_b, s.where, "spring", s.name), vec(s.point_b), s.stiffness, s.damping, s.rest_length);
     } catch (const ModelError& e) {
       throw located(d, e);
     } catch (const std::invalid_argument& e) {
@@ -124,7 +129,7 @@ Model build_model(const dsl::MechanismDesc& d) {
   }
   for (const auto& f : d.joint_forces) b.add_joint_force(f.name, f.joint, f.coordinate, f.value);
   for (const auto& l : d.point_loads) {
-    const int bi = body(l.body, l.where, "load '" + l.name + "'");
+    const int bi = body(l.body, l.where, "load", l.name);
     if (bi == 0) throw std::invalid_argument(where(l.where) + "load '" + l.name + "': cannot load the ground");
     b.add_point_load(l.name, bi, vec(l.point), vec(l.force), vec(l.torque));
   }

@@ -78,13 +78,21 @@ std::vector<std::string> Model::coordinate_names() const {
 
 ModelBuilder::ModelBuilder(std::string name) {
   m_.name = std::move(name);
-  m_.bodies.push_back(Body{"ground", 0.0, Mat3::Zero(), Vec3::Zero()});
+  bodies_.push_back(Body{"ground", 0.0, Mat3::Zero(), Vec3::Zero()});
   com_.push_back(Vec3::Zero());
+}
+
+void ModelBuilder::reserve(std::size_t bodies, std::size_t joints) {
+  bodies_.reserve(bodies + 1);
+  com_.reserve(bodies + 1);
+  body_names_.reserve(bodies);
+  joints_.reserve(joints);
+  joint_names_.reserve(joints);
 }
 
 int ModelBuilder::add_body(std::string name, double mass, const Vec3& com_B, const Mat3& I_Bcm_B) {
   if (name.empty()) throw std::invalid_argument("a body needs a name");
-  if (name == m_.bodies[0].name || body_names_.count(name)) throw std::invalid_argument("body '" + name + "' is defined twice");
+  if (name == bodies_[0].name || body_names_.count(name)) throw std::invalid_argument("body '" + name + "' is defined twice");
   if (!(mass > 0.0) || !std::isfinite(mass))
     throw ModelError(ModelError::Subject::kBody, {name}, "mass", "body '" + name + "': mass must be positive and finite");
   if (!I_Bcm_B.allFinite() || (I_Bcm_B - I_Bcm_B.transpose()).norm() > 1e-9 * (1.0 + I_Bcm_B.norm()))
@@ -97,19 +105,21 @@ int ModelBuilder::add_body(std::string name, double mass, const Vec3& com_B, con
                                 std::to_string(ev(0)) + ", " + std::to_string(ev(1)) + ", " + std::to_string(ev(2)) +
                                 " violate the triangle inequality)");
   body_names_.insert(name);
-  m_.bodies.push_back(Body{std::move(name), mass, I_Bcm_B, com_B});
+  bodies_.push_back(Body{std::move(name), mass, I_Bcm_B, com_B});
   com_.push_back(com_B);
-  return static_cast<int>(m_.bodies.size()) - 1;
+  return static_cast<int>(bodies_.size()) - 1;
 }
 
-static void check_body(const Model& m, int b, const std::string& who) {
-  if (b < 0 || b >= m.body_count()) throw std::invalid_argument(who + ": unknown body index " + std::to_string(b));
+// `what` and `name` make the message ("joint 'j1': unknown body index 7"), written only on a refusal.
+static void check_body(const std::vector<Body>& bodies, int b, const char* what, const std::string& name) {
+  if (b < 0 || b >= static_cast<int>(bodies.size()))
+    throw std::invalid_argument(std::string(what) + " '" + name + "': unknown body index " + std::to_string(b));
 }
 
 int ModelBuilder::add_joint(std::string name, JointType type, int parent, const Frame& F, int child, const Frame& M,
                             std::vector<double> q0, std::vector<double> v0, bool locked) {
-  check_body(m_, parent, "joint '" + name + "'");
-  check_body(m_, child, "joint '" + name + "'");
+  check_body(bodies_, parent, "joint", name);
+  check_body(bodies_, child, "joint", name);
   if (child == 0) throw ModelError(ModelError::Subject::kJoint, {name}, "child", "joint '" + name + "': the ground cannot be a child");
   if (parent == child)
     throw ModelError(ModelError::Subject::kJoint, {name}, "child", "joint '" + name + "': parent and child are the same body");
@@ -119,8 +129,8 @@ int ModelBuilder::add_joint(std::string name, JointType type, int parent, const 
 }
 
 void ModelBuilder::add_cut_joint(std::string name, JointType type, int a, const Frame& F, int b, const Frame& M) {
-  check_body(m_, a, "cut joint '" + name + "'");
-  check_body(m_, b, "cut joint '" + name + "'");
+  check_body(bodies_, a, "cut joint", name);
+  check_body(bodies_, b, "cut joint", name);
   if (a == b) throw ModelError(ModelError::Subject::kJoint, {name}, "child", "cut joint '" + name + "': both sides are the same body");
   if (type == JointType::kFloating)
     throw ModelError(ModelError::Subject::kJoint, {name}, "cut", "cut joint '" + name + "': a floating joint closes no loop");
@@ -130,8 +140,8 @@ void ModelBuilder::add_cut_joint(std::string name, JointType type, int a, const 
 
 void ModelBuilder::add_spring(std::string name, int a, const Vec3& p_A, int b, const Vec3& p_B, double k, double c,
                               double rest) {
-  check_body(m_, a, "spring '" + name + "'");
-  check_body(m_, b, "spring '" + name + "'");
+  check_body(bodies_, a, "spring", name);
+  check_body(bodies_, b, "spring", name);
   if (k < 0 || c < 0 || rest < 0 || !std::isfinite(k + c + rest))
     throw ModelError(ModelError::Subject::kSpring, {name},
                      !(k >= 0 && std::isfinite(k)) ? "stiffness" : !(c >= 0 && std::isfinite(c)) ? "damping" : "rest_length",
@@ -151,7 +161,7 @@ void ModelBuilder::add_joint_force(std::string name, std::string_view joint, int
 }
 
 void ModelBuilder::add_point_load(std::string name, int body, const Vec3& p_B, const Vec3& f_W, const Vec3& t_W) {
-  check_body(m_, body, "load '" + name + "'");
+  check_body(bodies_, body, "load", name);
   loads_.push_back(PointLoad{std::move(name), body, p_B, f_W, t_W});
 }
 
@@ -186,7 +196,7 @@ void ModelBuilder::set_newton(int it, double tol) {
 
 Model ModelBuilder::build() const {
   Model m = m_;
-  const int nb = m.body_count();
+  const int nb = static_cast<int>(bodies_.size());
   // Tree: each moving body has exactly one tree joint to its parent.
   std::vector<int> joint_of(nb, -1);
   for (int i = 0; i < static_cast<int>(joints_.size()); ++i) {
@@ -194,28 +204,39 @@ Model ModelBuilder::build() const {
     if (j.cut) continue;
     if (joint_of[j.child] >= 0)
       throw ModelError(ModelError::Subject::kJoint, {j.name, joints_[joint_of[j.child]].name}, "child",
-                       "body '" + m.bodies[j.child].name + "' is the child of two tree joints ('" +
+                       "body '" + bodies_[j.child].name + "' is the child of two tree joints ('" +
                            joints_[joint_of[j.child]].name + "' and '" + j.name +
                            "'): declare one of them a cut joint to close the loop");
     joint_of[j.child] = i;
   }
   for (int b = 1; b < nb; ++b)
     if (joint_of[b] < 0)
-      throw ModelError(ModelError::Subject::kBody, {m.bodies[b].name}, "",
-                       "body '" + m.bodies[b].name + "' has no joint to a parent (use a floating joint for a free body)");
+      throw ModelError(ModelError::Subject::kBody, {bodies_[b].name}, "",
+                       "body '" + bodies_[b].name + "' has no joint to a parent (use a floating joint for a free body)");
   // Order parent-before-child (depth first from the ground); detects loops of tree joints.
   std::vector<int> order;  // new index -> old index
+  order.reserve(nb);
   order.push_back(0);
-  std::vector<std::vector<int>> children(nb);
-  for (int b = 1; b < nb; ++b) children[joints_[joint_of[b]].parent].push_back(b);
+  // The children of each body in declaration order, in one array (child_start[p] .. child_start[p + 1]).
+  std::vector<int> child_start(nb + 1, 0), children(nb > 0 ? nb - 1 : 0);
+  for (int b = 1; b < nb; ++b) ++child_start[joints_[joint_of[b]].parent + 1];
+  for (int b = 0; b < nb; ++b) child_start[b + 1] += child_start[b];
+  {
+    std::vector<int> next(child_start.begin(), child_start.end() - 1);
+    for (int b = 1; b < nb; ++b) children[next[joints_[joint_of[b]].parent]++] = b;
+  }
+  auto push_children = [&](std::vector<int>& stack, int p) {
+    for (int k = child_start[p + 1]; k-- > child_start[p];) stack.push_back(children[k]);
+  };
   // Depth first, children in declaration order, with an explicit stack: a chain of tens of thousands
   // of bodies must not recurse that deep.
-  std::vector<int> pending(children[0].rbegin(), children[0].rend());
+  std::vector<int> pending;
+  push_children(pending, 0);
   while (!pending.empty()) {
     const int c = pending.back();
     pending.pop_back();
     order.push_back(c);
-    pending.insert(pending.end(), children[c].rbegin(), children[c].rend());
+    push_children(pending, c);
   }
   if (static_cast<int>(order.size()) != nb) {
     // A body the walk from the ground missed hangs below a cycle of tree joints: follow its
@@ -234,7 +255,7 @@ Model ModelBuilder::build() const {
       std::string bodies;
       for (auto it = std::find(path.begin(), path.end(), c); it != path.end(); ++it) {
         cycle.push_back(joints_[joint_of[*it]].name);
-        bodies += (bodies.empty() ? "'" : ", '") + m.bodies[*it].name + "'";
+        bodies += (bodies.empty() ? "'" : ", '") + bodies_[*it].name + "'";
       }
       throw ModelError(ModelError::Subject::kJoint, cycle, "parent",
                        "joint '" + cycle.front() + "' is in a cycle of tree joints (bodies " + bodies +
@@ -245,7 +266,8 @@ Model ModelBuilder::build() const {
   std::vector<int> new_of(nb);
   for (int i = 0; i < nb; ++i) new_of[order[i]] = i;
   m.bodies.clear();
-  for (int i = 0; i < nb; ++i) m.bodies.push_back(m_.bodies[order[i]]);
+  m.bodies.reserve(nb);
+  for (int i = 0; i < nb; ++i) m.bodies.push_back(bodies_[order[i]]);
   for (Body& bd : m.bodies) {
     const Mat3& I = bd.I_Bcm_B;
     bd.inertia_diagonal = I(0, 1) == 0 && I(0, 2) == 0 && I(1, 2) == 0 && I(1, 0) == 0 && I(2, 0) == 0 && I(2, 1) == 0;
@@ -254,6 +276,16 @@ Model ModelBuilder::build() const {
 
   // Tree joints.
   m.joints.clear();
+  m.joints.reserve(nb > 0 ? nb - 1 : 0);
+  {
+    std::size_t nq = 0, nv = 0;
+    for (int i = 1; i < nb; ++i) {
+      nq += static_cast<std::size_t>(joint_nq(joints_[joint_of[i]].type));
+      nv += static_cast<std::size_t>(joint_nv(joints_[joint_of[i]].type));
+    }
+    m.q0.reserve(m.q0.size() + nq);
+    m.v0.reserve(m.v0.size() + nv);
+  }
   int q = 0, v = 0;
   for (int i = 1; i < nb; ++i) {
     const PendingJoint& pj = joints_[joint_of[order[i]]];
@@ -277,24 +309,27 @@ Model ModelBuilder::build() const {
     for (const Mat3* R : {&pj.F.R, &pj.M.R})
       if (((*R) * R->transpose() - Mat3::Identity()).norm() > 1e-9 || R->determinant() < 0)
         throw ModelError(ModelError::Subject::kJoint, {pj.name}, "", "joint '" + pj.name + "': frame orientation is not a rotation");
-    // Initial coordinates.
-    std::vector<double> q0 = pj.q0, v0 = pj.v0;
-    if (q0.empty()) {
-      q0.assign(J.nq, 0.0);
-      if (J.type == JointType::kSpherical) q0[0] = 1.0;
-      if (J.type == JointType::kFloating) q0[3] = 1.0;
-    }
-    if (v0.empty()) v0.assign(J.nv, 0.0);
-    if (static_cast<int>(q0.size()) != J.nq)
+    // Initial coordinates (at most 7 and 6: a floating joint's), in place: no vector per joint.
+    const std::size_t nq0 = pj.q0.empty() ? static_cast<std::size_t>(J.nq) : pj.q0.size();
+    const std::size_t nv0 = pj.v0.empty() ? static_cast<std::size_t>(J.nv) : pj.v0.size();
+    if (static_cast<int>(nq0) != J.nq)
       throw ModelError(ModelError::Subject::kJoint, {pj.name}, "position",
                        "joint '" + pj.name + "' (" + joint_type_name(J.type) + ") needs " + std::to_string(J.nq) +
-                           " initial position values, got " + std::to_string(q0.size()));
-    if (static_cast<int>(v0.size()) != J.nv)
+                           " initial position values, got " + std::to_string(nq0));
+    if (static_cast<int>(nv0) != J.nv)
       throw ModelError(ModelError::Subject::kJoint, {pj.name}, "velocity",
                        "joint '" + pj.name + "' (" + joint_type_name(J.type) + ") needs " + std::to_string(J.nv) +
-                           " initial velocity values, got " + std::to_string(v0.size()));
+                           " initial velocity values, got " + std::to_string(nv0));
+    double q0[7] = {0, 0, 0, 0, 0, 0, 0}, v0[6] = {0, 0, 0, 0, 0, 0};
+    if (pj.q0.empty()) {
+      if (J.type == JointType::kSpherical) q0[0] = 1.0;
+      if (J.type == JointType::kFloating) q0[3] = 1.0;
+    } else {
+      std::copy(pj.q0.begin(), pj.q0.end(), q0);
+    }
+    std::copy(pj.v0.begin(), pj.v0.end(), v0);
     if (J.type == JointType::kSpherical || J.type == JointType::kFloating) {
-      double* e = q0.data() + (J.type == JointType::kFloating ? 3 : 0);
+      double* e = q0 + (J.type == JointType::kFloating ? 3 : 0);
       const double n = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3]);
       if (!(n > 1e-9))
         throw ModelError(ModelError::Subject::kJoint, {pj.name}, "position",
@@ -302,17 +337,17 @@ Model ModelBuilder::build() const {
                              (J.type == JointType::kFloating ? "[0, 0, 0, 1, 0, 0, 0]" : "[1, 0, 0, 0]") + ")");
       for (int k = 0; k < 4; ++k) e[k] /= n;
     }
-    for (double x : q0)
-      if (!std::isfinite(x))
+    for (std::size_t k = 0; k < nq0; ++k)
+      if (!std::isfinite(q0[k]))
         throw ModelError(ModelError::Subject::kJoint, {pj.name}, "position", "joint '" + pj.name + "': non-finite initial position");
-    for (double x : v0)
-      if (!std::isfinite(x))
+    for (std::size_t k = 0; k < nv0; ++k)
+      if (!std::isfinite(v0[k]))
         throw ModelError(ModelError::Subject::kJoint, {pj.name}, "velocity", "joint '" + pj.name + "': non-finite initial velocity");
-    m.q0.insert(m.q0.end(), q0.begin(), q0.end());
-    m.v0.insert(m.v0.end(), v0.begin(), v0.end());
+    m.q0.insert(m.q0.end(), q0, q0 + nq0);
+    m.v0.insert(m.v0.end(), v0, v0 + nv0);
     q += J.nq;
     v += J.nv;
-    m.joints.push_back(J);
+    m.joints.push_back(std::move(J));
   }
   m.nq = q;
   m.nv = v;

@@ -181,6 +181,9 @@ class ModelError : public std::invalid_argument {
 class ModelBuilder {
  public:
   explicit ModelBuilder(std::string name = "mechanism");
+  // Room for this many bodies and joints (tree and cut): a builder told its sizes fills its
+  // tables without growing them (a 20,000-body chain is 13 MB of them).
+  void reserve(std::size_t bodies, std::size_t joints);
   // Returns the body index (>= 1).
   int add_body(std::string name, double mass, const Vec3& com_B, const Mat3& I_Bcm_B);
   struct Frame {
@@ -222,7 +225,8 @@ class ModelBuilder {
     int coordinate;
     double value;
   };
-  Model m_;
+  Model m_;                  // everything but the bodies, which build() lays out in tree order
+  std::vector<Body> bodies_;  // in the order added; bodies_[0] = ground
   std::vector<Vec3> com_;
   std::vector<PendingJoint> joints_;
   std::unordered_set<std::string> body_names_, joint_names_;  // duplicate checks in O(1)
