@@ -63,9 +63,20 @@ SensorResolver model_resolver(const Model& model, const std::vector<ElementSigna
       if (signals[i].name == n) return static_cast<int>(i);
     return -1;
   };
-  r.joint_coordinate = [names = model.coordinate_names()](std::string_view n) {
-    for (std::size_t i = 0; i < names.size(); ++i)
-      if (names[i] == n) return static_cast<int>(i);
+  // The index of `n` in model.coordinate_names(), without writing the names out (a machine of
+  // 20,000 joints whose sensors read none of them would copy 20,000 names).
+  r.joint_coordinate = [&model](std::string_view n) {
+    int i = 0;
+    for (const Joint& j : model.joints) {
+      if (j.nq == 1) {
+        if (j.name == n) return i;
+        ++i;
+        continue;
+      }
+      const bool prefix = n.size() > j.name.size() + 1 && n.starts_with(j.name) && n[j.name.size()] == '.';
+      for (int k = 0; k < j.nq; ++k, ++i)
+        if (prefix && n.substr(j.name.size() + 1) == std::to_string(k)) return i;
+    }
     return -1;
   };
   r.element_signal_unit = [&signals](int i) { return signals[static_cast<std::size_t>(i)].unit; };
