@@ -80,6 +80,33 @@ void BM_LoadCheckLower1MB(benchmark::State& state) {
 }
 BENCHMARK(BM_LoadCheckLower1MB)->Unit(benchmark::kMillisecond);
 
+// A chain of n bodies, each on a revolute joint to the one before (issue 19: 20,000 bodies, 2.9 MB).
+std::string chain_machine(int n) {
+  std::string text = "hudsim 1 machine\nmachine \"chain\" {\n  mechanism {\n";
+  for (int i = 0; i < n; ++i) text += fmt::format("    body b{} {{ mass = 1 kg inertia = (1, 1, 1) kg m^2 }}\n", i);
+  for (int i = 0; i < n; ++i)
+    text += fmt::format("    joint j{} revolute {{ parent = {}  child = b{}  parent_at = (0.1, 0, 0) m }}\n", i,
+                        i == 0 ? std::string("ground") : fmt::format("b{}", i - 1), i);
+  text += "  }\n}\n";
+  return text;
+}
+
+// Session::load (parse, finite numbers) and the check and lowering of the 20,000-body chain, from
+// memory: what hudlint does with the file before the lints and the build check.
+void BM_LoadChain20k(benchmark::State& state) {
+  const std::string text = chain_machine(20000);
+  for (auto _ : state) {
+    Session session;
+    session.set_filesystem(false);
+    session.add_virtual_file("chain.machine", text);
+    MachineDesc m;
+    if (!load_machine(session, "chain.machine", m)) state.SkipWithError("the chain has errors");
+    benchmark::DoNotOptimize(m.mechanism.joints.data());
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(text.size()));
+}
+BENCHMARK(BM_LoadChain20k)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();
