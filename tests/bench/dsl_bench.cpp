@@ -1,5 +1,6 @@
 // Content language benchmarks: load + check + lower the default scenario tree (budget 100 ms),
-// and parse 1 MB of content (budget 50 ms). Run: build/bin/dsl_bench
+// parse 1 MB of content (budget 50 ms) and a 20,000-body chain machine (2.9 MB, issue 19: budget
+// 60 ms). Run: build/bin/dsl_bench
 #include <benchmark/benchmark.h>
 
 #include <fmt/format.h>
@@ -25,6 +26,18 @@ std::string megabyte_of_content() {
         i / 100, i, i, 40 + i % 50);
     ++i;
   }
+  text += "  }\n}\n";
+  return text;
+}
+
+// A machine of `n` bodies joined in a chain by revolute joints (issue 19's large input: 20,000
+// bodies are 2.9 MB and about 840,000 tokens, mostly short names, numbers and punctuation).
+std::string chain_machine(int n) {
+  std::string text = "hudsim 1 machine\nmachine \"chain\" {\n  mechanism {\n";
+  for (int i = 0; i < n; ++i) text += fmt::format("    body b{} {{ mass = 1 kg inertia = (1, 1, 1) kg m^2 }}\n", i);
+  for (int i = 0; i < n; ++i)
+    text += fmt::format("    joint j{} revolute {{ parent = {}  child = b{}  parent_at = (0.1, 0, 0) m }}\n", i,
+                        i == 0 ? std::string("ground") : fmt::format("b{}", i - 1), i);
   text += "  }\n}\n";
   return text;
 }
@@ -65,6 +78,20 @@ void BM_Parse1MB(benchmark::State& state) {
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(text.size()));
 }
 BENCHMARK(BM_Parse1MB)->Unit(benchmark::kMillisecond);
+
+void BM_ParseChain20k(benchmark::State& state) {
+  const std::string text = chain_machine(20000);
+  for (auto _ : state) {
+    SourceManager sources;
+    Diagnostics diags(sources);
+    int src = sources.add("chain.machine", text);
+    File f = parse_file(sources, src, diags);
+    if (diags.has_errors()) state.SkipWithError("the chain machine has errors");
+    benchmark::DoNotOptimize(f.entries.data());
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(text.size()));
+}
+BENCHMARK(BM_ParseChain20k)->Unit(benchmark::kMillisecond);
 
 void BM_LoadCheckLower1MB(benchmark::State& state) {
   const std::string text = megabyte_of_content();
