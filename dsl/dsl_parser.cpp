@@ -1,10 +1,11 @@
 // Hand-written lexer and recursive-descent parser (see dsl_syntax.h for the grammar).
 #include <fmt/format.h>
 
-#include <cctype>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <deque>
 
 #include "dsl/dsl_syntax.h"
 #include "dsl/dsl_utf8.h"
@@ -99,56 +100,115 @@ const char* tok_name(Tok t) {
   return "?";
 }
 
+// Tokens are small and hold no memory of their own: names and numbers are views of the source
+// text, and a string's content is a view of the source unless it had to be unescaped (then of the
+// lexer's side store, which lives as long as the lexer).
 struct Token {
   Tok kind = Tok::End;
-  uint32_t begin = 0, end = 0;
   bool newline_before = false;  // a line break separates this token from the previous one
+  int32_t braces = 0;           // '{' minus '}' before this token (error recovery counts blocks with it)
+  uint32_t begin = 0, end = 0;
   double number = 0.0;
-  std::string text;  // identifier, string content (unescaped)
+  std::string_view text;  // identifier, number as written, string content (unescaped)
 };
 
-bool ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
-bool ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
-bool is_hex(char c) { return std::isxdigit(static_cast<unsigned char>(c)) != 0; }
+// ASCII character classes (the C locale's, which <cctype> would look up per call).
+enum : uint8_t { kAlpha = 1, kDigit = 2, kHex = 4 };
+constexpr std::array<uint8_t, 256> kCharClass = [] {
+  std::array<uint8_t, 256> t{};
+  for (int c = 'a'; c <= 'z'; ++c) t[c] |= kAlpha;
+  for (int c = 'A'; c <= 'Z'; ++c) t[c] |= kAlpha;
+  for (int c = '0'; c <= '9'; ++c) t[c] |= kDigit | kHex;
+  for (int c = 'a'; c <= 'f'; ++c) t[c] |= kHex;
+  for (int c = 'A'; c <= 'F'; ++c) t[c] |= kHex;
+  return t;
+}();
+bool is_alpha(char c) { return (kCharClass[static_cast<unsigned char>(c)] & kAlpha) != 0; }
+bool is_digit(char c) { return (kCharClass[static_cast<unsigned char>(c)] & kDigit) != 0; }
+bool ident_start(char c) { return is_alpha(c) || c == '_'; }
+bool ident_char(char c) { return (kCharClass[static_cast<unsigned char>(c)] & (kAlpha | kDigit)) != 0 || c == '_'; }
+bool is_hex(char c) { return (kCharClass[static_cast<unsigned char>(c)] & kHex) != 0; }
 
+// The value of a number token's text, as strtod reads it; false when strtod would not read all of
+// it or the value is not finite. Plain digits and std::from_chars (both exact, as strtod is) spare
+// the copy strtod needs for its terminating NUL; anything they do not take goes to strtod.
+bool number_value(std::string_view num, double& v) {
+  if (num.size() <= 15) {  // below 10^15 every integer is a double
+    uint64_t whole = 0;
+    size_t k = 0;
+    while (k < num.size() && is_digit(num[k])) whole = whole * 10 + static_cast<uint64_t>(num[k++] - '0');
+    if (k == num.size() && k > 0) {
+      v = static_cast<double>(whole);
+      return true;
+    }
+  }
+  const auto [end, ec] = std::from_chars(num.data(), num.data() + num.size(), v);
+  if (ec == std::errc{} && end == num.data() + num.size() && std::isfinite(v)) return true;
+  const std::string copy(num);
+  char* endp = nullptr;
+  v = std::strtod(copy.c_str(), &endp);
+  return endp == copy.c_str() + copy.size() && std::isfinite(v);
+}
+
+// Produces the tokens of one file, one at a time. The lexer runs twice over a file: first alone,
+// to report its errors (all of them come before the parser's, and they count against the file's
+// budget, which the parser must know from its start), then quietly, feeding the parser, so that
+// the tokens of a large file never all exist at once.
 class Lexer {
  public:
-  Lexer(const SourceFile& f, int source, Diagnostics& diags) : f_(f), text_(f.text), source_(source), diags_(diags) {}
+  // `diags` null: quiet (the errors are counted, as they decide where the tokens stop, not reported).
+  Lexer(const SourceFile& f, int source, Diagnostics* diags) : text_(f.text), source_(source), diags_(diags) {
+    i_ = text_.starts_with(kUtf8Bom) ? kUtf8Bom.size() : 0;  // a byte-order mark is accepted
+  }
 
-  std::vector<Token> run() {
-    std::vector<Token> out;
-    bool newline = true;
+  // The next token; after the end of the file, the End token again.
+  Token next() {
+    if (!ended_) {
+      end_ = scan();
+      end_.braces = braces_;
+      if (end_.kind == Tok::LBrace) ++braces_;
+      if (end_.kind == Tok::RBrace) --braces_;
+      ended_ = end_.kind == Tok::End;
+    }
+    return end_;
+  }
+
+  int errors() const { return errors_; }
+  bool stopped() const { return stopped_; }
+
+ private:
+  Token scan() {
     const size_t n = text_.size();
-    size_t i = text_.starts_with(kUtf8Bom) ? kUtf8Bom.size() : 0;  // a byte-order mark is accepted
-    out.reserve(text_.size() / 4 + 1);
+    size_t& i = i_;
     while (true) {
       if (stopped_) {  // the file's error budget is spent: the tokens end here
         Token end;
         end.begin = end.end = static_cast<uint32_t>(i);
-        out.push_back(std::move(end));
-        return out;
+        return end;
       }
       // Whitespace and comments.
       while (i < n) {
         char c = text_[i];
-        if (c == '\n') { newline = true; ++i; }
+        if (c == '\n') { newline_ = true; ++i; }
         else if (c == ' ' || c == '\t' || c == '\r') ++i;
-        else if (c == '/' && i + 1 < n && text_[i + 1] == '/') { while (i < n && text_[i] != '\n') ++i; }
+        else if (c == '/' && i + 1 < n && text_[i + 1] == '/') {
+          const size_t eol = text_.find('\n', i);
+          i = eol == std::string_view::npos ? n : eol;
+        }
         else break;
       }
       Token t;
-      t.newline_before = newline;
-      newline = false;
+      t.newline_before = newline_;
+      newline_ = false;
       t.begin = static_cast<uint32_t>(i);
       if (errors_ >= kMaxErrorsPerFile) i = n;  // a binary file: stop at the error budget, as the parser does
       if (i >= n) {
         t.kind = Tok::End;
         t.end = t.begin;
-        out.push_back(t);
-        return out;
+        return t;
       }
       char c = text_[i];
-      if (text_.compare(i, 3, "\xc2\xb0" "C") == 0 && !(i + 3 < n && ident_char(text_[i + 3]))) {
+      if (c == '\xc2' && text_.compare(i, 3, "\xc2\xb0" "C") == 0 && !(i + 3 < n && ident_char(text_[i + 3]))) {
         t.kind = Tok::Ident;  // the unit °C (degC)
         t.text = text_.substr(i, 3);
         i += 3;
@@ -161,32 +221,29 @@ class Lexer {
         }
         t.kind = Tok::Ident;
         t.text = text_.substr(s, i - s);
-      } else if (std::isdigit(static_cast<unsigned char>(c)) ||
-                 (c == '.' && i + 1 < n && std::isdigit(static_cast<unsigned char>(text_[i + 1])))) {
+      } else if (is_digit(c) || (c == '.' && i + 1 < n && is_digit(text_[i + 1]))) {
         size_t s = i;
-        while (i < n && std::isdigit(static_cast<unsigned char>(text_[i]))) ++i;
+        while (i < n && is_digit(text_[i])) ++i;
         if (i < n && text_[i] == '.' && !(i + 1 < n && text_[i + 1] == '.')) {
           ++i;
-          while (i < n && std::isdigit(static_cast<unsigned char>(text_[i]))) ++i;
+          while (i < n && is_digit(text_[i])) ++i;
         }
         bool bad = false;
         if (i < n && (text_[i] == 'e' || text_[i] == 'E') && i + 1 < n &&
-            (std::isdigit(static_cast<unsigned char>(text_[i + 1])) ||
-             ((text_[i + 1] == '+' || text_[i + 1] == '-') && i + 2 < n &&
-              std::isdigit(static_cast<unsigned char>(text_[i + 2]))))) {
+            (is_digit(text_[i + 1]) ||
+             ((text_[i + 1] == '+' || text_[i + 1] == '-') && i + 2 < n && is_digit(text_[i + 2])))) {
           i += 2;
-          while (i < n && std::isdigit(static_cast<unsigned char>(text_[i]))) ++i;
+          while (i < n && is_digit(text_[i])) ++i;
         }
         // A second decimal point (1.2.3) is malformed.
-        if (i < n && text_[i] == '.' && i + 1 < n && std::isdigit(static_cast<unsigned char>(text_[i + 1]))) {
+        if (i < n && text_[i] == '.' && i + 1 < n && is_digit(text_[i + 1])) {
           bad = true;
-          while (i < n && (std::isdigit(static_cast<unsigned char>(text_[i])) || text_[i] == '.')) ++i;
+          while (i < n && (is_digit(text_[i]) || text_[i] == '.')) ++i;
         }
-        std::string num(text_.substr(s, i - s));
-        char* endp = nullptr;
-        double v = std::strtod(num.c_str(), &endp);
+        const std::string_view num = text_.substr(s, i - s);
+        double v = 0.0;
         t.end = static_cast<uint32_t>(i);
-        if (bad || endp != num.c_str() + num.size() || !std::isfinite(v)) {
+        if (!number_value(num, v) || bad) {
           error("E007", t.begin, t.end, fmt::format("malformed number '{}'", num));
           v = 0.0;
         }
@@ -195,76 +252,18 @@ class Lexer {
         t.text = num;
       } else if (c == '"') {
         ++i;
-        std::string value;
-        bool closed = false;
-        while (i < n && text_[i] != '\n' && errors_ < kMaxErrorsPerFile) {
-          char d = text_[i];
-          if (d == '"') { closed = true; ++i; break; }
-          if (d == '\\' && i + 1 < n && text_[i + 1] != '\n') {
-            char e = text_[i + 1];
-            if (e == 'n') value += '\n';
-            else if (e == 't') value += '\t';
-            else if (e == '"' || e == '\\') value += e;
-            else {
-              std::uint32_t cp = 0;
-              const size_t len = std::max<size_t>(utf8_sequence(text_, i + 1, cp), 1);
-              const bool printable = len > 1 || (static_cast<unsigned char>(e) >= 0x20 && e != 0x7f);
-              error("E006", static_cast<uint32_t>(i), static_cast<uint32_t>(i + 1 + len),
-                    printable ? fmt::format("unknown escape '\\{}' in string", valid_utf8(text_.substr(i + 1, len)))
-                              : fmt::format("unknown escape: '\\' before byte 0x{:02x} in string", static_cast<unsigned char>(e)))
-                  .help("the escapes are \\\", \\\\, \\n and \\t");
-              value += valid_utf8(text_.substr(i + 1, len));
-              i += 1 + len;
-              continue;
-            }
-            i += 2;
-            continue;
-          }
-          // Strings hold printable UTF-8 text: a NUL, another control character or a byte that is
-          // not UTF-8 would reach the HUD's text, file names and JSON output. Printable ASCII runs
-          // are taken whole (most strings are nothing else).
-          {
-            size_t e = i;
-            while (e < n && static_cast<unsigned char>(text_[e]) >= 0x20 && static_cast<unsigned char>(text_[e]) < 0x7f &&
-                   text_[e] != '"' && text_[e] != '\\')
-              ++e;
-            if (e > i) {
-              value.append(text_.substr(i, e - i));
-              i = e;
-              continue;
-            }
-          }
-          std::uint32_t cp = 0;
-          const size_t len = utf8_sequence(text_, i, cp);
-          if (len == 0) {
-            size_t e = i + 1;
-            while (e < n && e < i + 4 && (static_cast<unsigned char>(text_[e]) & 0xC0) == 0x80) ++e;
-            error("E055", static_cast<uint32_t>(i), static_cast<uint32_t>(e),
-                  fmt::format("invalid UTF-8 in string (byte 0x{:02x})", static_cast<unsigned char>(d)))
-                .help("save the file as UTF-8");
-            value += "\xef\xbf\xbd";
-            i = e;
-            continue;
-          }
-          if (cp == '\r' && i + 1 < n && text_[i + 1] == '\n') break;  // the end of a CRLF line: unterminated
-          if ((cp < 0x20 && cp != '\t') || cp == 0x7f) {
-            error("E055", static_cast<uint32_t>(i), static_cast<uint32_t>(i + 1),
-                  cp == 0 ? std::string("NUL byte in string")
-                          : fmt::format("control character U+{:04X} in string", cp))
-                .help("strings hold printable text; write a line break as \\n and a tab as \\t");
-            value += "\xef\xbf\xbd";
-            ++i;
-            continue;
-          }
-          value.append(text_.substr(i, len));
-          i += len;
-        }
-        if (!closed && errors_ < kMaxErrorsPerFile) {
-          error("E006", t.begin, static_cast<uint32_t>(i), "unterminated string")
-              .help("close the string with '\"' on the same line");
-        }
         t.kind = Tok::String;
-        t.text = std::move(value);
+        // Most strings are printable ASCII without escapes: their content is the source text.
+        size_t e = i;
+        while (e < n && static_cast<unsigned char>(text_[e]) >= 0x20 && static_cast<unsigned char>(text_[e]) < 0x7f &&
+               text_[e] != '"' && text_[e] != '\\')
+          ++e;
+        if (e < n && text_[e] == '"') {
+          t.text = text_.substr(i, e - i);
+          i = e + 1;
+        } else {
+          t.text = unescape_string(t.begin);
+        }
       } else if (c == '#') {
         size_t s = i++;
         while (i < n && ident_char(text_[i])) ++i;
@@ -307,7 +306,7 @@ class Lexer {
             case '%': t.kind = Tok::Percent; break;
             default: {
               unexpected(i);
-              newline = t.newline_before;
+              newline_ = t.newline_before;
               continue;
             }
           }
@@ -315,14 +314,86 @@ class Lexer {
         i += static_cast<size_t>(len);
       }
       t.end = static_cast<uint32_t>(i);
-      out.push_back(std::move(t));
+      return t;
     }
   }
 
- int errors() const { return errors_; }
-  bool stopped() const { return stopped_; }
-
- private:
+  // A string with escapes or with bytes other than printable ASCII, from its opening quote at
+  // `begin`: reports what strings may not hold, moves i_ past it and returns its unescaped content
+  // (kept in the side store).
+  std::string_view unescape_string(uint32_t begin) {
+    const size_t n = text_.size();
+    size_t& i = i_;
+    std::string value;
+    bool closed = false;
+    while (i < n && text_[i] != '\n' && errors_ < kMaxErrorsPerFile) {
+      char d = text_[i];
+      if (d == '"') { closed = true; ++i; break; }
+      if (d == '\\' && i + 1 < n && text_[i + 1] != '\n') {
+        char e = text_[i + 1];
+        if (e == 'n') value += '\n';
+        else if (e == 't') value += '\t';
+        else if (e == '"' || e == '\\') value += e;
+        else {
+          std::uint32_t cp = 0;
+          const size_t len = std::max<size_t>(utf8_sequence(text_, i + 1, cp), 1);
+          const bool printable = len > 1 || (static_cast<unsigned char>(e) >= 0x20 && e != 0x7f);
+          error("E006", static_cast<uint32_t>(i), static_cast<uint32_t>(i + 1 + len),
+                printable ? fmt::format("unknown escape '\\{}' in string", valid_utf8(text_.substr(i + 1, len)))
+                          : fmt::format("unknown escape: '\\' before byte 0x{:02x} in string", static_cast<unsigned char>(e)))
+              .help("the escapes are \\\", \\\\, \\n and \\t");
+          value += valid_utf8(text_.substr(i + 1, len));
+          i += 1 + len;
+          continue;
+        }
+        i += 2;
+        continue;
+      }
+      // Strings hold printable UTF-8 text: a NUL, another control character or a byte that is
+      // not UTF-8 would reach the HUD's text, file names and JSON output. Printable ASCII runs
+      // are taken whole (most strings are nothing else).
+      {
+        size_t e = i;
+        while (e < n && static_cast<unsigned char>(text_[e]) >= 0x20 && static_cast<unsigned char>(text_[e]) < 0x7f &&
+               text_[e] != '"' && text_[e] != '\\')
+          ++e;
+        if (e > i) {
+          value.append(text_.substr(i, e - i));
+          i = e;
+          continue;
+        }
+      }
+      std::uint32_t cp = 0;
+      const size_t len = utf8_sequence(text_, i, cp);
+      if (len == 0) {
+        size_t e = i + 1;
+        while (e < n && e < i + 4 && (static_cast<unsigned char>(text_[e]) & 0xC0) == 0x80) ++e;
+        error("E055", static_cast<uint32_t>(i), static_cast<uint32_t>(e),
+              fmt::format("invalid UTF-8 in string (byte 0x{:02x})", static_cast<unsigned char>(d)))
+            .help("save the file as UTF-8");
+        value += "\xef\xbf\xbd";
+        i = e;
+        continue;
+      }
+      if (cp == '\r' && i + 1 < n && text_[i + 1] == '\n') break;  // the end of a CRLF line: unterminated
+      if ((cp < 0x20 && cp != '\t') || cp == 0x7f) {
+        error("E055", static_cast<uint32_t>(i), static_cast<uint32_t>(i + 1),
+              cp == 0 ? std::string("NUL byte in string")
+                      : fmt::format("control character U+{:04X} in string", cp))
+            .help("strings hold printable text; write a line break as \\n and a tab as \\t");
+        value += "\xef\xbf\xbd";
+        ++i;
+        continue;
+      }
+      value.append(text_.substr(i, len));
+      i += len;
+    }
+    if (!closed && errors_ < kMaxErrorsPerFile) {
+      error("E006", begin, static_cast<uint32_t>(i), "unterminated string")
+          .help("close the string with '\"' on the same line");
+    }
+    return strings_.emplace_back(std::move(value));
+  }
   // Reports the run of unexpected bytes at text_[i] as one diagnostic and moves i past it: one
   // character, or a run of control bytes and non-ASCII characters (binary data, a pasted symbol).
   void unexpected(size_t& i) {
@@ -377,18 +448,25 @@ class Lexer {
     error("E005", static_cast<uint32_t>(s), static_cast<uint32_t>(i), "unexpected " + shown);
   }
   // Every error of the lexer counts against the file's budget, which it shares with the parser.
+  // A quiet lexer counts the error and fills a scratch diagnostic nobody reads.
   Diagnostic& error(const char* code, uint32_t b, uint32_t e, std::string msg) {
-    Diagnostic& d = diags_.error(code, SourceRange{source_, b, e}, std::move(msg));
+    Diagnostic& d = diags_ ? diags_->error(code, SourceRange{source_, b, e}, std::move(msg)) : (scratch_ = Diagnostic{});
     if (++errors_ >= kMaxErrorsPerFile && !stopped_) {
       d.note("too many errors in this file; stopping here");
       stopped_ = true;
     }
     return d;
   }
-  const SourceFile& f_;
   std::string_view text_;
   int source_;
-  Diagnostics& diags_;
+  Diagnostics* diags_;
+  Diagnostic scratch_;
+  std::deque<std::string> strings_;  // unescaped string contents (stable: tokens view them)
+  size_t i_ = 0;                     // the next byte to read
+  bool newline_ = true;              // a line break since the last token (the first token starts a line)
+  int32_t braces_ = 0;
+  bool ended_ = false;
+  Token end_;                        // the last token made (the End token, once reached)
   int errors_ = 0;
   bool stopped_ = false;
 };
@@ -398,8 +476,11 @@ struct ParseAbort {};  // thrown internally when the error budget of one file is
 class Parser {
  public:
   // `errors`: the lexer's errors in this file, which count against the same budget.
-  Parser(std::vector<Token> toks, int source, Diagnostics& diags, int errors = 0)
-      : toks_(std::move(toks)), source_(source), diags_(diags), errors_(errors) {}
+  Parser(Lexer& lexer, int source, Diagnostics& diags, int errors = 0)
+      : lexer_(lexer), source_(source), diags_(diags), errors_(errors) {
+    ring_[0] = lexer_.next();
+    ring_[1] = lexer_.next();
+  }
 
   File parse_file(std::string_view file_text) {
     File file;
@@ -410,11 +491,11 @@ class Parser {
         size_t before = pos_;
         if (at(Tok::RBrace)) {
           error("E009", cur_range(), "unexpected '}' at the top level").help("this '}' closes no block");
-          ++pos_;
+          advance();
           continue;
         }
         parse_entry_or_recover(file.entries, 0);
-        if (pos_ == before) ++pos_;
+        if (pos_ == before) advance();
       }
     } catch (const ParseAbort&) {
       file.aborted = true;
@@ -439,13 +520,18 @@ class Parser {
 
  private:
   // ---- tokens
-  const Token& cur() const { return toks_[pos_]; }
-  const Token& peek(size_t k = 1) const { return toks_[std::min(pos_ + k, toks_.size() - 1)]; }
+  // The parser looks one token back and one ahead: the lexer keeps the ring filled to pos_ + 1.
+  const Token& cur() const { return ring_[pos_ % kRing]; }
+  const Token& peek() const { return ring_[(pos_ + 1) % kRing]; }
+  void advance() {
+    ++pos_;
+    ring_[(pos_ + 1) % kRing] = lexer_.next();
+  }
   bool at(Tok k) const { return cur().kind == k; }
   bool at_ident(std::string_view word) const { return at(Tok::Ident) && cur().text == word; }
   SourceRange range_of(const Token& t) const { return {source_, t.begin, t.end}; }
   SourceRange cur_range() const { return range_of(cur()); }
-  SourceRange prev_range() const { return range_of(toks_[pos_ > 0 ? pos_ - 1 : 0]); }
+  SourceRange prev_range() const { return range_of(ring_[(pos_ > 0 ? pos_ - 1 : 0) % kRing]); }
   std::string describe(const Token& t) const {
     switch (t.kind) {
       case Tok::Ident: return fmt::format("'{}'", t.text);
@@ -466,7 +552,7 @@ class Parser {
   }
   void expect(Tok k, std::string_view context) {
     if (at(k)) {
-      ++pos_;
+      advance();
       return;
     }
     error("E009", cur_range(), fmt::format("expected {} {}, got {}", tok_name(k), context, describe(cur())));
@@ -481,7 +567,7 @@ class Parser {
 
   // ---- header
   void parse_header(File& file, std::string_view text) {
-    const Token& t = cur();
+    const Token t = cur();
     const uint32_t start = text.starts_with(kUtf8Bom) ? static_cast<uint32_t>(kUtf8Bom.size()) : 0;
     SourceRange line{source_, start, start};
     {
@@ -497,19 +583,19 @@ class Parser {
       // Without a header the first line is content: parse everything for as many errors as possible.
       return;
     }
-    ++pos_;
+    advance();
     if (!at(Tok::Number) || cur().newline_before) {
-      error("E002", at(Tok::End) || cur().newline_before ? range_of(toks_[pos_ - 1]) : cur_range(),
+      error("E002", at(Tok::End) || cur().newline_before ? prev_range() : cur_range(),
             "expected the language version after 'hudsim'")
           .help(fmt::format("write `hudsim {} <kind>`", kLanguageVersion));
-      while (!at(Tok::End) && !cur().newline_before) ++pos_;
+      while (!at(Tok::End) && !cur().newline_before) advance();
       return;
     }
-    const Token& v = cur();
-    ++pos_;
+    const Token v = cur();
+    advance();
     if (v.number != std::floor(v.number) || v.text.find_first_of(".eE") != std::string::npos) {
       error("E002", range_of(v), fmt::format("the language version must be a whole number, got {}", v.text));
-      while (!at(Tok::End) && !cur().newline_before) ++pos_;
+      while (!at(Tok::End) && !cur().newline_before) advance();
       return;
     }
     file.version = static_cast<int>(std::min(v.number, 1e6));
@@ -522,11 +608,11 @@ class Parser {
       error("E002", at(Tok::End) || cur().newline_before ? range_of(v) : cur_range(),
             "expected the content kind after the version")
           .help("the kinds are: machine, world, hud, scenario, batch");
-      while (!at(Tok::End) && !cur().newline_before) ++pos_;
+      while (!at(Tok::End) && !cur().newline_before) advance();
       return;
     }
-    const Token& k = cur();
-    ++pos_;
+    const Token k = cur();
+    advance();
     bool kind_ok = false;
     for (auto kind : content_kinds()) kind_ok = kind_ok || kind == k.text;
     if (!kind_ok) {
@@ -538,7 +624,7 @@ class Parser {
     file.kind = k.text;
     if (!at(Tok::End) && !cur().newline_before) {
       error("E009", cur_range(), fmt::format("expected a line break after the header, got {}", describe(cur())));
-      while (!at(Tok::End) && !cur().newline_before) ++pos_;
+      while (!at(Tok::End) && !cur().newline_before) advance();
     }
     file.header_ok = version_ok && kind_ok;
   }
@@ -546,12 +632,13 @@ class Parser {
   // ---- entries
   void parse_entry_or_recover(std::vector<Entry>& out, int depth) {
     size_t start = pos_;
+    const int32_t start_braces = cur().braces;
     Entry e;
     try {
       parse_entry(e, depth);
       out.push_back(std::move(e));
     } catch (const SyntaxError&) {
-      recover(start);
+      recover(start, start_braces);
       if (!e.key.empty()) {
         Entry broken;
         broken.key = e.key;
@@ -563,19 +650,16 @@ class Parser {
   }
 
   // Skips to the first token that starts a new line at the nesting level where the broken entry began.
-  void recover(size_t start) {
-    if (pos_ == start && !at(Tok::End)) ++pos_;
-    int nesting = 0;
-    for (size_t i = start; i < pos_; ++i) {
-      if (toks_[i].kind == Tok::LBrace) ++nesting;
-      if (toks_[i].kind == Tok::RBrace) --nesting;
-    }
+  // `start_braces`: the count of braces before the entry's first token (Token::braces).
+  void recover(size_t start, int32_t start_braces) {
+    if (pos_ == start && !at(Tok::End)) advance();
+    int nesting = cur().braces - start_braces;  // the braces the entry opened and left open
     if (nesting < 0) nesting = 0;
     while (!at(Tok::End)) {
       if (nesting == 0 && (cur().newline_before || at(Tok::RBrace))) return;
       if (at(Tok::LBrace)) ++nesting;
       if (at(Tok::RBrace)) --nesting;
-      ++pos_;
+      advance();
     }
   }
 
@@ -584,9 +668,9 @@ class Parser {
       error("E026", cur_range(), fmt::format("blocks nested too deep, limit {} levels", kMaxDepth));
       throw ParseAbort{};
     }
-    const Token& key = cur();
+    const Token key = cur();
     if (key.kind == Tok::Semicolon) {
-      ++pos_;
+      advance();
       throw SyntaxError{};  // an empty entry: skip it quietly
     }
     if (key.kind != Tok::Ident) {
@@ -596,7 +680,7 @@ class Parser {
     }
     e.key = key.text;
     e.key_range = range_of(key);
-    ++pos_;
+    advance();
     if (e.key == "when") {
       e.has_when = true;
       e.when = parse_expr(depth);
@@ -609,10 +693,10 @@ class Parser {
           throw SyntaxError{};
         }
         e.labels.push_back(parse_range(depth));
-        if (at(Tok::Comma)) ++pos_;
+        if (at(Tok::Comma)) advance();
       }
       if (at(Tok::Equals)) {
-        ++pos_;
+        advance();
         e.has_value = true;
         if (at(Tok::End) || cur().newline_before) {
           error("E009", prev_range(), fmt::format("expected a value after '{} ='", e.key));
@@ -621,7 +705,7 @@ class Parser {
         e.value = parse_expr(depth);
       }
       if (at_ident("when") && !cur().newline_before) {
-        ++pos_;
+        advance();
         e.has_when = true;
         e.when = parse_expr(depth);
       }
@@ -629,7 +713,7 @@ class Parser {
     if (at(Tok::LBrace) && !(cur().newline_before && (e.has_value))) {
       e.has_block = true;
       uint32_t open = cur().begin;
-      ++pos_;
+      advance();
       while (!at(Tok::RBrace)) {
         if (at(Tok::End)) {
           error("E009", SourceRange{source_, open, open + 1}, fmt::format("unclosed block of '{}'", e.key))
@@ -640,10 +724,10 @@ class Parser {
         }
         size_t before = pos_;
         parse_entry_or_recover(e.children, depth + 1);
-        if (pos_ == before) ++pos_;
+        if (pos_ == before) advance();
       }
       e.block_range = {source_, open, cur().end};
-      ++pos_;
+      advance();
       e.range = e.key_range.to(e.block_range);
       return;
     }
@@ -651,7 +735,7 @@ class Parser {
     // What may follow an entry on the same line.
     if (at(Tok::End) || cur().newline_before || at(Tok::RBrace)) return;
     if (at(Tok::Semicolon)) {
-      ++pos_;
+      advance();
       return;
     }
     if (e.has_value && at(Tok::Ident)) return;  // `a = 1  b = 2` on one line
@@ -699,7 +783,7 @@ class Parser {
     } leave{expr_level_};
     Expr x = parse_or(depth);
     if (at_ident("for") && !cur().newline_before) {
-      ++pos_;
+      advance();
       Expr d = parse_range(depth);
       // `x > 10 km/h for 2 s deadband 1 km/h` means `x > 10 km/h deadband 1 km/h for 2 s`: the
       // deadband belongs to the comparison, whichever side of `for` it is written.
@@ -709,7 +793,7 @@ class Parser {
               .help("write it right after the comparison: `x > 10 km/h deadband 1 km/h for 2 s`");
           throw SyntaxError{};
         }
-        ++pos_;
+        advance();
         x = binary(ExprKind::Deadband, std::move(x), parse_range(depth));
       }
       x = binary(ExprKind::For, std::move(x), std::move(d));
@@ -719,7 +803,7 @@ class Parser {
   Expr parse_or(int depth) {
     Expr x = parse_and(depth);
     while (at_ident("or")) {
-      ++pos_;
+      advance();
       term();
       x = binary(ExprKind::Or, std::move(x), parse_and(depth));
     }
@@ -728,7 +812,7 @@ class Parser {
   Expr parse_and(int depth) {
     Expr x = parse_not(depth);
     while (at_ident("and")) {
-      ++pos_;
+      advance();
       term();
       x = binary(ExprKind::And, std::move(x), parse_not(depth));
     }
@@ -738,7 +822,7 @@ class Parser {
     enter(depth);
     if (at_ident("not")) {
       SourceRange r = cur_range();
-      ++pos_;
+      advance();
       Expr a = parse_not(depth);
       Expr x = make(ExprKind::Not, r.to(a.range));
       x.args.push_back(std::move(a));
@@ -746,14 +830,14 @@ class Parser {
     }
     if (at_ident("enter")) {
       SourceRange r = cur_range();
-      ++pos_;
+      advance();
       Expr a = parse_cmp(depth);
       if (!at_ident("leave")) {
         error("E009", cur_range(), fmt::format("expected 'leave' after the enter condition, got {}", describe(cur())))
             .help("write `enter <condition> leave <condition>`");
         throw SyntaxError{};
       }
-      ++pos_;
+      advance();
       Expr b = parse_cmp(depth);
       Expr x = binary(ExprKind::Latch, std::move(a), std::move(b));
       x.range = r.to(x.range);
@@ -761,7 +845,7 @@ class Parser {
     }
     if (at_ident("in")) {  // in zone dump: the vehicle is inside a place of the world
       SourceRange r = cur_range();
-      ++pos_;
+      advance();
       Expr x = make(ExprKind::Inside, r);
       x.text = place_kind("in");
       x.args.push_back(place_name("in " + x.text));
@@ -773,8 +857,8 @@ class Parser {
   // After `in`: the place kind word (zone, pile or place).
   std::string place_kind(std::string_view after) {
     if (at(Tok::Ident) && (cur().text == "zone" || cur().text == "pile" || cur().text == "place")) {
-      std::string k = cur().text;
-      ++pos_;
+      std::string k(cur().text);
+      advance();
       return k;
     }
     error("E009", cur_range(), fmt::format("expected 'zone', 'pile' or 'place' after '{}', got {}", after, describe(cur())))
@@ -790,7 +874,7 @@ class Parser {
     }
     Expr x = make(ExprKind::Name, cur_range());
     x.text = cur().text;
-    ++pos_;
+    advance();
     return x;
   }
   Expr parse_cmp(int depth) {
@@ -807,18 +891,18 @@ class Parser {
     }
     Expr x;
     if (op) {
-      ++pos_;
+      advance();
       x = binary(ExprKind::Compare, std::move(lhs), parse_range(depth));
       x.op = *op;
     } else if (at_ident("in")) {
-      ++pos_;
+      advance();
       Expr r = parse_range(depth);
       x = binary(ExprKind::In, std::move(lhs), std::move(r));
     } else {
       return lhs;
     }
     if (at_ident("deadband") && !cur().newline_before) {
-      ++pos_;
+      advance();
       x = binary(ExprKind::Deadband, std::move(x), parse_range(depth));
     }
     return x;
@@ -826,7 +910,7 @@ class Parser {
   Expr parse_range(int depth) {
     Expr lo = parse_unary(depth);
     if (!at(Tok::DotDot)) return lo;
-    ++pos_;
+    advance();
     Expr hi = parse_unary(depth);
     // A unit written on one end only applies to both (0..2500 rpm).
     if (lo.kind == ExprKind::Number && hi.kind == ExprKind::Number) {
@@ -850,7 +934,7 @@ class Parser {
   Expr parse_unary(int depth) {
     if (at(Tok::Minus)) {
       SourceRange r = cur_range();
-      ++pos_;
+      advance();
       enter(depth);
       Expr a = parse_unary(depth);
       if (a.kind == ExprKind::Number) {
@@ -882,8 +966,8 @@ class Parser {
     bool divide = false;
     while (true) {
       if (!unit_name_ahead()) break;
-      const Token& t = cur();
-      std::string name = t.kind == Tok::Percent ? "%" : t.text;
+      const Token t = cur();
+      std::string name(t.kind == Tok::Percent ? "%" : t.text);
       auto u = find_unit(name);
       if (!u) {
         if (!text.empty() && !divide) break;  // "1 m label": stop the unit before a non-unit name
@@ -902,7 +986,7 @@ class Parser {
               fmt::format("'{}' is a temperature reading and stands alone: write a rate or a product in K (K/s)", name));
         throw SyntaxError{};
       }
-      ++pos_;
+      advance();
       if (offset_unit) {
         if ((at(Tok::Caret) || at(Tok::Slash) || at(Tok::Star) || (unit_name_ahead() && find_unit(cur().text))) &&
             !cur().newline_before) {
@@ -922,16 +1006,16 @@ class Parser {
       int power = 1;
       std::string power_text;
       if (at(Tok::Caret) && !cur().newline_before) {
-        ++pos_;
+        advance();
         bool negative = false;
-        if (at(Tok::Minus)) { negative = true; ++pos_; }
+        if (at(Tok::Minus)) { negative = true; advance(); }
         if (!at(Tok::Number) || cur().number != std::floor(cur().number) || cur().number > 9) {
           error("E010", cur_range(), "expected a whole power from 1 to 9 after '^' in a unit");
           throw SyntaxError{};
         }
         power = static_cast<int>(cur().number) * (negative ? -1 : 1);
         power_text = fmt::format("^{}", power);
-        ++pos_;
+        advance();
       }
       double factor = 1.0;
       for (int k = 0; k < std::abs(power); ++k) factor *= u->factor;
@@ -949,14 +1033,14 @@ class Parser {
       text += name + power_text;
       divide = false;
       if (at(Tok::Slash) && !cur().newline_before) {
-        ++pos_;
+        advance();
         divide = true;
         if (!unit_name_ahead()) {
           error("E010", prev_range(), "expected a unit after '/'");
           throw SyntaxError{};
         }
       } else if (at(Tok::Star) && !cur().newline_before) {
-        ++pos_;
+        advance();
         if (!unit_name_ahead()) {
           error("E010", prev_range(), "expected a unit after '*'");
           throw SyntaxError{};
@@ -972,24 +1056,24 @@ class Parser {
   }
 
   Expr parse_primary(int depth) {
-    const Token& t = cur();
+    const Token t = cur();
     SourceRange r = cur_range();
     switch (t.kind) {
       case Tok::Number: {
-        ++pos_;
+        advance();
         Expr x = make(ExprKind::Number, r);
         x.number = x.written = t.number;
         parse_unit_suffix(x);
         return x;
       }
       case Tok::String: {
-        ++pos_;
+        advance();
         Expr x = make(ExprKind::String, r);
         x.text = t.text;
         return x;
       }
       case Tok::Colour: {
-        ++pos_;
+        advance();
         Expr x = make(ExprKind::Colour, r);
         x.number = t.number;
         return x;
@@ -999,7 +1083,7 @@ class Parser {
           error("E009", r, fmt::format("expected a value, got the keyword '{}'", t.text));
           throw SyntaxError{};
         }
-        ++pos_;
+        advance();
         if (t.text == "true" || t.text == "false" || t.text == "on" || t.text == "off") {
           Expr x = make(ExprKind::Bool, r);
           x.number = (t.text == "true" || t.text == "on") ? 1.0 : 0.0;
@@ -1007,20 +1091,20 @@ class Parser {
           return x;
         }
         if (t.text == "distance" && at_ident("to") && !cur().newline_before) {  // distance to pile
-          ++pos_;
+          advance();
           Expr x = make(ExprKind::Distance, r);
           x.args.push_back(place_name("distance to"));
           x.range = r.to(x.args[0].range);
           return x;
         }
         if (at(Tok::LParen) && !cur().newline_before) {
-          ++pos_;
+          advance();
           Expr x = make(ExprKind::Call, r);
           x.text = t.text;
           if (!at(Tok::RParen)) {
             x.args.push_back(parse_expr(depth));
             while (at(Tok::Comma)) {
-              ++pos_;
+              advance();
               x.args.push_back(parse_expr(depth));
             }
           }
@@ -1033,18 +1117,18 @@ class Parser {
         return x;
       }
       case Tok::LParen: {
-        ++pos_;
+        advance();
         enter(depth);
         Expr first = parse_expr(depth);
         if (at(Tok::RParen)) {
-          ++pos_;
+          advance();
           first.range = r.to(prev_range());
           return first;
         }
         Expr x = make(ExprKind::Tuple, r);
         x.args.push_back(std::move(first));
         while (at(Tok::Comma)) {
-          ++pos_;
+          advance();
           x.args.push_back(parse_expr(depth));
         }
         expect(Tok::RParen, "to close the tuple");
@@ -1066,13 +1150,13 @@ class Parser {
         return x;
       }
       case Tok::LBracket: {
-        ++pos_;
+        advance();
         enter(depth);
         Expr x = make(ExprKind::List, r);
         if (!at(Tok::RBracket)) {
           x.args.push_back(parse_expr(depth));
           while (at(Tok::Comma)) {
-            ++pos_;
+            advance();
             if (at(Tok::RBracket)) break;  // trailing comma
             x.args.push_back(parse_expr(depth));
           }
@@ -1087,7 +1171,9 @@ class Parser {
     }
   }
 
-  std::vector<Token> toks_;
+  static constexpr size_t kRing = 4;  // tokens pos_ - 1, pos_ and pos_ + 1 (a power of two)
+  Lexer& lexer_;
+  std::array<Token, kRing> ring_;
   size_t pos_ = 0;
   int source_;
   Diagnostics& diags_;
@@ -1095,6 +1181,14 @@ class Parser {
   int expr_level_ = 0;  // parse_expr calls under way
   int terms_ = 0;       // `and`/`or` operands of the current outermost expression
 };
+
+// The first of the lexer's two runs over a file: reports its errors.
+Lexer lex_errors(const SourceFile& f, int source, Diagnostics& diags) {
+  Lexer lexer(f, source, &diags);
+  while (lexer.next().kind != Tok::End) {
+  }
+  return lexer;
+}
 
 }  // namespace
 
@@ -1106,17 +1200,18 @@ File parse_file(const SourceManager& sources, int source, Diagnostics& diags) {
     file.source = source;
     return file;
   }
-  Lexer lexer(f, source, diags);
-  std::vector<Token> tokens = lexer.run();
-  Parser parser(std::move(tokens), source, diags, lexer.errors());
+  const Lexer lexed = lex_errors(f, source, diags);
+  Lexer lexer(f, source, nullptr);
+  Parser parser(lexer, source, diags, lexed.errors());
   File file = parser.parse_file(f.text);
-  file.aborted = file.aborted || lexer.stopped();
+  file.aborted = file.aborted || lexed.stopped();
   return file;
 }
 
 bool parse_expr(const SourceManager& sources, int source, Diagnostics& diags, Expr& out) {
-  Lexer lexer(sources.file(source), source, diags);
-  Parser parser(lexer.run(), source, diags);
+  lex_errors(sources.file(source), source, diags);
+  Lexer lexer(sources.file(source), source, nullptr);
+  Parser parser(lexer, source, diags);  // a lone value: the parser's budget leaves out the lexer's errors
   return parser.parse_lone_expr(out);
 }
 
