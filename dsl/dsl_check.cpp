@@ -58,7 +58,7 @@ void check_expr(Diagnostics& diags, const Expr& x) {
 void check_entry(Diagnostics& diags, const Entry& e) {
   for (const Expr& l : e.labels) check_expr(diags, l);
   if (e.has_value) check_expr(diags, e.value);
-  if (e.has_when) check_expr(diags, e.when);
+  if (e.has_when) check_expr(diags, *e.when);
   for (const Entry& c : e.children) check_entry(diags, c);
 }
 

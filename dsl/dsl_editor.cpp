@@ -68,7 +68,7 @@ const Expr* expr_at(const Entry& entry, uint32_t offset) {
   if (entry.has_value)
     if (const Expr* x = innermost(entry.value, offset)) return x;
   if (entry.has_when)
-    if (const Expr* x = innermost(entry.when, offset)) return x;
+    if (const Expr* x = innermost(*entry.when, offset)) return x;
   return nullptr;
 }
 

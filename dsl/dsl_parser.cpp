@@ -683,7 +683,7 @@ class Parser {
     advance();
     if (e.key == "when") {
       e.has_when = true;
-      e.when = parse_expr(depth);
+      e.when = std::make_unique<Expr>(parse_expr(depth));
     } else {
       // Positional labels, up to the end of the line.
       while (!at(Tok::End) && !cur().newline_before && !at(Tok::Equals) && !at(Tok::LBrace) &&
@@ -707,7 +707,7 @@ class Parser {
       if (at_ident("when") && !cur().newline_before) {
         advance();
         e.has_when = true;
-        e.when = parse_expr(depth);
+        e.when = std::make_unique<Expr>(parse_expr(depth));
       }
     }
     if (at(Tok::LBrace) && !(cur().newline_before && (e.has_value))) {

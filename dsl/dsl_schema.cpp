@@ -447,7 +447,7 @@ void check_entries(Session& s, const std::vector<Entry>& entries, const Section&
       continue;
     }
     if (key->when == Key::When::No && e.has_when) {
-      s.diags.error("E030", e.when.range, fmt::format("'{}' does not take a 'when' condition", e.key));
+      s.diags.error("E030", e.when->range, fmt::format("'{}' does not take a 'when' condition", e.key));
       continue;
     }
     if (key->when == Key::When::Required && !e.has_when) {
@@ -485,7 +485,7 @@ void check_entries(Session& s, const std::vector<Entry>& entries, const Section&
       ok = check_value(s, e.labels[i], t, fmt::format("{} {}", e.key, l.name)) && ok;
     }
     if (e.has_value) ok = check_value(s, e.value, key->value, e.key) && ok;
-    if (e.has_when) ok = check_value(s, e.when, condition(), fmt::format("{} when", e.key)) && ok;
+    if (e.has_when) ok = check_value(s, *e.when, condition(), fmt::format("{} when", e.key)) && ok;
     if (key->section && e.has_block) check_entries(s, e.children, *key->section, e.key_range, e.key);
   }
   for (const Key& k : section.keys) {

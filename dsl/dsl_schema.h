@@ -152,7 +152,7 @@ class Block {
   double label_number(size_t i) const;      // SI
   std::vector<std::string> label_names(size_t from) const;  // names/strings from label `from` on
   // The `when` condition of this entry (null when absent).
-  const Expr* when() const { return entry_ && entry_->has_when ? &entry_->when : nullptr; }
+  const Expr* when() const { return entry_ && entry_->has_when ? entry_->when.get() : nullptr; }
   // The `= value` of this entry itself (for keys read through all()).
   const Expr* value() const { return entry_ && entry_->has_value ? &entry_->value : nullptr; }
 

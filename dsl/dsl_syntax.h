@@ -77,7 +77,7 @@ struct Entry {
   bool has_value = false;
   Expr value;
   bool has_when = false;
-  Expr when;
+  std::unique_ptr<Expr> when;  // set with has_when (out of line: few entries have one)
   bool has_block = false;
   SourceRange block_range;
   std::vector<Entry> children;
