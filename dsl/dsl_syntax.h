@@ -53,7 +53,7 @@ enum class ExprKind {
 };
 const char* expr_kind_name(ExprKind k);
 
-enum class CmpOp { Lt, Le, Gt, Ge, Eq, Ne };
+enum class CmpOp : uint8_t { Lt, Le, Gt, Ge, Eq, Ne };  // one byte: it shares a word of Expr with dim
 const char* cmp_op_text(CmpOp op);
 
 struct Expr {
@@ -64,25 +64,27 @@ struct Expr {
   double offset = 0.0;   // numbers in degC: the unit's offset inside `number` (a difference is number - offset)
   Dim dim;
   bool has_unit = false;
+  CmpOp op = CmpOp::Lt;  // (placed before text, it fills the padding after dim and has_unit)
   std::string text;  // name, string content, function name, or a number's unit as written
-  CmpOp op = CmpOp::Lt;
   std::vector<Expr> args;
 };
 
+// The flags come together after the ranges, where they fill what would be padding (a large file
+// has hundreds of thousands of entries).
 struct Entry {
   std::string key;
   SourceRange key_range;
   SourceRange range;  // the whole entry
-  std::vector<Expr> labels;
   bool has_value = false;
-  Expr value;
   bool has_when = false;
-  std::unique_ptr<Expr> when;  // set with has_when (out of line: few entries have one)
   bool has_block = false;
+  bool broken = false;        // a syntax error cut the entry short (it counts as present, unchecked)
+  mutable bool used = false;  // set when a loader reads the entry (unread entries are errors)
+  std::vector<Expr> labels;
+  Expr value;
+  std::unique_ptr<Expr> when;  // set with has_when (out of line: few entries have one)
   SourceRange block_range;
   std::vector<Entry> children;
-  bool broken = false;         // a syntax error cut the entry short (it counts as present, unchecked)
-  mutable bool used = false;  // set when a loader reads the entry (unread entries are errors)
 };
 
 struct File {
