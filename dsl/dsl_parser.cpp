@@ -471,29 +471,6 @@ class Lexer {
   bool stopped_ = false;
 };
 
-// A stack kept in blocks of fixed size: it grows without moving what it holds, so that a block
-// of 40,000 entries costs its final vector and the stack's blocks, not every size a vector would
-// grow through. Blocks are kept for reuse until the parse ends.
-template <typename T>
-class Stack {
- public:
-  size_t size() const { return size_; }
-  T& operator[](size_t k) { return blocks_[k / kBlock][k % kBlock]; }
-  void push_back(T&& x) {
-    if (size_ == blocks_.size() * kBlock) blocks_.emplace_back().reserve(kBlock);
-    blocks_[size_ / kBlock].push_back(std::move(x));
-    ++size_;
-  }
-  void truncate(size_t n) {
-    for (; size_ > n; --size_) blocks_[(size_ - 1) / kBlock].pop_back();
-  }
-
- private:
-  static constexpr size_t kBlock = 128;
-  std::vector<std::vector<T>> blocks_;
-  size_t size_ = 0;
-};
-
 struct ParseAbort {};  // thrown internally when the error budget of one file is exhausted
 
 class Parser {
@@ -653,20 +630,14 @@ class Parser {
   }
 
   // ---- entries
-  // `out`: the file's entries or the stack of children.
-  template <typename Entries>
-  void parse_entry_or_recover(Entries& out, int depth) {
+  void parse_entry_or_recover(std::vector<Entry>& out, int depth) {
     size_t start = pos_;
     const int32_t start_braces = cur().braces;
-    const size_t entries_mark = entry_stack_.size(), exprs_mark = expr_stack_.size();
     Entry e;
     try {
       parse_entry(e, depth);
       out.push_back(std::move(e));
     } catch (const SyntaxError&) {
-      // What the broken entry left on the stacks is dropped with it.
-      entry_stack_.truncate(entries_mark);
-      expr_stack_.truncate(exprs_mark);
       recover(start, start_braces);
       if (!e.key.empty()) {
         Entry broken;
@@ -743,21 +714,18 @@ class Parser {
       e.has_block = true;
       uint32_t open = cur().begin;
       advance();
-      const size_t mark = entry_stack_.size();
       while (!at(Tok::RBrace)) {
         if (at(Tok::End)) {
           error("E009", SourceRange{source_, open, open + 1}, fmt::format("unclosed block of '{}'", e.key))
               .help("add '}' to close the block");
-          take(e.children, entry_stack_, mark);
           e.block_range = {source_, open, cur().begin};
           e.range = e.key_range.to(e.block_range);
           return;
         }
         size_t before = pos_;
-        parse_entry_or_recover(entry_stack_, depth + 1);
+        parse_entry_or_recover(e.children, depth + 1);
         if (pos_ == before) advance();
       }
-      take(e.children, entry_stack_, mark);
       e.block_range = {source_, open, cur().end};
       advance();
       e.range = e.key_range.to(e.block_range);
@@ -776,17 +744,6 @@ class Parser {
     throw SyntaxError{};
   }
 
-  // The children of a block, and the operands of a call, tuple or list, wait on a stack shared
-  // by the whole parse until the last is read: then they move into a vector of their final size
-  // (growing each vector as its elements came would allocate and move them again and again, and
-  // leave up to half of the vector unused).
-  template <typename T, typename Stack>
-  static void take(std::vector<T>& out, Stack& stack, size_t mark) {
-    out.reserve(stack.size() - mark);
-    for (size_t k = mark; k < stack.size(); ++k) out.push_back(std::move(stack[k]));
-    stack.truncate(mark);
-  }
-
   // ---- expressions
   Expr make(ExprKind k, SourceRange r) {
     Expr x;
@@ -796,7 +753,6 @@ class Parser {
   }
   Expr binary(ExprKind k, Expr a, Expr b) {
     Expr x = make(k, a.range.to(b.range));
-    x.args.reserve(2);
     x.args.push_back(std::move(a));
     x.args.push_back(std::move(b));
     return x;
@@ -1145,16 +1101,14 @@ class Parser {
           advance();
           Expr x = make(ExprKind::Call, r);
           x.text = t.text;
-          const size_t mark = expr_stack_.size();
           if (!at(Tok::RParen)) {
-            expr_stack_.push_back(parse_expr(depth));
+            x.args.push_back(parse_expr(depth));
             while (at(Tok::Comma)) {
               advance();
-              expr_stack_.push_back(parse_expr(depth));
+              x.args.push_back(parse_expr(depth));
             }
           }
           expect(Tok::RParen, fmt::format("to close the arguments of '{}'", t.text));
-          take(x.args, expr_stack_, mark);
           x.range = r.to(prev_range());
           return x;
         }
@@ -1172,14 +1126,12 @@ class Parser {
           return first;
         }
         Expr x = make(ExprKind::Tuple, r);
-        const size_t mark = expr_stack_.size();
-        expr_stack_.push_back(std::move(first));
+        x.args.push_back(std::move(first));
         while (at(Tok::Comma)) {
           advance();
-          expr_stack_.push_back(parse_expr(depth));
+          x.args.push_back(parse_expr(depth));
         }
         expect(Tok::RParen, "to close the tuple");
-        take(x.args, expr_stack_, mark);
         x.range = r.to(prev_range());
         // A unit after the tuple applies to its components written without one: (10, 0) m.
         if (unit_name_ahead()) {
@@ -1201,17 +1153,15 @@ class Parser {
         advance();
         enter(depth);
         Expr x = make(ExprKind::List, r);
-        const size_t mark = expr_stack_.size();
         if (!at(Tok::RBracket)) {
-          expr_stack_.push_back(parse_expr(depth));
+          x.args.push_back(parse_expr(depth));
           while (at(Tok::Comma)) {
             advance();
             if (at(Tok::RBracket)) break;  // trailing comma
-            expr_stack_.push_back(parse_expr(depth));
+            x.args.push_back(parse_expr(depth));
           }
         }
         expect(Tok::RBracket, "to close the list");
-        take(x.args, expr_stack_, mark);
         x.range = r.to(prev_range());
         return x;
       }
@@ -1225,8 +1175,6 @@ class Parser {
   Lexer& lexer_;
   std::array<Token, kRing> ring_;
   size_t pos_ = 0;
-  Stack<Entry> entry_stack_;  // children of the blocks being read (see take)
-  Stack<Expr> expr_stack_;    // operands of the calls, tuples and lists being read
   int source_;
   Diagnostics& diags_;
   int errors_ = 0;
