@@ -484,7 +484,7 @@ void check_entries(Session& s, const std::vector<Entry>& entries, const Section&
       continue;
     }
     if (key->when == Key::When::No && e.has_when) {
-      s.diags.error("E030", e.when.range, fmt::format("'{}' does not take a 'when' condition", e.key));
+      s.diags.error("E030", e.when->range, fmt::format("'{}' does not take a 'when' condition", e.key));
       continue;
     }
     if (key->when == Key::When::Required && !e.has_when) {
@@ -526,7 +526,7 @@ void check_entries(Session& s, const std::vector<Entry>& entries, const Section&
       ok = check_value_of(s, e.labels[i], l.type.list ? element : l.type, Subject{e.key, l.name, true}) && ok;
     }
     if (e.has_value) ok = check_value_of(s, e.value, key->value, Subject{e.key, {}, false}) && ok;
-    if (e.has_when) ok = check_value_of(s, e.when, condition(), Subject{e.key, "when", true}) && ok;
+    if (e.has_when) ok = check_value_of(s, *e.when, condition(), Subject{e.key, "when", true}) && ok;
     if (key->section && e.has_block) check_entries(s, e.children, *key->section, e.key_range, e.key);
   }
   for (const Key& k : section.keys) {
