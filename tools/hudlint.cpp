@@ -6,11 +6,17 @@
 #include <CLI/CLI.hpp>
 
 #include <malloc.h>
+#include <sys/mman.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <limits>
+#include <string>
 
 #include "dsl/dsl_lint.h"
 #include "tools/content_check.h"
@@ -18,6 +24,42 @@
 #include "tools/lsp/lsp_server.h"
 
 namespace {
+
+// A check is one short process whose phases free as much as they allocate: the parser's
+// temporaries, then the lowered descriptions and the built machine. Kept in the heap (no mmap of
+// large blocks, no trimming of its top), freed memory is reused rather than handed back to the
+// kernel and faulted in again: on a 20,000-body chain (2.9 MB) that is 16,000 page faults fewer in
+// the parse and 12,000 fewer in the lowering and the build check. The heap is also laid out on
+// transparent huge pages: this virtual machine charges ~15 us for each 4 kB page fault, and the
+// syntax tree of a large file is tens of MB (the 20k chain: 29,000 faults, 500 ms of a 500 ms run
+// before; ~1,100 faults after). The heap is grown once, now, by an estimate of what the inputs
+// need (64 bytes a byte of source, at least 64 MB of address space, at most 1 GB), and that range
+// is advised as huge-page memory (THP is "madvise" on Debian). Not for --lsp, which lives as long
+// as the editor. Best effort: without THP the heap is an ordinary one.
+void lay_out_the_heap(const std::vector<std::string>& paths) {
+  std::uintmax_t source = 0;
+  for (const std::string& p : paths) {
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(p, ec)) source += std::filesystem::file_size(p, ec);
+  }
+  const std::uintmax_t reserve = std::clamp<std::uintmax_t>(64 * source, std::uintmax_t{64} << 20, std::uintmax_t{1} << 30);
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+  mallopt(M_TOP_PAD, static_cast<int>(reserve));
+  void* volatile grow = std::malloc(1 << 20);  // the heap grows here, by the top pad (volatile: the
+  std::free(grow);                             // compiler may not drop the pair)
+  std::ifstream maps("/proc/self/maps");
+  for (std::string line; std::getline(maps, line);) {
+    if (line.find("[heap]") == std::string::npos) continue;
+    std::uintptr_t begin = 0, end = 0;
+    if (std::sscanf(line.c_str(), "%lx-%lx", &begin, &end) != 2) return;
+    constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+    begin = (begin + kHuge - 1) & ~(kHuge - 1);  // whole huge pages only
+    if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+    return;
+  }
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"hudlint: check hudsim content (machines, worlds, HUD layouts, scenarios)"};
   std::vector<std::string> paths;
@@ -53,14 +95,7 @@ int run(int argc, char** argv) {
     std::fprintf(stderr, "hudlint: no input (usage: hudlint [options] PATH..., or hudlint --lsp; --help lists the options)\n");
     return 2;
   }
-  // A check is one short process whose phases free as much as they allocate: the parser's
-  // temporaries, then the lowered descriptions and the built machine. Kept in the heap (no mmap
-  // of large blocks, no trimming of its top), freed memory is reused rather than handed back to
-  // the kernel and faulted in again: on a 20,000-body chain (2.9 MB) that is 16,000 page faults
-  // fewer in the parse and 12,000 fewer in the lowering and the build check. (Not for --lsp,
-  // which lives as long as the editor.)
-  mallopt(M_MMAP_MAX, 0);
-  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+  lay_out_the_heap(paths);
   options.checks = hudsim::tools::content_checks();  // the builders' checks: what hudlint passes, runs
   std::string report, summary;
   int code = hudsim::dsl::run_hudlint(paths, options, report, summary);

@@ -12,19 +12,12 @@
 #include "physics/machine/machine.h"
 #include "physics/multibody/mb_build.h"
 
+#include "tests/bench/chain_machine.h"
+
 namespace {
 using namespace hudsim;
 
-// The same chain as dsl_bench's BM_LoadChain20k.
-std::string chain_machine(int n) {
-  std::string text = "hudsim 1 machine\nmachine \"chain\" {\n  mechanism {\n";
-  for (int i = 0; i < n; ++i) text += fmt::format("    body b{} {{ mass = 1 kg inertia = (1, 1, 1) kg m^2 }}\n", i);
-  for (int i = 0; i < n; ++i)
-    text += fmt::format("    joint j{} revolute {{ parent = {}  child = b{}  parent_at = (0.1, 0, 0) m }}\n", i,
-                        i == 0 ? std::string("ground") : fmt::format("b{}", i - 1), i);
-  text += "  }\n}\n";
-  return text;
-}
+using hudsim::bench::chain_machine;
 
 const dsl::MachineDesc& chain20k() {
   static const dsl::MachineDesc desc = [] {

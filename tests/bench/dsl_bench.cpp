@@ -8,6 +8,8 @@
 #include "dsl/dsl.h"
 #include "dsl/dsl_lint.h"
 
+#include "tests/bench/chain_machine.h"
+
 using namespace hudsim::dsl;
 
 namespace {
@@ -30,17 +32,7 @@ std::string megabyte_of_content() {
   return text;
 }
 
-// A machine of `n` bodies joined in a chain by revolute joints (issue 19's large input: 20,000
-// bodies are 2.9 MB and about 840,000 tokens, mostly short names, numbers and punctuation).
-std::string chain_machine(int n) {
-  std::string text = "hudsim 1 machine\nmachine \"chain\" {\n  mechanism {\n";
-  for (int i = 0; i < n; ++i) text += fmt::format("    body b{} {{ mass = 1 kg inertia = (1, 1, 1) kg m^2 }}\n", i);
-  for (int i = 0; i < n; ++i)
-    text += fmt::format("    joint j{} revolute {{ parent = {}  child = b{}  parent_at = (0.1, 0, 0) m }}\n", i,
-                        i == 0 ? std::string("ground") : fmt::format("b{}", i - 1), i);
-  text += "  }\n}\n";
-  return text;
-}
+using hudsim::bench::chain_machine;
 
 void BM_LoadDefaultScenarioTree(benchmark::State& state) {
   const std::string path = std::string(HUDSIM_CONTENT_DIR) + "/scenarios/default.scenario";
@@ -106,17 +98,6 @@ void BM_LoadCheckLower1MB(benchmark::State& state) {
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(text.size()));
 }
 BENCHMARK(BM_LoadCheckLower1MB)->Unit(benchmark::kMillisecond);
-
-// A chain of n bodies, each on a revolute joint to the one before (issue 19: 20,000 bodies, 2.9 MB).
-std::string chain_machine(int n) {
-  std::string text = "hudsim 1 machine\nmachine \"chain\" {\n  mechanism {\n";
-  for (int i = 0; i < n; ++i) text += fmt::format("    body b{} {{ mass = 1 kg inertia = (1, 1, 1) kg m^2 }}\n", i);
-  for (int i = 0; i < n; ++i)
-    text += fmt::format("    joint j{} revolute {{ parent = {}  child = b{}  parent_at = (0.1, 0, 0) m }}\n", i,
-                        i == 0 ? std::string("ground") : fmt::format("b{}", i - 1), i);
-  text += "  }\n}\n";
-  return text;
-}
 
 // Session::load (parse, finite numbers) and the check and lowering of the 20,000-body chain, from
 // memory: what hudlint does with the file before the lints and the build check.
