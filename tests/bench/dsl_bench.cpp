@@ -57,62 +57,43 @@ void BM_LintDefaultScenarioTree(benchmark::State& state) {
 }
 BENCHMARK(BM_LintDefaultScenarioTree)->Unit(benchmark::kMillisecond);
 
-void BM_Parse1MB(benchmark::State& state) {
-  const std::string text = megabyte_of_content();
+// parse_file of `text`, a machine file.
+void parse(benchmark::State& state, const std::string& text) {
   for (auto _ : state) {
     SourceManager sources;
     Diagnostics diags(sources);
-    int src = sources.add("big.machine", text);
+    int src = sources.add("bench.machine", text);
     File f = parse_file(sources, src, diags);
-    if (diags.has_errors()) state.SkipWithError("synthetic content has errors");
+    if (diags.has_errors()) state.SkipWithError("the benchmark's machine has errors");
     benchmark::DoNotOptimize(f.entries.data());
   }
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(text.size()));
 }
-BENCHMARK(BM_Parse1MB)->Unit(benchmark::kMillisecond);
 
-void BM_ParseChain20k(benchmark::State& state) {
-  const std::string text = chain_machine(20000);
-  for (auto _ : state) {
-    SourceManager sources;
-    Diagnostics diags(sources);
-    int src = sources.add("chain.machine", text);
-    File f = parse_file(sources, src, diags);
-    if (diags.has_errors()) state.SkipWithError("the chain machine has errors");
-    benchmark::DoNotOptimize(f.entries.data());
-  }
-  state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(text.size()));
-}
-BENCHMARK(BM_ParseChain20k)->Unit(benchmark::kMillisecond);
-
-void BM_LoadCheckLower1MB(benchmark::State& state) {
-  const std::string text = megabyte_of_content();
+// Session::load (parse, finite numbers), the check and the lowering of `text`, a machine file, from
+// memory: what hudlint does with a file before the lints and the build check.
+void load(benchmark::State& state, const std::string& text) {
   for (auto _ : state) {
     Session session;
     session.set_filesystem(false);
-    session.add_virtual_file("big.machine", text);
+    session.add_virtual_file("bench.machine", text);
     MachineDesc m;
-    if (!load_machine(session, "big.machine", m)) state.SkipWithError("synthetic content has errors");
-    benchmark::DoNotOptimize(m.sensors.sensors.data());
-  }
-  state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(text.size()));
-}
-BENCHMARK(BM_LoadCheckLower1MB)->Unit(benchmark::kMillisecond);
-
-// Session::load (parse, finite numbers) and the check and lowering of the 20,000-body chain, from
-// memory: what hudlint does with the file before the lints and the build check.
-void BM_LoadChain20k(benchmark::State& state) {
-  const std::string text = chain_machine(20000);
-  for (auto _ : state) {
-    Session session;
-    session.set_filesystem(false);
-    session.add_virtual_file("chain.machine", text);
-    MachineDesc m;
-    if (!load_machine(session, "chain.machine", m)) state.SkipWithError("the chain has errors");
+    if (!load_machine(session, "bench.machine", m)) state.SkipWithError("the benchmark's machine has errors");
     benchmark::DoNotOptimize(m.mechanism.joints.data());
   }
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(text.size()));
 }
+
+void BM_Parse1MB(benchmark::State& state) { parse(state, megabyte_of_content()); }
+BENCHMARK(BM_Parse1MB)->Unit(benchmark::kMillisecond);
+
+void BM_ParseChain20k(benchmark::State& state) { parse(state, chain_machine(20000)); }
+BENCHMARK(BM_ParseChain20k)->Unit(benchmark::kMillisecond);
+
+void BM_LoadCheckLower1MB(benchmark::State& state) { load(state, megabyte_of_content()); }
+BENCHMARK(BM_LoadCheckLower1MB)->Unit(benchmark::kMillisecond);
+
+void BM_LoadChain20k(benchmark::State& state) { load(state, chain_machine(20000)); }
 BENCHMARK(BM_LoadChain20k)->Unit(benchmark::kMillisecond);
 
 }  // namespace
