@@ -13,7 +13,9 @@ std::string located(const std::string& file, int line, int col, const std::strin
   if (col <= 0) return fmt::format("{}:{}: error: {}", file, line, message);
   return fmt::format("{}:{}:{}: error: {}", file, line, col, message);
 }
-bool is_blank(char c) { return c == ' ' || c == '\t'; }
+// A carriage return is blank wherever it is, not only before the line break (CRLF files): a word
+// must not keep one, or a value written back ends its line with it and reads back without it.
+bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 }  // namespace
 
 TextError::TextError(std::string file, int line, int col, std::string message)

@@ -34,6 +34,23 @@ TEST(Text, SplitFieldsKeepsColumns) {
   EXPECT_EQ(strip_comment("1,2 # note\r"), "1,2 ");
 }
 
+// A carriage return is blank anywhere in a line, as at its end (found by recording_fuzz: a plugin
+// name "a\r" followed by a tab was written back as "a\r\n" and read back as "a").
+TEST(Text, ACarriageReturnInsideALineIsBlank) {
+  std::vector<TextField> f;
+  split_words("plugin enca\363t\r\t", f);
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_EQ(f[1].text, "enca\363t");
+  split_words("0\rgear_up 1\r", f);
+  ASSERT_EQ(f.size(), 3u);
+  EXPECT_EQ(f[1].text, "gear_up");
+  EXPECT_EQ(f[1].col, 3);
+  split_fields("t,\r throttle\r,brake\r", ',', f);
+  ASSERT_EQ(f.size(), 3u);
+  EXPECT_EQ(f[1].text, "throttle");
+  EXPECT_EQ(f[2].text, "brake");
+}
+
 TEST(Text, NumbersRoundTripExactly) {
   std::mt19937_64 rng(42);
   for (int i = 0; i < 10000; ++i) {
