@@ -138,10 +138,18 @@ const std::vector<DiagCode>& diagnostic_codes() {
   return codes;
 }
 
+namespace {
+
+// What makes two reports the same diagnostic: code, place and message.
+std::string identity(const std::string& code, SourceRange where, const std::string& message) {
+  return fmt::format("{}\x1f{}\x1f{}\x1f{}\x1f{}", code, where.file, where.begin, where.end, message);
+}
+
+}  // namespace
+
 Diagnostic* Diagnostics::duplicate(const std::string& code, SourceRange where, const std::string& message) {
   // One hash lookup per report: a file of many thousand errors stays linear.
-  std::string key = fmt::format("{}\x1f{}\x1f{}\x1f{}\x1f{}", code, where.file, where.begin, where.end, message);
-  if (!seen_.insert(std::move(key)).second) {
+  if (!seen_.insert(identity(code, where, message)).second) {
     discarded_ = Diagnostic{};
     return &discarded_;
   }
@@ -160,6 +168,15 @@ Diagnostic& Diagnostics::warning(std::string code, SourceRange where, std::strin
   ++warnings_;
   list_.push_back({Severity::Warning, std::move(code), std::move(message), where, {}, {}});
   return list_.back();
+}
+
+void Diagnostics::roll_back(std::size_t count) {
+  while (list_.size() > count) {
+    const Diagnostic& d = list_.back();
+    seen_.erase(identity(d.code, d.range, d.message));
+    --(d.severity == Severity::Error ? errors_ : warnings_);
+    list_.pop_back();
+  }
 }
 
 void Diagnostics::promote_warnings() {

@@ -91,6 +91,8 @@ class Diagnostics {
   const std::deque<Diagnostic>& all() const { return list_; }
   // Diagnostics in file order (file index, then offset), stable for equal positions.
   std::vector<const Diagnostic*> sorted() const;
+  // Takes back the diagnostics reported after the first `count` (a pass that is run again).
+  void roll_back(std::size_t count);
   // Warnings become errors (hudlint --strict).
   void promote_warnings();
   // Drops the warnings an author silenced where they occur: a comment `// hudlint: allow W108`

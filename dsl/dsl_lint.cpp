@@ -84,7 +84,8 @@ int run_hudlint(const std::vector<std::string>& paths, const LintOptions& option
   }
   std::stable_partition(files.begin(), files.end(), [](const std::string& f) { return fs::path(f).extension() == ".scenario"; });
 
-  Session session;
+  auto owned = std::make_unique<Session>();
+  Session& session = *owned;
   for (const auto& m : missing) session.diags.error("E001", {}, fmt::format("cannot read '{}': no such file or folder", m)).file = m;
   std::vector<std::unique_ptr<ContentTree>> trees;
   for (const auto& f : files) {
@@ -109,6 +110,10 @@ int run_hudlint(const std::vector<std::string>& paths, const LintOptions& option
   summary = fmt::format("hudlint: {} error{}, {} warning{} in {} file{}", errors, errors == 1 ? "" : "s", warnings,
                         warnings == 1 ? "" : "s", session.loaded_count(), session.loaded_count() == 1 ? "" : "s");
   if (silenced > 0) summary += fmt::format(" ({} silenced by `hudlint: allow`)", silenced);
+  if (options.leave_to_exit) {
+    owned.release();  // NOLINT(bugprone-unused-return-value): released on purpose, see LintOptions
+    for (auto& t : trees) t.release();  // NOLINT(bugprone-unused-return-value)
+  }
   if (unreadable) return 2;
   if (errors > 0) return 1;
   if (options.max_warnings >= 0 && warnings > options.max_warnings) {

@@ -40,6 +40,9 @@ struct LintOptions {
   // The build check the program injects (dsl/dsl_check.h): hudlint passes the physics and HUD
   // builders' checks, so that what it passes loads and runs.
   CheckOptions checks;
+  // The program ends after the check: the loaded files and their trees are left for the process's
+  // exit to release (freeing the syntax tree of a 20,000-body machine costs ~12 ms).
+  bool leave_to_exit = false;
 };
 
 // Lints files and folders (folders: every *.machine, *.world, *.hud, *.scenario, *.controls inside).

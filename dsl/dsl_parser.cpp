@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <deque>
+#include <iterator>
+#include <vector>
 
 #include "dsl/dsl_syntax.h"
 #include "dsl/dsl_utf8.h"
@@ -685,16 +687,19 @@ class Parser {
       e.has_when = true;
       e.when = std::make_unique<Expr>(parse_expr(depth));
     } else {
-      // Positional labels, up to the end of the line.
+      // Positional labels, up to the end of the line (gathered first: the entry keeps exactly its
+      // own, `joint j revolute` two, without the vector's growth).
+      labels_.clear();
       while (!at(Tok::End) && !cur().newline_before && !at(Tok::Equals) && !at(Tok::LBrace) &&
              !at(Tok::RBrace) && !at(Tok::Semicolon) && !at_ident("when")) {
         if (at(Tok::Colon)) {
           error("E009", cur_range(), "unexpected ':'").help(fmt::format("write `{} = value`", e.key));
           throw SyntaxError{};
         }
-        e.labels.push_back(parse_range(depth));
+        labels_.push_back(parse_range(depth));
         if (at(Tok::Comma)) advance();
       }
+      e.labels.assign(std::make_move_iterator(labels_.begin()), std::make_move_iterator(labels_.end()));
       if (at(Tok::Equals)) {
         advance();
         e.has_value = true;
@@ -714,6 +719,7 @@ class Parser {
       e.has_block = true;
       uint32_t open = cur().begin;
       advance();
+      Children children(*this, e);
       while (!at(Tok::RBrace)) {
         if (at(Tok::End)) {
           error("E009", SourceRange{source_, open, open + 1}, fmt::format("unclosed block of '{}'", e.key))
@@ -723,7 +729,7 @@ class Parser {
           return;
         }
         size_t before = pos_;
-        parse_entry_or_recover(e.children, depth + 1);
+        parse_entry_or_recover(pending_, depth + 1);
         if (pos_ == before) advance();
       }
       e.block_range = {source_, open, cur().end};
@@ -743,6 +749,29 @@ class Parser {
         .help("put each entry on its own line or separate entries with ';'");
     throw SyntaxError{};
   }
+
+  // The entries of the blocks being parsed wait on one stack, pending_: a block's children are the
+  // top of it from where its `{` was read. At the block's end (or an error's unwinding) they move
+  // into the entry's own vector, sized exactly: a syntax tree of 100,000 entries is then built
+  // without the growth of 100,000 small vectors (their reallocations and spare capacity).
+  struct Children {
+    Children(Parser& p, Entry& e) : pending(p.pending_), entry(e), first(p.pending_.size()) {}
+    Children(const Children&) = delete;
+    Children& operator=(const Children&) = delete;
+    ~Children() {
+      if (first == 0) {  // the whole stack: the block takes its storage as it is
+        entry.children = std::move(pending);
+        pending.clear();
+        return;
+      }
+      entry.children.assign(std::make_move_iterator(pending.begin() + static_cast<std::ptrdiff_t>(first)),
+                            std::make_move_iterator(pending.end()));
+      pending.erase(pending.begin() + static_cast<std::ptrdiff_t>(first), pending.end());
+    }
+    std::vector<Entry>& pending;
+    Entry& entry;
+    std::size_t first;
+  };
 
   // ---- expressions
   Expr make(ExprKind k, SourceRange r) {
@@ -1126,6 +1155,7 @@ class Parser {
           return first;
         }
         Expr x = make(ExprKind::Tuple, r);
+        x.args.reserve(3);  // most tuples are vectors: one allocation, no growth
         x.args.push_back(std::move(first));
         while (at(Tok::Comma)) {
           advance();
@@ -1180,6 +1210,8 @@ class Parser {
   int errors_ = 0;
   int expr_level_ = 0;  // parse_expr calls under way
   int terms_ = 0;       // `and`/`or` operands of the current outermost expression
+  std::vector<Entry> pending_;  // entries of the open blocks (Children)
+  std::vector<Expr> labels_;    // the labels of the entry being read
 };
 
 // The first of the lexer's two runs over a file: reports its errors.
@@ -1200,6 +1232,20 @@ File parse_file(const SourceManager& sources, int source, Diagnostics& diags) {
     file.source = source;
     return file;
   }
+  // Lexical errors are reported before the parser's and count against its budget, so a file with
+  // one is lexed twice (errors first, then quietly for the parser). Nearly every file has none: it
+  // is parsed in one pass, and only if the lexer meets an error are the parser's reports taken
+  // back and the file read again in two.
+  const std::size_t mark = diags.all().size();
+  {
+    Lexer lexer(f, source, nullptr);
+    Parser parser(lexer, source, diags);
+    File file = parser.parse_file(f.text);
+    while (lexer.next().kind != Tok::End) {  // the rest of a file whose parse stopped early
+    }
+    if (lexer.errors() == 0) return file;
+  }
+  diags.roll_back(mark);
   const Lexer lexed = lex_errors(f, source, diags);
   Lexer lexer(f, source, nullptr);
   Parser parser(lexer, source, diags, lexed.errors());

@@ -97,6 +97,7 @@ int run(int argc, char** argv) {
   }
   lay_out_the_heap(paths);
   options.checks = hudsim::tools::content_checks();  // the builders' checks: what hudlint passes, runs
+  options.leave_to_exit = true;
   std::string report, summary;
   int code = hudsim::dsl::run_hudlint(paths, options, report, summary);
   std::fputs(report.c_str(), stdout);

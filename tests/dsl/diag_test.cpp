@@ -1,4 +1,5 @@
-// Diagnostics: repeats are dropped, and the "did you mean" search gives the nearest candidate.
+// Diagnostics: repeats are dropped, a pass run again takes its reports back, and the "did you
+// mean" search gives the nearest candidate.
 #include <gtest/gtest.h>
 
 #include "dsl/dsl_diag.h"
@@ -18,6 +19,31 @@ TEST(Diagnostics, ARepeatIsDroppedAndTheRestKept) {
   EXPECT_EQ(diags.error_count(), 2003);
   EXPECT_EQ(diags.warning_count(), 0);
   EXPECT_EQ(diags.all().size(), 2003u);
+}
+
+// A pass that is run again (the parser, when the lexer met an error) takes its reports back: they
+// leave the counts and may be reported anew, while the ones before the mark stay and stay unique.
+TEST(Diagnostics, RollingBackForgetsTheLaterReports) {
+  SourceManager sources;
+  int f = sources.add("a.world", "hudsim 1 world\n");
+  Diagnostics diags(sources);
+  diags.error("E005", {f, 0, 1}, "stray byte");
+  const std::size_t mark = diags.all().size();
+  diags.error("E009", {f, 2, 3}, "expected a key");
+  diags.warning("W101", {f, 4, 5}, "never true");
+  EXPECT_EQ(diags.error_count(), 2);
+  diags.roll_back(mark);
+  EXPECT_EQ(diags.error_count(), 1);
+  EXPECT_EQ(diags.warning_count(), 0);
+  ASSERT_EQ(diags.all().size(), 1u);
+  EXPECT_EQ(diags.all()[0].code, "E005");
+  diags.error("E009", {f, 2, 3}, "expected a key");  // reported again: not a repeat any more
+  diags.error("E005", {f, 0, 1}, "stray byte");      // still a repeat
+  EXPECT_EQ(diags.error_count(), 2);
+  ASSERT_EQ(diags.all().size(), 2u);
+  EXPECT_EQ(diags.all()[1].code, "E009");
+  diags.roll_back(5);  // beyond the end: nothing to take back
+  EXPECT_EQ(diags.all().size(), 2u);
 }
 
 TEST(Diagnostics, NearestIsTheClosestPlausibleCandidate) {

@@ -75,4 +75,37 @@ TEST(Lexer, LexerErrorsCountAgainstTheParsersBudget) {
   EXPECT_TRUE(p.file.aborted);
 }
 
+// A file is parsed in one pass unless the lexer meets an error: then the parser's reports are taken
+// back and the file read again, lexical errors first, as they always were.
+TEST(Parser, ALexicalErrorAfterTheParsersIsStillReportedFirst) {
+  Parsed p = parse("hudsim 1 world\nworld \"w\" {\n  gravity = = 1\n  gravity = 9.81 m/s^2 $\n}\n");
+  ASSERT_EQ(p.diags.size(), 2u);  // once each: the first pass's E009 was taken back
+  EXPECT_EQ(p.diags[0].code, "E005");
+  EXPECT_EQ(p.diags[1].code, "E009");
+  EXPECT_FALSE(p.file.aborted);
+}
+
+TEST(Parser, ALexicalErrorBeyondWhereTheParseStoppedIsReported) {
+  std::string text = "hudsim 1 world\n";
+  for (int i = 0; i < 80; ++i) text += "a {\n";  // deeper than the parser goes: it stops at the limit
+  text += "gravity = 1 $\n";
+  Parsed p = parse(text);
+  ASSERT_GE(p.diags.size(), 2u);
+  EXPECT_EQ(p.diags[0].code, "E005");  // the lexer still read the whole file
+  EXPECT_EQ(p.diags[1].code, "E026");
+  EXPECT_TRUE(p.file.aborted);
+}
+
+TEST(Parser, AFileWithoutLexicalErrorsIsParsedOnceWithTheSameReports) {
+  Parsed p = parse("hudsim 1 world\nworld \"w\" {\n  gravity = = 1\n  b = (1, 2\n}\n");
+  ASSERT_EQ(p.diags.size(), 2u);
+  EXPECT_EQ(p.diags[0].code, "E009");
+  EXPECT_EQ(p.diags[1].code, "E009");
+  ASSERT_EQ(p.file.entries.size(), 1u);
+  const Entry& world = p.file.entries[0];
+  ASSERT_EQ(world.children.size(), 2u);  // both entries, broken, in their block
+  EXPECT_EQ(world.children.capacity(), 2u);  // sized exactly
+  EXPECT_TRUE(world.children[0].broken);
+}
+
 }  // namespace
