@@ -3,6 +3,8 @@
 // them into typed descriptions.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <deque>
 #include <map>
 #include <set>
@@ -90,7 +92,14 @@ class Session {
 
   // Schema machinery used by Block.
   const Expr* default_expr(const Key& key);
-  void mark_queried(const Key* key) { queried_.insert(key); }
+  // Lowering reads the same few keys over and over (20,000 bodies: mass, com, inertia, ... each
+  // time): a key marked lately is found in a small direct-mapped table without hashing.
+  void mark_queried(const Key* key) {
+    const Key*& recent = recently_queried_[(reinterpret_cast<std::uintptr_t>(key) >> 4) % kRecentlyQueried];
+    if (recent == key) return;
+    recent = key;
+    queried_.insert(key);
+  }
 
  private:
   void report_unread(const Entry& e, const Section* section);
@@ -104,6 +113,8 @@ class Session {
   bool filesystem_ = true;
   std::map<const Key*, Expr> defaults_;
   std::unordered_set<const Key*> queried_;  // every Block getter marks its key: hashed, not ordered
+  static constexpr std::size_t kRecentlyQueried = 64;
+  std::array<const Key*, kRecentlyQueried> recently_queried_{};  // each also in queried_
   SourceManager default_sources_;
 };
 

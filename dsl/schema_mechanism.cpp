@@ -13,9 +13,9 @@
 #include <cmath>
 #include <fmt/format.h>
 
-#include <unordered_map>
 
 #include "dsl/dsl.h"
+#include "dsl/name_index.h"
 
 namespace hudsim::dsl {
 namespace {
@@ -213,14 +213,13 @@ void lower_mechanism(Block& root, MachineDesc& machine) {
     d.penalty_xi = pen.number("xi");
     d.penalty_omega = pen.number("omega");
   }
-  // Names by hash: a machine of tens of thousands of bodies lowers in linear time. The keys view
-  // the names in d.bodies and d.joints, which are reserved to their counts and so never move.
+  // Names by hash (name_index.h): a machine of tens of thousands of bodies lowers in linear time.
   const std::vector<Block> bodies = mech.all("body"), joints = mech.all("joint");
   d.bodies.reserve(bodies.size());
   d.joints.reserve(joints.size());
-  std::unordered_map<std::string_view, std::size_t> body_index, joint_index;
-  body_index.reserve(bodies.size());
-  joint_index.reserve(joints.size());
+  NameIndex body_index(bodies.size()), joint_index(joints.size());
+  auto body_name = [&](std::size_t i) -> std::string_view { return d.bodies[i].name; };
+  auto joint_name = [&](std::size_t i) -> std::string_view { return d.joints[i].name; };
   for (const Block& b : bodies) {
     BodyDesc& bd = d.bodies.emplace_back();
     bd.name = b.label_text(0);
@@ -230,12 +229,12 @@ void lower_mechanism(Block& root, MachineDesc& machine) {
     bd.inertia = {I[0], P[0], P[1], P[0], I[1], P[2], P[1], P[2], I[2]};
     bd.where = where(b);
     if (!(bd.mass > 0)) b.error(b.where("mass"), fmt::format("body '{}' needs a positive mass", bd.name));
-    if (!body_index.emplace(bd.name, d.bodies.size() - 1).second)
+    if (!body_index.insert(bd.name, d.bodies.size() - 1, body_name))
       b.error(b.label(0)->range, fmt::format("body '{}' defined twice", bd.name), "E027");
   }
   auto known_body = [&](const Block& b, std::string_view key) {
     const std::string_view n = text_view(b, key);
-    if (n == "ground" || n == "world" || body_index.count(n)) return;
+    if (n == "ground" || n == "world" || body_index.find(n, body_name) != NameIndex::kAbsent) return;
     b.error(b.where(key), fmt::format("unknown body '{}'", n));
   };
   for (const Block& j : joints) {
@@ -261,7 +260,7 @@ void lower_mechanism(Block& root, MachineDesc& machine) {
     jd.cut = j.boolean("cut");
     jd.locked_for_assembly = j.boolean("locked");
     jd.where = where(j);
-    if (!joint_index.emplace(jd.name, d.joints.size() - 1).second)
+    if (!joint_index.insert(jd.name, d.joints.size() - 1, joint_name))
       j.error(j.label(0)->range, fmt::format("joint '{}' defined twice", jd.name), "E027");
   }
   // Size limits (in the reference): bodies, and the coordinates of a mechanism with loops.
@@ -319,8 +318,8 @@ void lower_mechanism(Block& root, MachineDesc& machine) {
     f.coordinate = t.integer("coordinate");
     f.value = t.number("value");
     f.where = where(t);
-    const auto it = joint_index.find(f.joint);
-    const bool found = it != joint_index.end() && !d.joints[it->second].cut;
+    const std::size_t j = joint_index.find(f.joint, joint_name);
+    const bool found = j != NameIndex::kAbsent && !d.joints[j].cut;
     if (!found) t.error(t.where("joint"), fmt::format("unknown tree joint '{}'", f.joint));
     d.joint_forces.push_back(f);
   }

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 #include <string_view>
-#include <unordered_map>
 
+#include "dsl/name_index.h"
 #include "physics/physics_build_error.h"
 
 namespace hudsim::physics {
@@ -83,13 +83,14 @@ Model build_model(const dsl::MechanismDesc& d) {
                                 "rk4); with rk4 use lagrange or penalty");
   ModelBuilder b(d.name.empty() ? "mechanism" : d.name);
   b.reserve(d.bodies.size(), d.joints.size());
-  std::unordered_map<std::string_view, int> index_of;  // body name -> builder index (first declaration)
-  index_of.reserve(d.bodies.size());
-  for (std::size_t i = 0; i < d.bodies.size(); ++i) index_of.emplace(d.bodies[i].name, static_cast<int>(i) + 1);
+  // Body name -> index in d.bodies (the first declaration; the builder's index is one more).
+  auto body_name = [&](std::size_t i) -> std::string_view { return d.bodies[i].name; };
+  dsl::NameIndex index_of(d.bodies.size());
+  for (std::size_t i = 0; i < d.bodies.size(); ++i) index_of.insert(d.bodies[i].name, i, body_name);
   // `what` and `owner` name the entry in the message ("joint 'j1': unknown body 'b9'").
   auto body = [&](const std::string& name, const dsl::SourceRef& w, const char* what, const std::string& owner) {
     if (name.empty() || name == "ground" || name == "world") return 0;
-    if (auto it = index_of.find(name); it != index_of.end()) return it->second;
+    if (const std::size_t i = index_of.find(name, body_name); i != dsl::NameIndex::kAbsent) return static_cast<int>(i) + 1;
     throw std::invalid_argument(where(w) + who(what, owner) + ": unknown body '" + name + "'");
   };
   for (const auto& bd : d.bodies) {

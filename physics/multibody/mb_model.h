@@ -7,9 +7,9 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
-#include <unordered_set>
 #include <vector>
 
+#include "dsl/name_index.h"
 #include "physics/physics_element.h"
 
 namespace hudsim::physics {
@@ -229,7 +229,10 @@ class ModelBuilder {
   std::vector<Body> bodies_;  // in the order added; bodies_[0] = ground
   std::vector<Vec3> com_;
   std::vector<PendingJoint> joints_;
-  std::unordered_set<std::string> body_names_, joint_names_;  // duplicate checks in O(1)
+  dsl::NameIndex body_names_, joint_names_;  // duplicate checks in O(1): indices into bodies_, joints_
+  auto joint_name_of() const {
+    return [this](std::size_t i) -> std::string_view { return joints_[i].name; };
+  }
   std::vector<PendingForce> forces_;
   struct PendingSpring {
     Spring s;
