@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "dsl/desc_mechanism.h"  // SourceRef
+
 namespace hudsim::dsl {
 
 // y(x), piecewise linear, x strictly increasing, clamped outside the range.
@@ -109,6 +111,7 @@ struct WheelDesc {
   double contact_length = 0.25;      // m
   double kappa = -1.0;               // 1/m, patch term kappa R |omega| z; < 0: 2 / contact_length
   double lateral_stiffness_scale = 1.0;  // sigma0 lateral = scale * sigma0
+  SourceRef where;                   // the wheel entry (its `body` is checked by the machine's assembly)
 };
 
 struct AxleDesc {
@@ -122,6 +125,7 @@ struct AxleDesc {
 
 struct VehicleDesc {
   std::string chassis;               // body holding engine and gearbox housings (their reactions)
+  SourceRef where;                   // the vehicle block (its `chassis` is checked by the machine's assembly)
   std::array<double, 3> crank_axis{1, 0, 0};  // engine and gearbox shaft axis in the chassis frame
   EngineDesc engine;
   FuelDesc fuel;

@@ -257,6 +257,7 @@ void lower_vehicle(Block& root, MachineDesc& m) {
   VehicleDesc& d = m.vehicle;
   d = VehicleDesc{};
   d.chassis = v.text("chassis");
+  d.where = source_ref(v);
   d.crank_axis = vec3(v.vector("crank_axis"));
 
   Block e = v.child("engine");
@@ -358,6 +359,7 @@ void lower_vehicle(Block& root, MachineDesc& m) {
     WheelDesc wd;
     wd.name = w.label_text(0);
     wd.body = w.text("body");
+    wd.where = source_ref(w);
     wd.center = vec3(w.vector("at"));
     wd.axis = vec3(w.vector("axis"));
     if (std::hypot(wd.axis[0], wd.axis[1], wd.axis[2]) == 0.0) w.error(w.where("axis"), "wheel: the spin axis is zero");

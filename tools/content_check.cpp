@@ -31,7 +31,7 @@ void build_check(const dsl::Session&, const dsl::ContentTree& tree, int, std::ve
   const bool has_world = tree.world_file >= 0;
   try {
     if (tree.machine_file >= 0 && !tree.machine.mechanism.empty())
-      physics::assemble_machine(tree.machine, has_world ? tree.world : dsl::WorldDesc{});
+      physics::check_machine(tree.machine, has_world ? tree.world : dsl::WorldDesc{});
     else if (has_world)
       physics::check_world(tree.world);
   } catch (const std::exception& e) {

@@ -32,6 +32,7 @@ struct Assembly {
   Machine& m;
   std::vector<std::shared_ptr<ForceElement>> elements;
   int next_channel = 0;
+  bool to_step = true;  // false: built to be checked (check_machine), then dropped
 
   const std::string& file() const { return desc.source_file; }
   [[noreturn]] void fail(const std::string& message) const { throw MachineError(file() + ": " + message); }
@@ -90,7 +91,7 @@ struct Assembly {
     if (tool) {
       b = body(tool->body);
       if (!b.valid() || b == kGround)
-        throw MachineError(at(file(), tool->where) + "bucket: unknown body '" + tool->body + "'");
+        throw build_error(tool->where, "body", "bucket: unknown body '" + tool->body + "'", "E046");
     }
     try {
       sand::SandModel sm = sand::make_sand_model(field, world, tool, b, tool ? com(b) : Vec3::Zero(), m.model.h, m.terrain);
@@ -112,15 +113,15 @@ struct Assembly {
     sand::ScaleModel s;
     s.present = true;
     s.gravity = world.gravity;
-    auto joint = [&](const std::string& n) -> const Joint& {
+    auto joint = [&](const std::string& n, const char* key) -> const Joint& {
       const int j = m.model.find_joint(n);
-      if (j < 0) throw MachineError(at(file(), d.where) + "bucket: unknown tree joint '" + n + "'");
+      if (j < 0) throw build_error(d.where, key, "bucket: unknown tree joint '" + n + "'", "E046");
       const Joint& jt = m.model.joints[static_cast<std::size_t>(j)];
-      if (jt.type != JointType::kRevolute) throw MachineError(at(file(), d.where) + "bucket: joint '" + n + "' is not revolute");
+      if (jt.type != JointType::kRevolute) throw build_error(d.where, key, "bucket: joint '" + n + "' is not revolute", "E046");
       return jt;
     };
-    const Joint& boom = joint(d.boom_joint);
-    const Joint& carrier = joint(d.carrier_joint);
+    const Joint& boom = joint(d.boom_joint, "boom");
+    const Joint& carrier = joint(d.carrier_joint, "carrier");
     s.boom_parent = BodyIndex{boom.parent}, s.boom_child = BodyIndex{boom.child};
     s.pivot_B = boom.p_CcmM_C;
     s.axis_parent_B = boom.R_PF.col(2);
@@ -133,7 +134,7 @@ struct Assembly {
       const dsl::HydraulicCylinderDesc* c = nullptr;
       for (const auto& x : desc.hydraulics.cylinders)
         if (x.name == name) c = &x;
-      if (!c) throw MachineError(at(file(), d.where) + "bucket: unknown cylinder '" + name + "' in `lift`");
+      if (!c) throw build_error(d.where, "lift", "bucket: unknown cylinder '" + name + "' in `lift`", "E046");
       sand::ScaleModel::Cylinder sc;
       sc.base_body = body(c->body_a), sc.eye_body = body(c->body_b);
       for (int k = 0; k < 3; ++k) {
@@ -146,7 +147,7 @@ struct Assembly {
       sc.signal_pa = m.find_signal("hydraulics." + name + ".pressure_a");
       sc.signal_pb = m.find_signal("hydraulics." + name + ".pressure_b");
       if (sc.signal_pa < 0 || sc.signal_pb < 0)
-        throw MachineError(at(file(), d.where) + "bucket: no pressure signals for cylinder '" + name + "'");
+        throw build_error(d.where, "lift", "bucket: no pressure signals for cylinder '" + name + "'", "E046");
       s.cylinders.push_back(sc);
     }
     m.sand->set_scale(std::move(s));
@@ -162,9 +163,17 @@ struct Assembly {
       dsl::HydraulicDirectionalValveDesc* valve = nullptr;
       for (auto& v : h.directional_valves)
         if (v.name == r.name) valve = &v;
-      if (!valve) throw MachineError(at(file(), r.where) + "control '" + r.control + "': unknown valve '" + r.name + "'");
+      if (!valve)
+        throw build_error(r.where, "valve", "control '" + r.control + "': unknown valve '" + r.name + "'", "E046");
       valve->input = dsl::HydraulicDirectionalValveDesc::Input::kChannel;
       valve->channel = channel_for(r.target, r.name, owners);
+    }
+    // The cylinders' bodies are the mechanism's: checked here, at the key that names them.
+    for (const auto& c : h.cylinders) {
+      const dsl::SourceRef where{c.where.file, c.where.line, c.where.column};
+      for (const auto& [key, name] : {std::pair{"base", &c.body_a}, std::pair{"eye", &c.body_b}})
+        if (!body(*name).valid())
+          throw build_error(where, key, fmt::format("cylinder '{}': unknown body '{}'", c.name, *name), "E046");
     }
     try {
       auto model = hydraulics::compile_hydraulics(
@@ -180,9 +189,11 @@ struct Assembly {
   void vehicle() {
     if (desc.vehicle.empty()) return;
     dsl::VehicleDesc v = desc.vehicle;
+    if (!body(v.chassis).valid())
+      throw build_error(v.where, "chassis", fmt::format("vehicle: unknown body '{}'", v.chassis), "E046");
     for (auto& w : v.wheels) {
       const BodyIndex b = body(w.body);
-      if (!b.valid()) fail(fmt::format("vehicle: wheel '{}': unknown body '{}'", w.name, w.body));
+      if (!b.valid()) throw build_error(w.where, "body", fmt::format("wheel '{}': unknown body '{}'", w.name, w.body), "E046");
       const Vec3 c = com(b);
       for (int i = 0; i < 3; ++i) w.center[static_cast<std::size_t>(i)] -= c[i];
     }
@@ -204,11 +215,13 @@ struct Assembly {
   void servos(std::vector<std::string>& owners) {
     for (const auto& s : desc.controls.servos) {
       const int j = m.model.find_joint(s.joint);
-      if (j < 0) throw MachineError(at(file(), s.where) + "servo '" + s.name + "': unknown tree joint '" + s.joint + "'");
+      if (j < 0) throw build_error(s.where, "joint", "servo '" + s.name + "': unknown tree joint '" + s.joint + "'", "E046");
       const Joint& jt = m.model.joints[static_cast<std::size_t>(j)];
       if (jt.type != JointType::kRevolute)
-        throw MachineError(at(file(), s.where) + "servo '" + s.name + "': joint '" + s.joint + "' is a " +
-                           joint_type_name(jt.type) + "; a servo drives a revolute joint");
+        throw build_error(s.where, "joint",
+                          "servo '" + s.name + "': joint '" + s.joint + "' is a " + joint_type_name(jt.type) +
+                              "; a servo drives a revolute joint",
+                          "E046");
       int channel = -1;
       for (const auto& r : desc.controls.routes)
         if (r.target == dsl::ControlRouteDesc::Target::kServo && r.name == s.name) channel = channel_for(r.target, r.name, owners);
@@ -252,7 +265,10 @@ struct Assembly {
         }
         m.controls.add_channel_route(r, channel);
       } catch (const std::invalid_argument& e) {
-        throw MachineError(at(file(), r.where) + "control '" + r.control + "': " + e.what());
+        const char* key = r.target == dsl::ControlRouteDesc::Target::kVehicle ? "vehicle"
+                          : r.target == dsl::ControlRouteDesc::Target::kServo ? "servo"
+                                                                               : "valve";
+        throw build_error(r.where, key, "control '" + r.control + "': " + e.what(), "E046");
       }
     }
   }
@@ -278,7 +294,7 @@ struct Assembly {
     Model& model = m.model;
     set_elements(model, elements);
     m.state = make_state(model);
-    m.ws = make_workspace(model);
+    m.ws = to_step ? make_workspace(model) : make_kinematics_workspace(model);
     if (m.terrain) place_machine(model, m.state, world.start, *m.terrain);
     const AssemblyResult a = assemble(model, m.state, m.ws);
     if (!a.ok) assembly_failed(a);
@@ -341,11 +357,13 @@ int Machine::find_signal(std::string_view n) const {
 
 // The machine file's sections in its order: mechanism, the world's ground and sand field,
 // hydraulics, vehicle, actuators, contact, controls, the bucket's scale, sensors.
-std::unique_ptr<Machine> assemble_machine(const dsl::MachineDesc& desc, const dsl::WorldDesc& world) {
+namespace {
+
+std::unique_ptr<Machine> assemble(const dsl::MachineDesc& desc, const dsl::WorldDesc& world, bool to_step) {
   auto m = std::make_unique<Machine>();
   m->name = desc.name;
   m->source_file = desc.source_file;
-  Assembly a{desc, world, *m, {}, 0};
+  Assembly a{desc, world, *m, {}, 0, to_step};
   std::vector<std::string> channel_owners;
   a.mechanism();
   a.ground();
@@ -360,6 +378,14 @@ std::unique_ptr<Machine> assemble_machine(const dsl::MachineDesc& desc, const ds
   a.sensors();
   return m;
 }
+
+}  // namespace
+
+std::unique_ptr<Machine> assemble_machine(const dsl::MachineDesc& desc, const dsl::WorldDesc& world) {
+  return assemble(desc, world, true);
+}
+
+void check_machine(const dsl::MachineDesc& desc, const dsl::WorldDesc& world) { assemble(desc, world, false); }
 
 void set_driver_controls(Machine& m, const ActuatorInputs& driver) { m.driver = driver; }
 

@@ -72,6 +72,11 @@ struct Machine {
 // The loops are assembled (Phi = 0) before it returns; the state is at t = 0.
 std::unique_ptr<Machine> assemble_machine(const dsl::MachineDesc& machine, const dsl::WorldDesc& world);
 
+// Builds the machine as assemble_machine does, with every check of it, and drops it: the build
+// check of hudlint and the programs (tools/content_check.cpp). The machine is never stepped, so an
+// open tree gets only the kinematics part of the solver's workspace (make_kinematics_workspace).
+void check_machine(const dsl::MachineDesc& machine, const dsl::WorldDesc& world);
+
 // Builds what a world file alone describes (the terrain with its height map, the sand field with
 // its piles) and throws as assemble_machine does: the check of a lone world file.
 void check_world(const dsl::WorldDesc& world);

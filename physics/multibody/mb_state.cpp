@@ -83,6 +83,19 @@ Workspace make_workspace(const Model& m) {
   return ws;
 }
 
+Workspace make_kinematics_workspace(const Model& m) {
+  if (m.constraint_count() > 0) return make_workspace(m);  // the assembly solves the loops densely
+  Workspace ws;
+  const std::size_t nb = m.bodies.size(), nj = m.joints.size(), nv = m.nv;
+  ws.body.assign(nb, BodyKinematics{});
+  ws.p_WFo.assign(nj, Vec3::Zero());
+  ws.R_WF.assign(nj, Mat3::Identity());
+  ws.b.assign(nv, Vec6::Zero());
+  ws.Z.assign(nb, Vec6::Zero());
+  ws.D.assign(nb, Vec6::Zero());
+  return ws;
+}
+
 std::string describe(const Model& m, const Status& s) {
   const char* what = "ok";
   switch (s.code) {
