@@ -164,29 +164,36 @@ class Lexer {
   }
 
   // The next token; after the end of the file, the End token again.
-  Token next() {
-    if (!ended_) {
-      end_ = scan();
-      end_.braces = braces_;
-      if (end_.kind == Tok::LBrace) ++braces_;
-      if (end_.kind == Tok::RBrace) --braces_;
-      ended_ = end_.kind == Tok::End;
+  // (Written into the caller's slot field by field: a token built here and copied out was read
+  // back whole while its field stores were still in flight, a store-forwarding stall on every
+  // token, 40 % of the lexer's time.)
+  void next(Token& t) {
+    if (ended_) {
+      t = end_;
+      return;
     }
-    return end_;
+    scan(t);
+    t.braces = braces_;
+    if (t.kind == Tok::LBrace) ++braces_;
+    if (t.kind == Tok::RBrace) --braces_;
+    if (t.kind == Tok::End) {
+      ended_ = true;
+      end_ = t;
+    }
   }
 
   int errors() const { return errors_; }
   bool stopped() const { return stopped_; }
 
  private:
-  Token scan() {
+  void scan(Token& t) {
     const size_t n = text_.size();
     size_t& i = i_;
     while (true) {
       if (stopped_) {  // the file's error budget is spent: the tokens end here
-        Token end;
-        end.begin = end.end = static_cast<uint32_t>(i);
-        return end;
+        t = Token{};
+        t.begin = t.end = static_cast<uint32_t>(i);
+        return;
       }
       // Whitespace and comments.
       while (i < n) {
@@ -199,7 +206,7 @@ class Lexer {
         }
         else break;
       }
-      Token t;
+      t = Token{};
       t.newline_before = newline_;
       newline_ = false;
       t.begin = static_cast<uint32_t>(i);
@@ -207,7 +214,7 @@ class Lexer {
       if (i >= n) {
         t.kind = Tok::End;
         t.end = t.begin;
-        return t;
+        return;
       }
       char c = text_[i];
       if (c == '\xc2' && text_.compare(i, 3, "\xc2\xb0" "C") == 0 && !(i + 3 < n && ident_char(text_[i + 3]))) {
@@ -316,7 +323,7 @@ class Lexer {
         i += static_cast<size_t>(len);
       }
       t.end = static_cast<uint32_t>(i);
-      return t;
+      return;
     }
   }
 
@@ -468,7 +475,7 @@ class Lexer {
   bool newline_ = true;              // a line break since the last token (the first token starts a line)
   int32_t braces_ = 0;
   bool ended_ = false;
-  Token end_;                        // the last token made (the End token, once reached)
+  Token end_;                        // the End token, once reached
   int errors_ = 0;
   bool stopped_ = false;
 };
@@ -480,8 +487,8 @@ class Parser {
   // `errors`: the lexer's errors in this file, which count against the same budget.
   Parser(Lexer& lexer, int source, Diagnostics& diags, int errors = 0)
       : lexer_(lexer), source_(source), diags_(diags), errors_(errors) {
-    ring_[0] = lexer_.next();
-    ring_[1] = lexer_.next();
+    lexer_.next(ring_[0]);
+    lexer_.next(ring_[1]);
   }
 
   File parse_file(std::string_view file_text) {
@@ -527,7 +534,7 @@ class Parser {
   const Token& peek() const { return ring_[(pos_ + 1) % kRing]; }
   void advance() {
     ++pos_;
-    ring_[(pos_ + 1) % kRing] = lexer_.next();
+    lexer_.next(ring_[(pos_ + 1) % kRing]);
   }
   bool at(Tok k) const { return cur().kind == k; }
   bool at_ident(std::string_view word) const { return at(Tok::Ident) && cur().text == word; }
@@ -1217,8 +1224,9 @@ class Parser {
 // The first of the lexer's two runs over a file: reports its errors.
 Lexer lex_errors(const SourceFile& f, int source, Diagnostics& diags) {
   Lexer lexer(f, source, &diags);
-  while (lexer.next().kind != Tok::End) {
-  }
+  Token t;
+  do lexer.next(t);
+  while (t.kind != Tok::End);
   return lexer;
 }
 
@@ -1241,8 +1249,9 @@ File parse_file(const SourceManager& sources, int source, Diagnostics& diags) {
     Lexer lexer(f, source, nullptr);
     Parser parser(lexer, source, diags);
     File file = parser.parse_file(f.text);
-    while (lexer.next().kind != Tok::End) {  // the rest of a file whose parse stopped early
-    }
+    Token rest;  // the rest of a file whose parse stopped early
+    do lexer.next(rest);
+    while (rest.kind != Tok::End);
     if (lexer.errors() == 0) return file;
   }
   diags.roll_back(mark);
