@@ -300,6 +300,30 @@ TEST(SignalsCsv, HeaderHasUnitsAndValuesAreInDisplayUnits) {
   EXPECT_EQ(lines, 21u);
 }
 
+// A unit with its own zero (degC: 273.15 K) is shown from that zero, not only scaled.
+TEST(SignalsCsv, ATemperatureInDegreesCelsiusStartsFromItsZero) {
+  RunReport r = make_report(3, 0, 0);
+  const std::size_t n = r.signal_names.size();
+  r.signal_names[1] = "engine.coolant_temp";
+  r.signal_units[1] = "degC";
+  r.signal_factors[1] = 1.0;
+  r.signal_offsets.assign(n, 0.0);
+  r.signal_offsets[1] = 273.15;
+  for (std::size_t row = 0; row < 3; ++row) r.values[row * n + 1] = 293.15 + 10.0 * static_cast<double>(row);
+  std::istringstream in(signals_csv(r));
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_NE(header.find("engine.coolant_temp [degC]"), std::string::npos) << header;
+  for (int row = 0; row < 3; ++row) {
+    ASSERT_TRUE(std::getline(in, line));
+    std::vector<double> v;
+    std::stringstream ss(line);
+    for (std::string f; std::getline(ss, f, ',');) v.push_back(std::strtod(f.c_str(), nullptr));
+    ASSERT_GT(v.size(), 2u);
+    EXPECT_NEAR(v[2], 20.0 + 10.0 * row, 1e-9);  // column 0 is t
+  }
+}
+
 TEST(SignalsCsv, RaggedInputIsClampedNotRead) {
   RunReport r = make_report(10, 0, 0);
   r.values.resize(r.values.size() - 3);  // the last row is incomplete

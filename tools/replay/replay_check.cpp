@@ -321,10 +321,12 @@ report::RunReport report_from_run(const engine::Simulation& sim, const JobConten
       if (d && !d->unit.empty() && d->unit_factor != 0.0) {
         rep.signal_units.push_back(d->unit);
         rep.signal_factors.push_back(d->unit_factor);
+        rep.signal_offsets.push_back(d->unit_offset);
       } else {
         const auto id = bus.find(n);
         rep.signal_units.push_back(id ? bus.info(*id).unit : "1");
         rep.signal_factors.push_back(1.0);
+        rep.signal_offsets.push_back(0.0);
       }
     }
     const std::size_t n = names.size();

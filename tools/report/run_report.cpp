@@ -40,7 +40,11 @@ struct Signals {
     const double f = c < r.signal_factors.size() ? r.signal_factors[c] : 1.0;
     return std::isfinite(f) && f != 0.0 ? f : 1.0;
   }
-  double display(std::size_t row, std::size_t c) const { return r.values[row * n + c] / factor(c); }
+  double offset(std::size_t c) const {
+    const double o = c < r.signal_offsets.size() ? r.signal_offsets[c] : 0.0;
+    return std::isfinite(o) ? o : 0.0;
+  }
+  double display(std::size_t row, std::size_t c) const { return (r.values[row * n + c] - offset(c)) / factor(c); }
   std::vector<double> column(std::size_t c) const {
     std::vector<double> v(rows);
     for (std::size_t i = 0; i < rows; ++i) v[i] = display(i, c);

@@ -99,10 +99,11 @@ struct RunReport {
   double step_min_us = kUnset, step_median_us = kUnset, step_p99_us = kUnset, step_max_us = kUnset;
   std::int64_t overruns = 0;
 
-  // Every signal at the HUD rate: names, display units ("rpm", "1" for none) and the SI value of
-  // one display unit (dsl::SensorDesc::unit_factor; 1 for SI signals): display = SI / factor.
+  // Every signal at the HUD rate: names, display units ("rpm", "1" for none), the SI value of one
+  // display unit (dsl::SensorDesc::unit_factor; 1 for SI signals) and of the unit's zero
+  // (unit_offset: 273.15 K for degC, else 0): display = (SI - offset) / factor.
   std::vector<std::string> signal_names, signal_units;
-  std::vector<double> signal_factors;
+  std::vector<double> signal_factors, signal_offsets;
   std::vector<double> times;   // s, one per row
   std::vector<double> values;  // SI, rows x signals, row-major
 
