@@ -169,8 +169,11 @@ TEST(CriticalState, RedWithABlinkingOutline) {
       if (p->points.size() == 6 && same(p->style.color, pal.danger)) red_needle = true;
     EXPECT_TRUE(red_needle);
   }
-  for (const auto* p : of_kind(normal, PrimKind::polygon))
-    if (p->points.size() == 6) EXPECT_TRUE(same(p->style.color, pal.primary));
+  for (const auto* p : of_kind(normal, PrimKind::polygon)) {
+    if (p->points.size() == 6) {
+      EXPECT_TRUE(same(p->style.color, pal.primary));
+    }
+  }
 }
 
 TEST(CriticalState, BlinkOnlyCueAlternatesTheColour) {

@@ -32,7 +32,9 @@ TEST(Content, MechanismFilesLoadAssembleAndRun) {
     EXPECT_EQ(degrees_of_freedom(sim.model(), sim.state(), sim.workspace()), e.dof) << e.file;
     const double E0 = sim.energy();
     for (int i = 0; i < 1538; ++i) ASSERT_TRUE(sim.step().ok()) << e.file;
-    if (e.conservative) EXPECT_NEAR(sim.energy(), E0, 1e-4) << e.file;
+    if (e.conservative) {
+      EXPECT_NEAR(sim.energy(), E0, 1e-4) << e.file;
+    }
     EXPECT_LT(sim.closure_error(), 1e-5) << e.file;
   }
 }
