@@ -363,3 +363,9 @@ add_test(NAME hudlint.loads_the_image_decoders_only_for_images COMMAND sh -c
   "echo machine $(LD_DEBUG=files $<TARGET_FILE:hudlint> ${HUDSIM_SOURCE_DIR}/content/machines/tractor.machine 2>&1 >/dev/null | grep -c 'file=.*imgcodecs') scenario $(LD_DEBUG=files $<TARGET_FILE:hudlint> ${HUDSIM_SOURCE_DIR}/content/scenarios/default.scenario 2>&1 >/dev/null | grep -c 'file=.*hudsim_imgcodecs.so .*dynamically loaded')")
 set_tests_properties(hudlint.loads_the_image_decoders_only_for_images PROPERTIES LABELS tools
   PASS_REGULAR_EXPRESSION "^machine 0 scenario [1-9]")
+# ODE and assimp are modules opened on first use too (hud/image/lazy_module.h): a mechanism without
+# contact or meshes never opens them, the tractor (contact boxes, meshes) opens both.
+add_test(NAME hudlint.loads_ode_and_assimp_only_for_contact_and_meshes COMMAND sh -c
+  "echo pendulum $(LD_DEBUG=files $<TARGET_FILE:hudlint> ${HUDSIM_SOURCE_DIR}/content/mechanisms/pendulum.machine 2>&1 >/dev/null | grep -c 'file=.*\\(libode\\|libassimp\\|hudsim_ode\\|hudsim_assimp\\)') tractor $(LD_DEBUG=files $<TARGET_FILE:hudlint> ${HUDSIM_SOURCE_DIR}/content/machines/tractor.machine 2>&1 >/dev/null | grep -c 'file=.*hudsim_\\(ode\\|assimp\\).so .*dynamically loaded')")
+set_tests_properties(hudlint.loads_ode_and_assimp_only_for_contact_and_meshes PROPERTIES LABELS tools
+  PASS_REGULAR_EXPRESSION "^pendulum 0 tractor 2")

@@ -12,16 +12,17 @@
 #include <Eigen/Core>
 #include <memory>
 #include <span>
+#include <string>
 #include <utility>
 #include <vector>
 
-struct dxSpace;
-struct dxGeom;
+#include "physics/contact/contact_ode_api.h"
 
 namespace hudsim::physics::contact {
 
-// ODE initialised once per process while any user holds it: dInitODE2 on the first acquire,
-// dCloseODE when the last holder goes away. Throws if the ODE library is not double precision.
+// ODE initialised once per process while any user holds it: its module (hudsim_ode, opened on the
+// first acquire), dInitODE2 on the first acquire, dCloseODE when the last holder goes away. Throws
+// if the module cannot be loaded or the ODE library is not double precision.
 class OdeLibrary {
  public:
   static std::shared_ptr<OdeLibrary> acquire();
@@ -30,12 +31,14 @@ class OdeLibrary {
   OdeLibrary& operator=(const OdeLibrary&) = delete;
   // Allocates ODE's per-thread collision data for the calling thread (once per thread).
   static void attach_thread();
+  // The module's calls (valid while a holder exists).
+  static const OdeApi& api();
+  // The module's path as this program resolves it (for messages and tests).
+  static std::string module_path();
 
  private:
   OdeLibrary();
 };
-
-using ProxyPair = std::pair<int, int>;  // first < second
 
 class Broadphase {
  public:
@@ -57,7 +60,6 @@ class Broadphase {
   void collide(std::vector<ProxyPair>& out);
 
  private:
-  static void near_callback(void* data, dxGeom* a, dxGeom* b);
   std::shared_ptr<OdeLibrary> ode_;
   dxSpace* space_ = nullptr;
   std::vector<dxGeom*> geoms_;

@@ -1,13 +1,12 @@
 #include "physics/contact/contact_mesh.h"
 
-#include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <system_error>
+
+#include "hud/image/lazy_module.h"
+#include "physics/contact/contact_mesh_api.h"
 
 namespace hudsim::physics::contact {
 
@@ -24,10 +23,20 @@ Eigen::Matrix3d up_axis_to_z(dsl::MeshUpAxis up) {
   return R;
 }
 
+namespace {
+
+const MeshApi& mesh_api() {
+  static const image::LazyModule module(HUDSIM_MESH_MODULE_NAME, HUDSIM_MESH_MODULE);
+  using ApiFn = const MeshApi* (*)();
+  static const MeshApi* const table = reinterpret_cast<ApiFn>(module.symbol("hudsim_mesh_api"))();
+  return *table;
+}
+
+}  // namespace
+
 std::vector<std::string> supported_mesh_extensions() {
-  Assimp::Importer importer;
   std::string list;  // "*.3ds;*.obj;..."
-  importer.GetExtensionList(list);
+  mesh_api().extensions(&list);
   std::vector<std::string> out;
   std::stringstream ss(list);
   for (std::string item; std::getline(ss, item, ';');) {
@@ -37,29 +46,6 @@ std::vector<std::string> supported_mesh_extensions() {
   }
   return out;
 }
-
-namespace {
-
-void append_node(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, Mesh& out) {
-  const aiMatrix4x4 T = parent * node->mTransformation;
-  for (unsigned m = 0; m < node->mNumMeshes; ++m) {
-    const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
-    const int base = static_cast<int>(out.vertices.size());
-    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-      const aiVector3D p = T * mesh->mVertices[v];
-      out.vertices.emplace_back(p.x, p.y, p.z);
-    }
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-      const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices != 3) continue;  // points and lines carry no surface
-      out.triangles.push_back({base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
-                               base + static_cast<int>(face.mIndices[2])});
-    }
-  }
-  for (unsigned c = 0; c < node->mNumChildren; ++c) append_node(scene, node->mChildren[c], T, out);
-}
-
-}  // namespace
 
 Mesh load_mesh(const std::filesystem::path& file, const MeshImport& import) {
   const std::string name = file.string();
@@ -71,27 +57,17 @@ Mesh load_mesh(const std::filesystem::path& file, const MeshImport& import) {
   if (!std::ifstream(file, std::ios::binary).good()) throw MeshError(name, "cannot be opened for reading");
   if (std::filesystem::file_size(file, ec) == 0) throw MeshError(name, "file is empty");
 
-  Assimp::Importer importer;
   std::string ext = file.extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext.empty() || !importer.IsExtensionSupported(ext))
+  const MeshApi& api = mesh_api();
+  if (ext.empty() || !api.supported(ext.c_str()))
     throw MeshError(name, "unknown mesh format '" + ext + "' (assimp reads: .obj .gltf .glb .stl .ply .off .fbx .dae .3ds ...)");
-  // Keep lines and points out; triangulate polygons; validate the data structure.
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene = importer.ReadFile(
-      name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType | aiProcess_ValidateDataStructure);
-  if (scene == nullptr) {
-    std::string reason = importer.GetErrorString();
-    if (reason.empty()) reason = "assimp could not read it";
-    if (reason.find("No meshes remaining") != std::string::npos) throw MeshError(name, "contains no triangles (only points or lines)");
-    throw MeshError(name, "corrupt or unreadable mesh: " + reason);
-  }
-  if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 || scene->mRootNode == nullptr)
-    throw MeshError(name, "corrupt or incomplete mesh (assimp flagged the scene incomplete)");
-
+  std::vector<double> xyz;
   Mesh mesh;
   mesh.source = name;
-  append_node(scene, scene->mRootNode, aiMatrix4x4(), mesh);
+  if (std::string reason; !api.read(name.c_str(), &xyz, &mesh.triangles, &reason)) throw MeshError(name, reason);
+  mesh.vertices.reserve(xyz.size() / 3);
+  for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) mesh.vertices.emplace_back(xyz[i], xyz[i + 1], xyz[i + 2]);
   if (mesh.triangles.empty()) throw MeshError(name, "contains no triangles");
 
   const Eigen::Matrix3d R = up_axis_to_z(import.up_axis);
