@@ -23,16 +23,26 @@ State make_state(const Model& m) {
   return s;
 }
 
-Workspace make_workspace(const Model& m) {
-  Workspace ws;
-  const std::size_t nb = m.bodies.size(), nj = m.joints.size();
-  const std::size_t nv = m.nv, nq = m.nq, nc = m.rows.size(), nx = m.nx;
+namespace {
+
+// What the kinematics fill: body poses and velocities, joint frames, joint vectors b.
+void size_kinematics(const Model& m, Workspace& ws) {
+  const std::size_t nb = m.bodies.size(), nj = m.joints.size(), nv = m.nv;
   ws.body.assign(nb, BodyKinematics{});
   ws.p_WFo.assign(nj, Vec3::Zero());
   ws.R_WF.assign(nj, Mat3::Identity());
   ws.b.assign(nv, Vec6::Zero());
   ws.Z.assign(nb, Vec6::Zero());
   ws.D.assign(nb, Vec6::Zero());
+}
+
+}  // namespace
+
+Workspace make_workspace(const Model& m) {
+  Workspace ws;
+  const std::size_t nb = m.bodies.size();
+  const std::size_t nv = m.nv, nq = m.nq, nc = m.rows.size(), nx = m.nx;
+  size_kinematics(m, ws);
   ws.MA.assign(nb, Workspace::Composite{});
   // Dense matrices: models with loops (limited by dsl::kMaxLoopCoordinates) and small trees.
   const bool dense = !m.rows.empty() || m.nv <= kDenseTreeCoordinates;
@@ -86,13 +96,7 @@ Workspace make_workspace(const Model& m) {
 Workspace make_kinematics_workspace(const Model& m) {
   if (m.constraint_count() > 0) return make_workspace(m);  // the assembly solves the loops densely
   Workspace ws;
-  const std::size_t nb = m.bodies.size(), nj = m.joints.size(), nv = m.nv;
-  ws.body.assign(nb, BodyKinematics{});
-  ws.p_WFo.assign(nj, Vec3::Zero());
-  ws.R_WF.assign(nj, Mat3::Identity());
-  ws.b.assign(nv, Vec6::Zero());
-  ws.Z.assign(nb, Vec6::Zero());
-  ws.D.assign(nb, Vec6::Zero());
+  size_kinematics(m, ws);
   return ws;
 }
 
