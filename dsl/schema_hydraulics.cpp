@@ -390,6 +390,12 @@ void lower_hydraulics(Block& root, MachineDesc& m) {
       c.error(c.where("rod"), fmt::format("{}: rod diameter {} mm is not smaller than the bore {} mm", what,
                                           x.rod * 1e3, x.bore * 1e3), "E025")
           .help("the rod-side area pi (bore^2 - rod^2) / 4 must be positive");
+    if (x.stroke > 0.0 && x.closed_length > 0.0 && !(x.closed_length > x.stroke))
+      c.error(c.where("closed_length"),
+              fmt::format("{}: the closed length {} mm is not longer than the stroke {} mm", what, x.closed_length * 1e3,
+                          x.stroke * 1e3),
+              "E025")
+          .help("fully retracted, the cylinder is its barrel, which holds the whole stroke: closed_length > stroke");
     if (x.body_a == x.body_b && c.has("base"))
       c.error(c.where("eye"), fmt::format("{}: base and eye are the same body '{}'", what, x.body_a));
     if (x.port_a == x.port_b && c.has("port_a"))
