@@ -166,7 +166,7 @@ class Lexer {
   // The next token; after the end of the file, the End token again.
   // (Written into the caller's slot field by field: a token built here and copied out was read
   // back whole while its field stores were still in flight, a store-forwarding stall on every
-  // token, 40 % of the lexer's time.)
+  // token, more than half of the lexer's samples.)
   void next(Token& t) {
     if (ended_) {
       t = end_;
@@ -180,6 +180,13 @@ class Lexer {
       ended_ = true;
       end_ = t;
     }
+  }
+
+  // Reads the rest of the file (its errors counted, or reported when the lexer has diagnostics).
+  void skip_to_end() {
+    Token t;
+    do next(t);
+    while (t.kind != Tok::End);
   }
 
   int errors() const { return errors_; }
@@ -1224,9 +1231,7 @@ class Parser {
 // The first of the lexer's two runs over a file: reports its errors.
 Lexer lex_errors(const SourceFile& f, int source, Diagnostics& diags) {
   Lexer lexer(f, source, &diags);
-  Token t;
-  do lexer.next(t);
-  while (t.kind != Tok::End);
+  lexer.skip_to_end();
   return lexer;
 }
 
@@ -1249,9 +1254,7 @@ File parse_file(const SourceManager& sources, int source, Diagnostics& diags) {
     Lexer lexer(f, source, nullptr);
     Parser parser(lexer, source, diags);
     File file = parser.parse_file(f.text);
-    Token rest;  // the rest of a file whose parse stopped early
-    do lexer.next(rest);
-    while (rest.kind != Tok::End);
+    lexer.skip_to_end();  // the rest of a file whose parse stopped early
     if (lexer.errors() == 0) return file;
   }
   diags.roll_back(mark);

@@ -27,8 +27,6 @@ const OdeApi& OdeLibrary::api() {
   return *table;
 }
 
-std::string OdeLibrary::module_path() { return ode_module().path(); }
-
 OdeLibrary::OdeLibrary() {
   if (const char* why = api().init()) throw std::runtime_error(std::string("contact: ") + why);
   ++g_ode_generation;

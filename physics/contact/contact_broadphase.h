@@ -12,7 +12,6 @@
 #include <Eigen/Core>
 #include <memory>
 #include <span>
-#include <string>
 #include <utility>
 #include <vector>
 
@@ -33,8 +32,6 @@ class OdeLibrary {
   static void attach_thread();
   // The module's calls (valid while a holder exists).
   static const OdeApi& api();
-  // The module's path as this program resolves it (for messages and tests).
-  static std::string module_path();
 
  private:
   OdeLibrary();

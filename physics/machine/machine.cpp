@@ -355,10 +355,10 @@ int Machine::find_signal(std::string_view n) const {
   return -1;
 }
 
-// The machine file's sections in its order: mechanism, the world's ground and sand field,
-// hydraulics, vehicle, actuators, contact, controls, the bucket's scale, sensors.
 namespace {
 
+// The machine file's sections in its order: mechanism, the world's ground and sand field,
+// hydraulics, vehicle, actuators, contact, controls, the bucket's scale, sensors.
 std::unique_ptr<Machine> assemble(const dsl::MachineDesc& desc, const dsl::WorldDesc& world, bool to_step) {
   auto m = std::make_unique<Machine>();
   m->name = desc.name;

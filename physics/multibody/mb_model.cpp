@@ -104,8 +104,7 @@ static Vec3 principal_moments(const Mat3& I) {
 
 int ModelBuilder::add_body(std::string name, double mass, const Vec3& com_B, const Mat3& I_Bcm_B) {
   if (name.empty()) throw std::invalid_argument("a body needs a name");
-  auto body_name = [this](std::size_t i) -> std::string_view { return bodies_[i].name; };
-  if (name == bodies_[0].name || body_names_.find(name, body_name) != dsl::NameIndex::kAbsent)
+  if (name == bodies_[0].name || body_names_.find(name, body_name_of()) != dsl::NameIndex::kAbsent)
     throw std::invalid_argument("body '" + name + "' is defined twice");
   if (!(mass > 0.0) || !std::isfinite(mass))
     throw ModelError(ModelError::Subject::kBody, {name}, "mass", "body '" + name + "': mass must be positive and finite");
@@ -117,7 +116,7 @@ int ModelBuilder::add_body(std::string name, double mass, const Vec3& com_B, con
     throw ModelError(ModelError::Subject::kBody, {name}, "inertia", "body '" + name + "': inertia is not physically possible (principal moments " +
                                 std::to_string(ev(0)) + ", " + std::to_string(ev(1)) + ", " + std::to_string(ev(2)) +
                                 " violate the triangle inequality)");
-  body_names_.insert(name, bodies_.size(), body_name);
+  body_names_.insert(name, bodies_.size(), body_name_of());
   bodies_.push_back(Body{std::move(name), mass, I_Bcm_B, com_B});
   com_.push_back(com_B);
   return static_cast<int>(bodies_.size()) - 1;

@@ -230,6 +230,9 @@ class ModelBuilder {
   std::vector<Vec3> com_;
   std::vector<PendingJoint> joints_;
   dsl::NameIndex body_names_, joint_names_;  // duplicate checks in O(1): indices into bodies_, joints_
+  auto body_name_of() const {
+    return [this](std::size_t i) -> std::string_view { return bodies_[i].name; };
+  }
   auto joint_name_of() const {
     return [this](std::size_t i) -> std::string_view { return joints_[i].name; };
   }

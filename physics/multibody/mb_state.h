@@ -112,7 +112,7 @@ inline constexpr int kDenseTreeCoordinates = 1000;
 Workspace make_workspace(const Model& m);
 // Only the parts the kinematics fill (fwd_position_base_to_tip, fwd_velocity_base_to_tip) and the
 // element contexts read: for a model that is built to be checked and never stepped (a 20,000-body
-// chain: 9 MB instead of 26). A model with loops gets the whole workspace: its assembly closes them.
+// chain: ~8 MB instead of ~22). A model with loops gets the whole workspace: its assembly closes them.
 Workspace make_kinematics_workspace(const Model& m);
 
 }  // namespace hudsim::physics
